@@ -1,0 +1,118 @@
+"""FlowField value type, Middlebury .flo IO and the Middlebury colour-wheel visualisation."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+FLO_MAGIC = 202021.25
+UNKNOWN_FLOW_THRESH = 1e9  # Middlebury marks unknown flow with values above this
+
+
+class FlowFileError(ValueError):
+    """A .flo file is missing, truncated or not a .flo file."""
+
+
+@dataclass(frozen=True)
+class Intrinsics:
+    """Pinhole intrinsics in px for the image the flow belongs to."""
+
+    fx: float
+    fy: float
+    cx: float
+    cy: float
+
+    @staticmethod
+    def from_hfov(width: int, height: int, hfov_deg: float) -> "Intrinsics":
+        f = 0.5 * width / np.tan(np.radians(hfov_deg) / 2)
+        return Intrinsics(f, f, (width - 1) / 2, (height - 1) / 2)
+
+
+@dataclass
+class FlowField:
+    """Dense flow (H,W,2) float32 px from frame t-1 to frame t, uncertainty (H,W,2) (larger = less sure).
+
+    timestamp_s is the monotonic capture time of the later frame; dt_s the time between the two frames.
+    """
+
+    flow: np.ndarray
+    uncertainty: np.ndarray | None
+    timestamp_s: float
+    dt_s: float
+    intrinsics: Intrinsics
+    meta: dict = field(default_factory=dict)
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return int(self.flow.shape[0]), int(self.flow.shape[1])
+
+
+def read_flo(path: str | Path) -> np.ndarray:
+    """Middlebury .flo -> (H,W,2) float32 px; unknown values (>1e9) become NaN."""
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise FlowFileError(f"{path}: cannot read ({exc.strerror})") from None
+    if len(data) < 12 or not np.isclose(np.frombuffer(data[:4], "<f4")[0], FLO_MAGIC):
+        raise FlowFileError(f"{path}: not a Middlebury .flo file (bad magic)")
+    w, h = (int(v) for v in np.frombuffer(data[4:12], "<i4"))
+    if w <= 0 or h <= 0 or len(data) < 12 + w * h * 8:
+        raise FlowFileError(f"{path}: truncated .flo (header says {w}x{h})")
+    flow = np.frombuffer(data[12 : 12 + w * h * 8], "<f4").reshape(h, w, 2).copy()
+    flow[np.abs(flow) > UNKNOWN_FLOW_THRESH] = np.nan
+    return flow
+
+
+def write_flo(path: str | Path, flow: np.ndarray) -> None:
+    """(H,W,2) px -> Middlebury .flo."""
+    flow = np.asarray(flow, np.float32)
+    if flow.ndim != 3 or flow.shape[2] != 2:
+        raise ValueError(f"flow must be (H,W,2), got {flow.shape}")
+    h, w = flow.shape[:2]
+    with open(path, "wb") as f:
+        f.write(np.float32(FLO_MAGIC).tobytes())
+        f.write(np.array([w, h], "<i4").tobytes())
+        f.write(flow.astype("<f4").tobytes())
+
+
+def _colour_wheel() -> np.ndarray:
+    """(55,3) Middlebury colour wheel, RGB 0-255."""
+    ry, yg, gc, cb, bm, mr = 15, 6, 4, 11, 13, 6
+    cols = []
+    cols += [(255, 255 * i / ry, 0) for i in range(ry)]
+    cols += [(255 - 255 * i / yg, 255, 0) for i in range(yg)]
+    cols += [(0, 255, 255 * i / gc) for i in range(gc)]
+    cols += [(0, 255 - 255 * i / cb, 255) for i in range(cb)]
+    cols += [(255 * i / bm, 0, 255) for i in range(bm)]
+    cols += [(255, 0, 255 - 255 * i / mr) for i in range(mr)]
+    return np.array(cols, np.float32)
+
+
+def flow_to_colour(flow: np.ndarray, max_px: float | None = None) -> np.ndarray:
+    """(H,W,2) px -> (H,W,3) u8 BGR Middlebury colour coding; saturation = magnitude / max_px."""
+    u = np.nan_to_num(flow[..., 0].astype(np.float32))
+    v = np.nan_to_num(flow[..., 1].astype(np.float32))
+    mag = np.hypot(u, v)
+    scale = float(max_px) if max_px else max(float(np.percentile(mag, 99)), 1e-3)
+    u, v, mag = u / scale, v / scale, np.minimum(mag / scale, 1.0)
+    wheel = _colour_wheel()
+    n = len(wheel)
+    a = np.arctan2(-v, -u) / np.pi
+    fk = (a + 1) / 2 * (n - 1)
+    k0 = np.floor(fk).astype(int) % n
+    k1 = (k0 + 1) % n
+    f = (fk - np.floor(fk))[..., None]
+    col = (1 - f) * wheel[k0] + f * wheel[k1]
+    col = 255 - mag[..., None] * (255 - col)
+    return np.clip(col[..., ::-1], 0, 255).astype(np.uint8)
+
+
+def endpoint_error(pred: np.ndarray, gt: np.ndarray, valid: np.ndarray | None = None) -> float:
+    """Mean EPE in px over pixels where gt is known (and valid, if given)."""
+    ok = np.isfinite(gt).all(axis=-1)
+    if valid is not None:
+        ok &= valid.astype(bool)
+    d = np.linalg.norm(pred[..., :2] - np.nan_to_num(gt), axis=-1)
+    return float(d[ok].mean()) if ok.any() else float("nan")

@@ -1,0 +1,158 @@
+"""Seeded, streaming FlyingChairs-style pair generator with exact flow (numpy/OpenCV, no torch).
+
+A textured background and several textured foreground shapes, each moved by its own random affine map;
+the flow of a pixel in frame 1 is the motion of the topmost layer there, so occlusions are exact.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from .textures import TextureBank
+
+
+@dataclass(frozen=True)
+class GeneratorParams:
+    """Motion and appearance ranges; px are at the generated resolution."""
+
+    max_fg_shift_px: float = 40.0  # foreground translation magnitude cap
+    max_bg_shift_px: float = 15.0  # background translation magnitude cap
+    max_fg_rot_deg: float = 15.0
+    max_bg_rot_deg: float = 4.0
+    max_fg_scale: float = 0.12  # relative zoom between frames
+    max_bg_scale: float = 0.06
+    min_objects: int = 2
+    max_objects: int = 8
+    noise_max: float = 4.0  # gaussian noise sigma, 0-255 units
+    photometric: float = 0.08  # brightness/contrast change between frames (fraction)
+
+
+@dataclass
+class FlowPair:
+    """img1, img2 (H,W,3) u8 BGR; flow (H,W,2) float32 px from img1 to img2; valid (H,W) bool or None."""
+
+    img1: np.ndarray
+    img2: np.ndarray
+    flow: np.ndarray
+    valid: np.ndarray | None = None
+
+
+def _affine_about(cx: float, cy: float, angle_deg: float, scale: float, tx: float, ty: float) -> np.ndarray:
+    """2x3 map: rotate/scale about (cx,cy) then translate by (tx,ty)."""
+    m = cv2.getRotationMatrix2D((cx, cy), angle_deg, scale)
+    m[:, 2] += (tx, ty)
+    return m
+
+
+def _compose(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """2x3 maps: returns a after b (a @ b)."""
+    a3 = np.vstack([a, [0, 0, 1]])
+    b3 = np.vstack([b, [0, 0, 1]])
+    return (a3 @ b3)[:2]
+
+
+def _heavy_tail_shift(rng: np.random.Generator, cap: float) -> tuple[float, float]:
+    """Random direction, magnitude mostly small with a long tail (like FlyingChairs), capped."""
+    mag = min(cap, abs(rng.standard_normal()) * cap * rng.choice([0.15, 0.35, 0.6]))
+    ang = rng.uniform(0, 2 * np.pi)
+    return mag * np.cos(ang), mag * np.sin(ang)
+
+
+def _random_mask(rng: np.random.Generator, size: int) -> np.ndarray:
+    """(size,size) float32 0/1 silhouette: ellipse, polygon, or a blob; always touches the centre."""
+    m = np.zeros((size, size), np.uint8)
+    c = size // 2
+    kind = rng.integers(0, 3)
+    if kind == 0:
+        axes = (int(rng.uniform(0.2, 0.48) * size), int(rng.uniform(0.2, 0.48) * size))
+        cv2.ellipse(m, (c, c), axes, rng.uniform(0, 180), 0, 360, 255, -1, cv2.LINE_AA)
+    elif kind == 1:
+        n = int(rng.integers(4, 12))
+        ang = np.sort(rng.uniform(0, 2 * np.pi, n))
+        rad = size * rng.uniform(0.15, 0.48, n)
+        pts = np.stack([c + rad * np.cos(ang), c + rad * np.sin(ang)], 1).astype(np.int32)
+        cv2.fillPoly(m, [pts], 255, cv2.LINE_AA)
+    else:
+        noise = rng.standard_normal((size // 8 + 1, size // 8 + 1)).astype(np.float32)
+        noise = cv2.resize(noise, (size, size), interpolation=cv2.INTER_CUBIC)
+        yy, xx = np.mgrid[0:size, 0:size]
+        radial = 1.0 - np.hypot(yy - c, xx - c) / (0.5 * size)
+        m = ((noise * 0.6 + radial * 2.0) > 0.8).astype(np.uint8) * 255
+    return m.astype(np.float32) / 255.0
+
+
+def _warp(img: np.ndarray, m: np.ndarray, w: int, h: int, border: int) -> np.ndarray:
+    return cv2.warpAffine(img, m, (w, h), flags=cv2.INTER_LINEAR, borderMode=border)
+
+
+def _layer_flow(m: np.ndarray, xx: np.ndarray, yy: np.ndarray) -> np.ndarray:
+    """(H,W,2) flow of the 2x3 motion m applied to frame-1 coordinates."""
+    fx = (m[0, 0] - 1) * xx + m[0, 1] * yy + m[0, 2]
+    fy = m[1, 0] * xx + (m[1, 1] - 1) * yy + m[1, 2]
+    return np.stack([fx, fy], -1)
+
+
+def _photometric(rng: np.random.Generator, img: np.ndarray, p: GeneratorParams, noise: float) -> np.ndarray:
+    gain = 1.0 + rng.uniform(-p.photometric, p.photometric)
+    bias = rng.uniform(-p.photometric, p.photometric) * 255 * 0.5
+    out = img * gain + bias
+    if noise > 0:
+        out = out + rng.standard_normal(out.shape, dtype=np.float32) * np.float32(noise)
+    return np.clip(out, 0, 255).astype(np.uint8)
+
+
+def generate_pair(
+    rng: np.random.Generator, bank: TextureBank, height: int, width: int, params: GeneratorParams = GeneratorParams()
+) -> FlowPair:
+    """One FlyingChairs-style pair (H,W) with exact dense flow."""
+    p = params
+    h, w = height, width
+    yy, xx = np.mgrid[0:h, 0:w].astype(np.float32)
+    # background: the texture placed by a random similarity, then moved by a small camera-like motion
+    tex = bank.draw()
+    ts = tex.shape[0]
+    place = _affine_about(ts / 2, ts / 2, rng.uniform(0, 360), rng.uniform(0.8, 1.6), w / 2 - ts / 2, h / 2 - ts / 2)
+    bx, by = _heavy_tail_shift(rng, p.max_bg_shift_px)
+    motion = _affine_about(
+        w / 2, h / 2, rng.uniform(-p.max_bg_rot_deg, p.max_bg_rot_deg),
+        1 + rng.uniform(-p.max_bg_scale, p.max_bg_scale), bx, by,
+    )
+    f1 = _warp(tex, place, w, h, cv2.BORDER_REFLECT).astype(np.float32)
+    f2 = _warp(tex, _compose(motion, place), w, h, cv2.BORDER_REFLECT).astype(np.float32)
+    flow = _layer_flow(motion, xx, yy)
+    n_obj = int(rng.integers(p.min_objects, p.max_objects + 1))
+    for _ in range(n_obj):
+        tex = bank.draw()
+        size = int(rng.uniform(0.15, 0.7) * min(h, w) * 1.5)
+        size = max(16, min(size, tex.shape[0]))
+        ox, oy = rng.integers(0, tex.shape[0] - size + 1, 2)
+        patch = tex[oy : oy + size, ox : ox + size]
+        mask = _random_mask(rng, size)
+        cx, cy = rng.uniform(-0.1, 1.1) * w, rng.uniform(-0.1, 1.1) * h
+        place = _affine_about(size / 2, size / 2, rng.uniform(0, 360), rng.uniform(0.6, 1.3), cx - size / 2, cy - size / 2)
+        tx, ty = _heavy_tail_shift(rng, p.max_fg_shift_px)
+        motion = _affine_about(
+            cx, cy, rng.uniform(-p.max_fg_rot_deg, p.max_fg_rot_deg),
+            1 + rng.uniform(-p.max_fg_scale, p.max_fg_scale), tx, ty,
+        )
+        a1 = _warp(mask, place, w, h, cv2.BORDER_CONSTANT)
+        if a1.max() < 0.5:
+            continue
+        place2 = _compose(motion, place)
+        a2 = _warp(mask, place2, w, h, cv2.BORDER_CONSTANT)[..., None]
+        c1 = _warp(patch, place, w, h, cv2.BORDER_REFLECT).astype(np.float32)
+        c2 = _warp(patch, place2, w, h, cv2.BORDER_REFLECT).astype(np.float32)
+        f1 = f1 * (1 - a1[..., None]) + c1 * a1[..., None]
+        f2 = f2 * (1 - a2) + c2 * a2
+        on = a1 > 0.5
+        px, py = xx[on], yy[on]
+        flow[on] = np.stack([(motion[0, 0] - 1) * px + motion[0, 1] * py + motion[0, 2],
+                             motion[1, 0] * px + (motion[1, 1] - 1) * py + motion[1, 2]], -1)
+    if rng.random() < 0.2:
+        k = int(rng.choice([3, 5]))
+        f1 = cv2.GaussianBlur(f1, (k, k), 0)
+        f2 = cv2.GaussianBlur(f2, (k, k), 0)
+    noise = rng.uniform(0, p.noise_max)
+    return FlowPair(_photometric(rng, f1, p, noise), _photometric(rng, f2, p, noise), flow.astype(np.float32))

@@ -1,0 +1,152 @@
+"""EdgeFlowNet in PyTorch: the paper's 3-scale encoder-decoder, laid out for int8 inference.
+
+Deviations from the released TensorFlow layout (all recorded in models/edgeflownet.yaml):
+- every stride-2 transposed conv is a conv -> PixelShuffle(2) (ONNX DepthToSpace CRD), because onnxruntime
+  has no int8 ConvTranspose; a 3x3 conv to 4*Cout covers a 3x3 or 5x5 stride-2 transposed conv exactly.
+  The 7x7 transposed conv (T2 -> T1) becomes a 3x3 conv (the receptive field of a 5x5 transposed conv).
+- the three 7x7 heads are 3x3: 4-output-channel 7x7 heads took ~70% of int8 time (reference section 4).
+- no BatchNorm: BN ran in inference mode in the release, i.e. a fixed affine already folded into conv bias.
+- input scaling (1/255) and the head output scale are constant multiplies folded into the first conv and the
+  heads at export, so the exported graph takes raw 0-255 BGR like the release.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+
+@dataclass(frozen=True)
+class NetworkSpec:
+    """Hyper-parameters of the network; the defaults are the shipped model."""
+
+    width: int = 32  # channels after the first conv; the trunk doubles it per stride
+    flow_scale: float = 4.0  # px per unit of head output; folded into the heads at export
+    input_scale: float = 1.0 / 255.0  # raw 0-255 -> 0-1; folded into conv1 at export
+
+
+def _conv(cin: int, cout: int, k: int, stride: int = 1) -> nn.Conv2d:
+    return nn.Conv2d(cin, cout, k, stride=stride, padding=k // 2)
+
+
+class ResidualBlock(nn.Module):
+    """Two 3x3 convs with an identity skip: relu(x + conv(relu(conv(x))))."""
+
+    def __init__(self, ch: int) -> None:
+        super().__init__()
+        self.conv1 = _conv(ch, ch, 3)
+        self.conv2 = _conv(ch, ch, 3)
+        nn.init.zeros_(self.conv2.bias)
+        with torch.no_grad():
+            self.conv2.weight.mul_(0.2)  # near-identity start keeps the deep plain trunk trainable without BN
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return F.relu(x + self.conv2(F.relu(self.conv1(x))))
+
+
+class UpConv(nn.Module):
+    """Stride-2 upsampling: conv kxk to 4*cout, PixelShuffle(2), ReLU (int8-friendly transposed conv)."""
+
+    def __init__(self, cin: int, cout: int, k: int = 3) -> None:
+        super().__init__()
+        self.conv = _conv(cin, 4 * cout, k)
+        self.shuffle = nn.PixelShuffle(2)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return F.relu(self.shuffle(self.conv(x)))
+
+
+class EdgeFlowNet(nn.Module):
+    """(B,6,H,W) raw 0-255 BGR pair, H,W % 16 == 0 -> list of 3 (B,4,h,w) [flow x, flow y, unc x, unc y] in px.
+
+    Scales are 1/4, 1/2, 1 of the input; each is the bilinear upsampling of the previous plus an increment
+    (paper eq. 2-3). Flow values are full-resolution px at every scale.
+    """
+
+    def __init__(self, spec: NetworkSpec = NetworkSpec()) -> None:
+        super().__init__()
+        self.spec = spec
+        c = spec.width
+        self.enc1 = _conv(6, c, 7, 2)  # /2, 32
+        self.enc2 = _conv(c, 2 * c, 5, 2)  # /4, 64
+        self.res2 = ResidualBlock(2 * c)
+        self.enc3 = _conv(2 * c, 4 * c, 3, 2)  # /8, 128
+        self.res3 = ResidualBlock(4 * c)
+        self.enc4 = _conv(4 * c, 8 * c, 3, 2)  # /16, 256
+        self.res4 = ResidualBlock(8 * c)
+        self.up3 = UpConv(8 * c, 4 * c)  # /8, 128
+        self.dres3 = ResidualBlock(4 * c)
+        self.up2 = UpConv(4 * c, 2 * c)  # /4, 64: trunk T4
+        self.head1 = _conv(2 * c, 4, 3)
+        self.up1 = UpConv(2 * c, c)  # /2, 32: T2
+        self.head2 = _conv(c, 4, 3)
+        self.up0 = UpConv(c, c // 2)  # /1, 16: T1
+        self.head3 = _conv(c // 2, 4, 3)
+        for head in (self.head1, self.head2, self.head3):
+            nn.init.zeros_(head.bias)
+            with torch.no_grad():
+                head.weight.mul_(0.1)
+
+    def forward(self, x: torch.Tensor) -> list[torch.Tensor]:
+        s = self.spec
+        x = x * s.input_scale
+        x = F.relu(self.enc1(x))
+        x = F.relu(self.enc2(x))
+        x = self.res2(x)
+        x = self.res3(F.relu(self.enc3(x)))
+        x = self.res4(F.relu(self.enc4(x)))
+        x = self.dres3(self.up3(x))
+        t4 = self.up2(x)
+        out1 = self.head1(t4) * s.flow_scale
+        t2 = self.up1(t4)
+        out2 = _up2(out1) + self.head2(t2) * s.flow_scale
+        t1 = self.up0(t2)
+        out3 = _up2(out2) + self.head3(t1) * s.flow_scale
+        return [out1, out2, out3]
+
+
+def _up2(x: torch.Tensor) -> torch.Tensor:
+    """Bilinear x2 upsampling, half-pixel centres; values are not rescaled (already full-res px)."""
+    return F.interpolate(x, scale_factor=2.0, mode="bilinear", align_corners=False)
+
+
+class ExportWrapper(nn.Module):
+    """Inference graph for ONNX/TFLite: (B,6,H,W) 0-255 float -> (B,4,H,W) finest scale only.
+
+    Constant multiplies are folded into conv weights so the graph has none at full resolution.
+    """
+
+    def __init__(self, net: EdgeFlowNet) -> None:
+        super().__init__()
+        import copy
+
+        self.net = copy.deepcopy(net).eval()
+        s = self.net.spec
+        with torch.no_grad():
+            self.net.enc1.weight.mul_(s.input_scale)  # zero padding: folding the scale is exact
+            for head in (self.net.head1, self.net.head2, self.net.head3):
+                head.weight.mul_(s.flow_scale)
+                head.bias.mul_(s.flow_scale)
+        self.net.spec = NetworkSpec(width=s.width, flow_scale=1.0, input_scale=1.0)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        n = self.net
+        x = F.relu(n.enc1(x))
+        x = F.relu(n.enc2(x))
+        x = n.res2(x)
+        x = n.res3(F.relu(n.enc3(x)))
+        x = n.res4(F.relu(n.enc4(x)))
+        x = n.dres3(n.up3(x))
+        t4 = n.up2(x)
+        out1 = n.head1(t4)
+        t2 = n.up1(t4)
+        out2 = _up2(out1) + n.head2(t2)
+        t1 = n.up0(t2)
+        return _up2(out2) + n.head3(t1)
+
+
+def count_parameters(net: nn.Module) -> int:
+    """Number of trainable parameters."""
+    return sum(p.numel() for p in net.parameters() if p.requires_grad)

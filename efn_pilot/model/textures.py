@@ -1,0 +1,105 @@
+"""Procedural natural-looking textures (dead leaves, 1/f noise, stripes) for the pair generator and the simulator.
+
+Why procedural: no dataset can be downloaded here, and dead-leaves images with 1/f colour noise have the
+scale-invariant edge and occlusion statistics of natural images (Lee, Mumford, Huang 2001), which is what a
+flow network needs to learn matching that transfers to real footage.
+"""
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+
+def pink_noise(rng: np.random.Generator, size: int, alpha: float) -> np.ndarray:
+    """(size,size) float32 noise in [0,1] with a 1/f^alpha amplitude spectrum."""
+    f = np.fft.fftfreq(size)
+    fx, fy = np.meshgrid(f, f)
+    r = np.sqrt(fx * fx + fy * fy)
+    r[0, 0] = 1.0
+    spec = (rng.standard_normal((size, size)) + 1j * rng.standard_normal((size, size))) / r**alpha
+    spec[0, 0] = 0
+    img = np.real(np.fft.ifft2(spec)).astype(np.float32)
+    img -= img.min()
+    img /= max(float(img.max()), 1e-6)
+    return img
+
+
+def _random_colour(rng: np.random.Generator) -> tuple[int, int, int]:
+    base = rng.integers(0, 256, 3)
+    if rng.random() < 0.4:  # desaturated, like most natural surfaces
+        g = int(base.mean())
+        base = (0.3 * base + 0.7 * g).astype(int)
+    return int(base[0]), int(base[1]), int(base[2])
+
+
+def dead_leaves(rng: np.random.Generator, size: int, n_shapes: int) -> np.ndarray:
+    """(size,size,3) u8 occluding random discs, rectangles and polygons with power-law sizes."""
+    img = np.full((size, size, 3), _random_colour(rng), np.uint8)
+    rmin, rmax = 2.0, size / 4
+    u = rng.random(n_shapes)
+    radii = rmin * (rmax / rmin) ** u  # log-uniform sizes: scale invariance
+    radii = np.sort(radii)[::-1]  # big first so that small ones stay visible
+    for r in radii:
+        cx, cy = rng.integers(0, size, 2)
+        col = _random_colour(rng)
+        kind = rng.integers(0, 3)
+        if kind == 0:
+            cv2.circle(img, (int(cx), int(cy)), int(r), col, -1, cv2.LINE_AA)
+        elif kind == 1:
+            ang = rng.uniform(0, 180)
+            box = cv2.boxPoints(((float(cx), float(cy)), (float(r * 2), float(r * rng.uniform(0.3, 2))), ang))
+            cv2.fillPoly(img, [box.astype(np.int32)], col, cv2.LINE_AA)
+        else:
+            n = int(rng.integers(3, 8))
+            ang = np.sort(rng.uniform(0, 2 * np.pi, n))
+            rad = r * rng.uniform(0.4, 1.0, n)
+            pts = np.stack([cx + rad * np.cos(ang), cy + rad * np.sin(ang)], 1).astype(np.int32)
+            cv2.fillPoly(img, [pts], col, cv2.LINE_AA)
+    return img
+
+
+def make_texture(rng: np.random.Generator, size: int = 512) -> np.ndarray:
+    """(size,size,3) u8 texture: a random mix of dead leaves, coloured 1/f noise and stripes."""
+    kind = rng.random()
+    if kind < 0.55:
+        img = dead_leaves(rng, size, int(rng.integers(150, 900))).astype(np.float32)
+        amount = rng.uniform(0.0, 0.35)
+    else:
+        img = np.zeros((size, size, 3), np.float32)
+        for c in range(3):
+            img[..., c] = pink_noise(rng, size, rng.uniform(0.9, 1.6)) * 255
+        lo, hi = np.array(_random_colour(rng), np.float32), np.array(_random_colour(rng), np.float32)
+        grey = img.mean(axis=2, keepdims=True) / 255.0
+        img = 0.5 * img + 0.5 * (lo + (hi - lo) * grey)
+        amount = rng.uniform(0.0, 0.3)
+    # fine 1/f detail on top: real surfaces have texture at every scale
+    detail = pink_noise(rng, size, rng.uniform(0.6, 1.2))[..., None] - 0.5
+    img = img + amount * 255 * detail
+    if rng.random() < 0.15:
+        period = rng.uniform(4, 40)
+        ang = rng.uniform(0, np.pi)
+        yy, xx = np.mgrid[0:size, 0:size].astype(np.float32)
+        stripes = np.sin((xx * np.cos(ang) + yy * np.sin(ang)) * 2 * np.pi / period)
+        img = img + rng.uniform(10, 50) * stripes[..., None]
+    if rng.random() < 0.2:
+        k = int(rng.choice([3, 5]))
+        img = cv2.GaussianBlur(img, (k, k), 0)
+    return np.clip(img, 0, 255).astype(np.uint8)
+
+
+class TextureBank:
+    """A bank of procedural textures, refreshed slowly so a long stream keeps seeing new ones."""
+
+    def __init__(self, rng: np.random.Generator, count: int = 96, size: int = 512, refresh_every: int = 400) -> None:
+        self.rng = rng
+        self.size = size
+        self.refresh_every = refresh_every
+        self._draws = 0
+        self.textures = [make_texture(rng, size) for _ in range(count)]
+
+    def draw(self) -> np.ndarray:
+        """One texture (size,size,3) u8; every refresh_every draws one slot is regenerated."""
+        self._draws += 1
+        if self.refresh_every and self._draws % self.refresh_every == 0:
+            self.textures[int(self.rng.integers(len(self.textures)))] = make_texture(self.rng, self.size)
+        return self.textures[int(self.rng.integers(len(self.textures)))]

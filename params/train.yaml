@@ -1,0 +1,27 @@
+# Training of the shipped EdgeFlowNet (`efn-pilot train --config params/train.yaml`).
+# Resumes from runs/train/ckpt.pt, else from models/checkpoint-fp16.pt (committed), else starts fresh.
+seed: 1                 # RNG seed of weights init and the data stream (int)
+batch_size: 8           # samples per step (1-64)
+lr: 2.0e-4              # Adam learning rate after warm-up (1e-6 - 1e-3)
+lr_warmup_steps: 300    # linear warm-up, steps (0-10000)
+weight_decay: 0.0       # AdamW decoupled weight decay (0-0.1)
+grad_clip: 10.0         # gradient L2-norm clip (0.1-1000)
+total_samples: 3000000  # stop after this many samples in total, across resumes (int)
+threads: 2              # torch intra-op threads (1-64)
+workers: 1              # generator worker processes (0-8)
+bf16: true              # bf16 autocast for the forward pass (AMX on these CPUs; loss stays fp32)
+log_every: 25           # steps between progress lines
+eval_every: 500         # steps between dev-set EPE evaluations (fp32, full frame)
+checkpoint_every: 250   # steps between checkpoints (runs/train/ckpt.pt and the fp16 shipped one)
+run_dir: runs/train     # logs and the full-precision resume checkpoint (ignored by git)
+shipped_checkpoint: models/checkpoint-fp16.pt  # fp16 weights committed for resuming on a new machine
+dev_pairs: ../shared/data/flow-dev/pairs.csv   # dev benchmark for progress only (not trained on)
+dev_datasets: [FlyingChairs, Middlebury]
+width: 32               # channels after conv1 (the shipped layout is 32)
+flow_scale: 4.0         # px per unit head output (folded into the heads at export)
+# Curriculum: small crops and small motions first (reference section 9), then full motions.
+# until_samples (int), height/width px (multiples of 16), max_*_shift_px = translation caps in px.
+stages:
+  - {until_samples: 40000, height: 192, width: 256, max_fg_shift_px: 12.0, max_bg_shift_px: 5.0}
+  - {until_samples: 150000, height: 256, width: 320, max_fg_shift_px: 25.0, max_bg_shift_px: 10.0}
+  - {until_samples: 1000000000, height: 256, width: 320, max_fg_shift_px: 40.0, max_bg_shift_px: 15.0}
