@@ -1,0 +1,71 @@
+"""Remove the rotational part of the flow using the gyro body rates (Longuet-Higgins & Prazdny).
+
+For a pinhole camera with normalised coords (x, y) and camera angular velocity w = (wx, wy, wz), static
+points move by  dx = (x*y*wx - (1+x^2)*wy + y*wz) dt,  dy = ((1+y^2)*wx - x*y*wy - x*wz) dt  (first order
+in w*dt, independent of depth). Forward camera: camera (x, y, z) = body FRD (y, z, x), so w_cam = (q, r, p).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..flow import Intrinsics
+from ..params_schema import param
+from ..types import VehicleState
+
+
+@dataclass(frozen=True)
+class DerotationParams:
+    """Section "derotation": gyro-based removal of rotational flow."""
+
+    enabled: bool = param(True, "subtract the rotational flow predicted from the body rates")
+    max_rate_rad_s: float = param(10.0, "body rates above this are treated as bad telemetry (no derotation)",
+                                  "rad/s", 0.1, 100.0)
+
+
+def camera_rates_rad_s(rates_frd_rad_s: tuple[float, float, float]) -> tuple[float, float, float]:
+    """Body FRD rates (p, q, r) rad/s -> forward-camera optical-frame rates (wx, wy, wz) = (q, r, p)."""
+    p, q, r = (float(v) for v in rates_frd_rad_s)
+    return q, r, p
+
+
+def rotational_flow_px(intrinsics: Intrinsics, height: int, width: int,
+                       rates_frd_rad_s: tuple[float, float, float], dt_s: float) -> np.ndarray:
+    """Intrinsics, image size, body rates rad/s, dt s -> (H,W,2) float32 px flow a pure rotation would cause."""
+    wx, wy, wz = (w * dt_s for w in camera_rates_rad_s(rates_frd_rad_s))
+    x = ((np.arange(width, dtype=np.float32) - intrinsics.cx) / intrinsics.fx)[None, :]
+    y = ((np.arange(height, dtype=np.float32) - intrinsics.cy) / intrinsics.fy)[:, None]
+    out = np.empty((height, width, 2), np.float32)
+    out[..., 0] = intrinsics.fx * (x * y * wx - (1 + x * x) * wy + y * wz)
+    out[..., 1] = intrinsics.fy * ((1 + y * y) * wx - x * y * wy - x * wz)
+    return out
+
+
+class Derotator:
+    """(H,W,2) px flow + VehicleState -> translational (H,W,2) px flow; no-op without attitude telemetry."""
+
+    def __init__(self, params: DerotationParams | None = None) -> None:
+        self.params = params or DerotationParams()
+
+    def usable_rates(self, state: VehicleState | None) -> tuple[float, float, float] | None:
+        """The state's body rates when derotation applies, else None (disabled, no telemetry, bad values)."""
+        if not self.params.enabled or state is None or not state.has_attitude:
+            return None
+        try:
+            rates = tuple(float(v) for v in state.rates_frd_rad_s)
+        except (TypeError, ValueError):
+            return None
+        if len(rates) != 3 or not all(math.isfinite(v) and abs(v) <= self.params.max_rate_rad_s for v in rates):
+            return None
+        return rates  # type: ignore[return-value]
+
+    def apply(self, flow_px: np.ndarray, intrinsics: Intrinsics, dt_s: float,
+              state: VehicleState | None) -> tuple[np.ndarray, bool]:
+        """Returns (derotated flow (H,W,2) px, whether a correction was applied)."""
+        rates = self.usable_rates(state)
+        if rates is None or not (math.isfinite(dt_s) and dt_s > 0):
+            return flow_px, False
+        h, w = flow_px.shape[:2]
+        return flow_px - rotational_flow_px(intrinsics, h, w, rates, dt_s), True

@@ -1,0 +1,146 @@
+"""free_space: steer toward the region of lowest translational flow near the goal direction.
+
+Per pixel, nearness = |flow| / (dt * max(r, r_min)) with r the normalised distance from the principal point:
+for forward flight this is V/Z (1/s, inverse time to contact), so the centre of the view is not mistaken for
+free space just because forward flow vanishes at the focus of expansion. Nearness (weighted down where the
+uncertainty is high) is pooled over a coarse grid; each column gets cost = nearness + goal_weight*|bearing -
+goal|, and lateral velocity and/or yaw rate steer toward the cheapest column (low-passed, rate-limited).
+Forward speed = min(cruise, governor cap), reduced when the whole view looms (median nearness or divergence).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..flow import FlowField
+from ..params_schema import param
+from ..types import Command, VehicleState
+from .common import (BadFlow, SlewFilter, clean_flow, confidence_weights, median_divergence,
+                     perception_latency_s, pool_grid, safe_command, state_or_default)
+from .derotation import Derotator
+from .governor import LatencyGovernor
+
+
+@dataclass(frozen=True)
+class FreeSpaceParams:
+    """Section "free_space": static obstacle avoidance by flow magnitude."""
+
+    cruise_speed_m_s: float = param(1.0, "forward speed when the view is clear (capped by the governor)", "m/s", 0.0, 20.0)
+    goal_bearing_rad: float = param(0.0, "goal direction relative to the heading (+ = right)", "rad", -1.5, 1.5)
+    goal_weight: float = param(0.5, "column cost per rad away from the goal (nearness cost is 0..1)", "1/rad", 0.0, 10.0)
+    grid_rows: int = param(4, "rows of the pooling grid over the band", "", 1, 32)
+    grid_cols: int = param(9, "columns of the pooling grid (steering resolution)", "", 2, 64)
+    band_top_frac: float = param(0.15, "top of the image band used (fraction of height; skips the ceiling)", "", 0.0, 0.9)
+    band_bottom_frac: float = param(0.8, "bottom of the band (fraction of height; skips the floor)", "", 0.1, 1.0)
+    eccentricity_min: float = param(0.15, "floor of the normalised radius in the nearness normalisation", "", 0.01, 2.0)
+    nearness_ref_1_s: float = param(0.5, "nearness at which a column costs 1 (costs scale with max(this, max column))", "1/s", 0.01, 100.0)
+    steer: str = param("lateral", "how to steer: lateral velocity, yaw rate or both", choices=("lateral", "yaw", "both"))
+    lateral_gain_m_s_rad: float = param(2.0, "lateral speed per rad of target bearing", "m/s/rad", 0.0, 20.0)
+    max_lateral_m_s: float = param(1.0, "lateral speed limit", "m/s", 0.0, 10.0)
+    lateral_slew_m_s2: float = param(2.0, "lateral speed rate limit", "m/s^2", 0.01, 50.0)
+    yaw_gain_1_s: float = param(1.5, "yaw rate per rad of target bearing", "1/s", 0.0, 20.0)
+    max_yaw_rate_rad_s: float = param(1.0, "yaw rate limit", "rad/s", 0.0, 6.0)
+    yaw_slew_rad_s2: float = param(3.0, "yaw rate rate limit", "rad/s^2", 0.01, 100.0)
+    smoothing_tau_s: float = param(0.15, "low-pass time constant of the steering outputs", "s", 0.0, 5.0)
+    deadband_rad: float = param(0.03, "target bearings inside this steer straight", "rad", 0.0, 0.5)
+    loom_slow_1_s: float = param(0.5, "inverse time to contact where forward speed starts to drop", "1/s", 0.01, 100.0)
+    loom_stop_1_s: float = param(1.0, "inverse time to contact where forward speed reaches zero", "1/s", 0.02, 200.0)
+    use_uncertainty: bool = param(True, "weight pixels down by their predicted flow uncertainty")
+    uncertainty_scale_px: float = param(1.0, "uncertainty at which a pixel's weight halves", "px", 0.01, 100.0)
+    min_cell_weight: float = param(0.2, "cells with less valid weight than this count as blocked", "", 0.0, 1.0)
+    max_flow_px: float = param(500.0, "flow magnitudes above this are clipped", "px", 1.0, 1e5)
+    min_valid_frac: float = param(0.3, "hold when less of the flow than this is finite", "", 0.0, 1.0)
+    command_validity_s: float = param(0.3, "validity of each command", "s", 0.02, 3.0)
+
+
+class FreeSpaceBehaviour:
+    """FlowField + VehicleState -> body velocity (vx forward, vy lateral) and yaw rate."""
+
+    def __init__(self, params: FreeSpaceParams | None = None, derotator: Derotator | None = None,
+                 governor: LatencyGovernor | None = None) -> None:
+        self.params = params or FreeSpaceParams()
+        self.derotator = derotator or Derotator()
+        self.governor = governor or LatencyGovernor()
+        p = self.params
+        self._vy = SlewFilter(p.smoothing_tau_s, p.lateral_slew_m_s2)
+        self._yaw = SlewFilter(p.smoothing_tau_s, p.yaw_slew_rad_s2)
+        self._vx = SlewFilter(p.smoothing_tau_s, 2.0 * max(p.cruise_speed_m_s, 0.5))
+        self.debug: dict = {}
+
+    def reset(self) -> None:
+        for f in (self._vy, self._yaw, self._vx):
+            f.reset()
+        self.governor.reset()
+        self.debug = {}
+
+    def nearness_1_s(self, flow_px: np.ndarray, dt_s: float, intr) -> np.ndarray:
+        """(H,W,2) px per frame -> (H,W) float32 nearness 1/s (V/Z for forward translation)."""
+        h, w = flow_px.shape[:2]
+        x = ((np.arange(w, dtype=np.float32) - intr.cx) / intr.fx)[None, :]
+        y = ((np.arange(h, dtype=np.float32) - intr.cy) / intr.fy)[:, None]
+        r = np.maximum(np.sqrt(x * x + y * y), self.params.eccentricity_min)
+        # flow in px -> normalised image units, per second, over eccentricity
+        fn = np.hypot(flow_px[..., 0] / intr.fx, flow_px[..., 1] / intr.fy)
+        return (fn / (r * dt_s)).astype(np.float32)
+
+    def update(self, flow: FlowField, state: VehicleState, now_s: float) -> Command:
+        p = self.params
+        state = state_or_default(state)
+        try:
+            cf = clean_flow(flow, p.max_flow_px, p.min_valid_frac)
+        except BadFlow as exc:
+            self.debug = {"state": "hold", "reason": str(exc)}
+            return Command.hold(now_s if math.isfinite(now_s) else 0.0, p.command_validity_s, f"hold: {exc}")
+        self.governor.observe(perception_latency_s(cf, now_s))
+        flow_t, derotated = self.derotator.apply(cf.flow_px, cf.intrinsics, cf.dt_s, state)
+        h, w = cf.shape
+        r0 = int(round(p.band_top_frac * h))
+        r1 = max(r0 + 1, int(round(max(p.band_bottom_frac, p.band_top_frac) * h)))
+        near = self.nearness_1_s(flow_t, cf.dt_s, cf.intrinsics)[r0:r1]
+        weights = confidence_weights(cf.unc_px if p.use_uncertainty else None, cf.valid, p.uncertainty_scale_px)[r0:r1]
+        cells, cell_w = pool_grid(near, weights, p.grid_rows, p.grid_cols)
+        blocked = cell_w < p.min_cell_weight
+        col_near = np.where(blocked, np.inf, cells).max(axis=0)  # a column is as near as its nearest cell
+        finite_near = col_near[np.isfinite(col_near)]
+        ref = max(p.nearness_ref_1_s, float(finite_near.max()) if finite_near.size else 0.0)
+        col_cost_near = np.where(np.isfinite(col_near), col_near / ref, 2.0)
+        cols = col_cost_near.shape[0]
+        col_x = (np.arange(cols) + 0.5) * (w / cols)
+        bearing = np.arctan((col_x - cf.intrinsics.cx) / cf.intrinsics.fx)
+        smoothed = np.convolve(np.pad(col_cost_near, 1, mode="edge"), [0.25, 0.5, 0.25], mode="valid")
+        cost = smoothed + p.goal_weight * np.abs(bearing - p.goal_bearing_rad)
+        best = int(np.argmin(cost))
+        target = float(bearing[best])
+        if abs(target) < p.deadband_rad:
+            target = 0.0
+        # looming: the whole view approaches -> slow down
+        ok = cf.valid[r0:r1] & (weights > 0)
+        loom_near = float(np.median(near[ok])) if ok.any() else 0.0
+        loom_div = 0.5 * median_divergence(flow_t, cf.valid) / cf.dt_s
+        loom = max(loom_near, loom_div, 0.0)
+        span = max(p.loom_stop_1_s - p.loom_slow_1_s, 1e-6)
+        loom_factor = min(max((p.loom_stop_1_s - loom) / span, 0.0), 1.0)
+        cap = self.governor.cap_m_s()
+        vx_target = min(p.cruise_speed_m_s, cap) * loom_factor
+        vy_target = p.lateral_gain_m_s_rad * target if p.steer in ("lateral", "both") else 0.0
+        yaw_target = p.yaw_gain_1_s * target if p.steer in ("yaw", "both") else 0.0
+        vy_target = min(max(vy_target, -p.max_lateral_m_s), p.max_lateral_m_s)
+        yaw_target = min(max(yaw_target, -p.max_yaw_rate_rad_s), p.max_yaw_rate_rad_s)
+        vx = self._vx.update(vx_target, now_s)
+        if vx_target < vx:  # speed up smoothly, slow down at once
+            vx = self._vx.value = vx_target
+        vy = self._vy.update(vy_target, now_s)
+        yaw = self._yaw.update(yaw_target, now_s)
+        side = "right" if target > 0 else "left" if target < 0 else "straight"
+        state_name = "cruise" if loom_factor >= 1.0 else "slow" if loom_factor > 0 else "stop"
+        self.debug = {
+            "state": state_name, "nearness_grid": cells, "column_cost": cost, "target_bearing_rad": target,
+            "target_col": best, "inv_ttc_1_s": loom, "loom_factor": loom_factor, "speed_cap_m_s": cap,
+            "latency_s": self.governor.latency_s, "derotated": derotated,
+            "safe_point_px": (float(col_x[best]), float(0.5 * (r0 + r1))),
+        }
+        limit = max(p.cruise_speed_m_s, p.max_lateral_m_s, p.max_yaw_rate_rad_s)
+        return safe_command((vx, vy, 0.0), None, yaw, now_s, p.command_validity_s,
+                            f"free_space {state_name} {side}", limit)
