@@ -1,0 +1,142 @@
+# efn-pilot daemon parameters (generated from the schema; every key: unit, allowed range, doc)
+mode: dodge  # -, one of free_space|gap|dodge: navigation mode
+source: sim:dodge  # -, string: frame source: /dev/videoN, N, video file, image folder, gst:PIPELINE, sim:SCENARIO
+camera:
+  width: 640  # px, 16-4096: capture width requested from the device (files keep their own)
+  height: 480  # px, 16-4096: capture height requested from the device (files keep their own)
+  fps: 30.0  # Hz, 1-240: capture rate requested from the device
+  fourcc: MJPG  # -, string: V4L2 pixel format (4 chars; empty = driver default)
+  hfov_deg: 90.0  # deg, 10-179: horizontal field of view, for the intrinsics
+  file_pacing: realtime  # -, one of realtime|asap: video files/folders: realtime = at their own fps (stale frames dropped), asap = one frame per read, as fast as consumed
+  folder_fps: 30.0  # Hz, 0.1-1000: playback rate of an image folder in realtime pacing
+  loop: false  # -, true/false: restart files/folders at their end instead of ending (soak runs)
+  reconnect_initial_s: 0.2  # s, 0.01-10: first reconnect delay after a device vanished (doubles each try)
+  reconnect_max_s: 5.0  # s, 0.1-120: longest reconnect delay
+  read_timeout_s: 0.05  # s, 0.001-5: longest wait for a new frame in one main-loop iteration
+perception:
+  backend: auto  # -, one of auto|onnx|tflite|edgetpu|dis: flow engine; auto = tflite if available, else onnx, else dis
+  model_path: models/edgeflownet-int8.onnx  # -, string: flow model file (.onnx; tflite/edgetpu use the .tflite beside it or models/edgeflownet-int8.tflite)
+  chunks: 2x2  # -, string: chunk grid ROWSxCOLS run as one batch; 1x1 = full frame
+  overlap_px: 0  # px, 0-128: each chunk extends this far past the interior seams (hard cut when stitching)
+  threads: 2  # -, 1-64: intra-op threads of the backend
+  work_width: 480  # px, 0-4096: frames are resized to this width before inference; 0 = input width
+  work_height: 352  # px, 0-4096: frames are resized to this height before inference; 0 = input height
+  dis_preset: medium  # -, one of ultrafast|fast|medium: OpenCV DIS preset when backend is dis (or auto falls back to it)
+mavlink:
+  url: udpout:127.0.0.1:14550  # -, string: udpin:HOST:PORT | udpout:HOST:PORT | tcp:HOST:PORT | /dev/DEVICE,BAUD (udpin binds and answers peers it heard; udpout sends)
+  setpoint_rate_hz: 20.0  # Hz, 2-100: setpoint stream rate (ArduPilot needs >= 10 Hz for GUID_TIMEOUT)
+  heartbeat_hz: 1.0  # Hz, 0.2-10: companion HEARTBEAT rate
+  telemetry_rate_hz: 20.0  # Hz, 1-100: rate requested for ATTITUDE and LOCAL_POSITION_NED
+  source_system: 1  # -, 1-255: our MAVLink system id (the vehicle's, for a companion computer)
+  source_component: 191  # -, 1-255: our component id (191 = MAV_COMP_ID_ONBOARD_COMPUTER)
+  target_system: 1  # -, 1-255: the flight controller's system id
+  target_component: 1  # -, 1-255: the flight controller's component id
+  vehicle_timeout_s: 3.0  # s, 0.5-30: no vehicle HEARTBEAT this long = link lost (stop sending)
+  signing_key_file: ''  # -, string: MAVLink2 signing key: 32 raw bytes or 64 hex chars; empty = unsigned
+  allow_unsigned_in: false  # -, true/false: with signing: also accept unsigned incoming messages
+  sitl_arm_takeoff: false  # -, true/false: allow the daemon to set GUIDED, arm and take off (SITL/sim only)
+  takeoff_alt_m: 1.5  # m, 0.3-50: takeoff altitude for sitl_arm_takeoff
+  brake_after_s: 2.0  # s, 0-60: seconds of hold (failed health) before the pilot switches to BRAKE; 0 = never
+  ack_timeout_s: 3.0  # s, 0.1-30: how long to wait for a COMMAND_ACK
+failsafe:
+  max_age_ms: 200.0  # ms, 20-2000: oldest perception (capture -> setpoint) the behaviour may act on; older or no new frame for this long -> hold
+  startup_grace_s: 5.0  # s, 0-120: BOOT state after start: hold without alarm while camera, model and link come up
+  hold_validity_s: 0.3  # s, 0.05-3: validity of each hold setpoint (re-issued every loop while unhealthy)
+  fault_clear_frames: 3  # frames, 1-100: consecutive good frames that clear a perception/NaN fault
+logging:
+  log_dir: ''  # -, string: folder for flight-*.jsonl and mavlink-*.tlog (empty = none)
+  flight_log: true  # -, true/false: write the per-frame JSON-lines flight log into log_dir
+  tlog: true  # -, true/false: record outgoing and incoming MAVLink into a .tlog in log_dir
+  viz_path: ''  # -, string: write a debug video (frame | flow, overlays) to this .mp4 (empty = none)
+  viz_fps: 15.0  # Hz, 1-120: frame rate written into the debug video
+  level: info  # -, one of debug|info|warning|error: stderr log level
+free_space:
+  cruise_speed_m_s: 1.0  # m/s, 0-20: forward speed when the view is clear (capped by the governor)
+  goal_bearing_rad: 0.0  # rad, -1.5-1.5: goal direction relative to the heading (+ = right)
+  goal_weight: 0.5  # 1/rad, 0-10: column cost per rad away from the goal (nearness cost is 0..1)
+  grid_rows: 4  # -, 1-32: rows of the pooling grid over the band
+  grid_cols: 9  # -, 2-64: columns of the pooling grid (steering resolution)
+  band_top_frac: 0.15  # -, 0-0.9: top of the image band used (fraction of height; skips the ceiling)
+  band_bottom_frac: 0.8  # -, 0.1-1: bottom of the band (fraction of height; skips the floor)
+  eccentricity_min: 0.15  # -, 0.01-2: floor of the normalised radius in the nearness normalisation
+  nearness_ref_1_s: 0.5  # 1/s, 0.01-100: nearness at which a column costs 1 (costs scale with max(this, max column))
+  steer: lateral  # -, one of lateral|yaw|both: how to steer: lateral velocity, yaw rate or both
+  lateral_gain_m_s_rad: 2.0  # m/s/rad, 0-20: lateral speed per rad of target bearing
+  max_lateral_m_s: 1.0  # m/s, 0-10: lateral speed limit
+  lateral_slew_m_s2: 2.0  # m/s^2, 0.01-50: lateral speed rate limit
+  yaw_gain_1_s: 1.5  # 1/s, 0-20: yaw rate per rad of target bearing
+  max_yaw_rate_rad_s: 1.0  # rad/s, 0-6: yaw rate limit
+  yaw_slew_rad_s2: 3.0  # rad/s^2, 0.01-100: yaw rate rate limit
+  smoothing_tau_s: 0.15  # s, 0-5: low-pass time constant of the steering outputs
+  deadband_rad: 0.03  # rad, 0-0.5: target bearings inside this steer straight
+  loom_slow_1_s: 0.5  # 1/s, 0.01-100: inverse time to contact where forward speed starts to drop
+  loom_stop_1_s: 1.0  # 1/s, 0.02-200: inverse time to contact where forward speed reaches zero
+  use_uncertainty: true  # -, true/false: weight pixels down by their predicted flow uncertainty
+  uncertainty_scale_px: 1.0  # px, 0.01-100: uncertainty at which a pixel's weight halves
+  min_cell_weight: 0.2  # -, 0-1: cells with less valid weight than this count as blocked
+  max_flow_px: 500.0  # px, 1-100000: flow magnitudes above this are clipped
+  min_valid_frac: 0.3  # -, 0-1: hold when less of the flow than this is finite
+  command_validity_s: 0.3  # s, 0.02-3: validity of each command
+gap:
+  explore_speed_m_s: 0.4  # m/s, 0-3: lateral speed of the exploratory manoeuvre
+  explore_period_s: 2.0  # s, 0.2-20: period of the left/right exploratory square wave
+  min_explore_s: 0.5  # s, 0-10: exploration before detection starts
+  give_up_s: 20.0  # s, 1-600: hold when no gap is centred within this time from the start
+  min_parallax_px_s: 20.0  # px/s, 0.1-10000: wall flow below this cannot separate the gap
+  gap_flow_ratio: 0.6  # -, 0.05-0.95: gap pixels: flow magnitude below this times the wall's
+  blur_px: 5  # px, 1-31: box blur of the flow magnitude before thresholding (odd, 1 = none)
+  min_gap_area_frac: 0.01  # -, 0.0001-0.9: smallest gap region, fraction of the image
+  min_clearance_px: 4.0  # px, 0-500: smallest distance from safe point to the gap's edge
+  allow_border_gap: false  # -, true/false: accept regions touching the image border (e.g. above the wall)
+  confirm_frames: 3  # -, 1-100: consecutive detections that confirm the gap
+  lost_frames: 10  # -, 1-1000: consecutive failed detections (with parallax) that lose it
+  safe_point_blend: 0.5  # -, 0-1: weight of a new detection in the tracked safe point
+  k_lateral_m_s_rad: 1.5  # m/s/rad, 0-20: K2: lateral speed per rad of horizontal safe-point error
+  k_vertical_m_s_rad: 1.5  # m/s/rad, 0-20: K1: vertical speed per rad of vertical safe-point error
+  max_align_m_s: 0.6  # m/s, 0-5: lateral/vertical speed limit while aligning
+  align_forward_m_s: 0.0  # m/s, 0-3: K3*V: forward speed while aligning
+  centre_tol_rad: 0.03  # rad, 0.001-0.5: safe point within this of the image centre counts as centred
+  settle_frames: 5  # -, 1-100: consecutive centred frames before traversing
+  traverse_speed_m_s: 1.0  # m/s, 0-10: forward speed through the gap (capped by the governor)
+  traverse_s: 3.0  # s, 0.1-60: duration of the forward flight through the gap
+  use_uncertainty: true  # -, true/false: exclude high-uncertainty pixels (flow boundaries) from the gap region
+  uncertainty_max_px: 2.0  # px, 0.01-100: pixels with more uncertainty than this are not gap
+  max_flow_px: 500.0  # px, 1-100000: flow magnitudes above this are clipped
+  min_valid_frac: 0.3  # -, 0-1: hold when less of the flow than this is finite
+  command_validity_s: 0.3  # s, 0.02-3: validity of each command
+dodge:
+  residual_min_px_s: 60.0  # px/s, 1-100000: obstacle pixels: flow minus the background median above this
+  residual_mad_k: 4.0  # -, 0-50: ... and above k times the residual's median absolute deviation
+  min_area_frac: 0.002  # -, 1e-05-0.5: smallest obstacle region, fraction of the image
+  max_area_frac: 0.6  # -, 0.01-1: regions larger than this are ego-motion, not an obstacle
+  use_uncertainty: true  # -, true/false: lower the threshold where the predicted uncertainty is high (object boundaries)
+  uncertainty_hi_px: 1.5  # px, 0.01-100: uncertainty above which a pixel counts as uncertain
+  uncertainty_relax: 0.5  # -, 0.05-1: threshold multiplier at uncertain pixels
+  confirm_fraction: 0.5  # -, 0.01-1: confirmed when seen in ceil(fraction*N) of the last N frames
+  accel_m_s2: 6.0  # m/s^2, 0.1-100: dodge acceleration (clamped to the governor's A_max)
+  dodge_s: 0.4  # s, 0.02-5: duration of the acceleration
+  hold_s: 2.0  # s, 0-60: zero-velocity brake and hold after the dodge
+  rearm: true  # -, true/false: watch again after the hold (False: stay in hold until reset)
+  motion_min_px_s: 30.0  # px/s, 0-10000: obstacle motion below this: escape straight away from it
+  default_escape: up  # -, one of up|down|left|right: escape direction when the obstacle sits on the image centre
+  max_flow_px: 500.0  # px, 1-100000: flow magnitudes above this are clipped
+  min_valid_frac: 0.3  # -, 0-1: hold when less of the flow than this is finite
+  command_validity_s: 0.2  # s, 0.02-3: validity of each command
+governor:
+  speed_cap_m_s: 2.0  # m/s, 0-30: configured forward speed cap, whatever the latency
+  safety_factor: 0.8  # -, 0.05-1: fraction of the model's V_max actually allowed
+  detection_range_m: 3.5  # m, 0.1-50: Z: distance at which obstacles are first seen
+  detection_rate: 0.7  # -, 0.01-0.999: per-frame detection rate DR of the perception
+  detection_rate_safe: 0.99  # -, 0.5-0.99999: required cumulative detection rate DR_s
+  a_max_m_s2: 19.62  # m/s^2, 0.5-100: A_max: maximum lateral acceleration
+  inertia_kg_m2: 0.002  # kg m^2, 1e-06-1: I: moment of inertia about the roll/pitch axis
+  m_max_n_m: 1.5  # N m, 0.001-100: M_max: maximum roll/pitch moment
+  body_radius_m: 0.105  # m, 0.01-2: R_b: radius of the vehicle plus margin
+  online: true  # -, true/false: use the measured latency (False: latency_prior_s only)
+  latency_prior_s: 0.05  # s, 0-2: perception latency assumed before any measurement
+  latency_alpha: 0.1  # -, 0.001-1: EWMA weight of each new latency sample
+  latency_dev_k: 1.3  # -, 0-5: estimate = mean + k * mean absolute deviation (1.3 ~ p90)
+  latency_max_s: 2.0  # s, 0.01-10: latency samples are clamped to this (never ignored)
+derotation:
+  enabled: true  # -, true/false: subtract the rotational flow predicted from the body rates
+  max_rate_rad_s: 10.0  # rad/s, 0.1-100: body rates above this are treated as bad telemetry (no derotation)
