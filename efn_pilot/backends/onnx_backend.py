@@ -1,0 +1,87 @@
+"""onnxruntime backend: (B,H,W,6) u8 -> (flow (B,H,W,2) px, unc (B,H,W,2) px) with the shipped ONNX model I/O.
+
+Model I/O (API): one input (B,6,H,W) float32 raw 0-255 BGR [frame1, frame2], one output (B,4,H,W)
+[flow x px, flow y px, S_x, S_y]; unc = softplus(S + 1e-3). Dims may be dynamic (H, W multiples of 16).
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..types import BackendError, ModelError
+
+UNC_EPS = 1e-3  # softplus(S + 1e-3): the loss's uncertainty parameterisation (reference.md sec. 2)
+
+
+def softplus(x: np.ndarray) -> np.ndarray:
+    """Numerically stable log(1 + exp(x)), float32."""
+    return np.logaddexp(np.float32(0.0), x).astype(np.float32, copy=False)
+
+
+def split_outputs_nchw(out: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(B,4,H,W) [u, v, S_x, S_y] -> (flow (B,H,W,2) px, unc (B,H,W,2) px) float32, contiguous."""
+    nhwc = np.ascontiguousarray(np.asarray(out, np.float32).transpose(0, 2, 3, 1))
+    return np.ascontiguousarray(nhwc[..., :2]), softplus(nhwc[..., 2:4] + np.float32(UNC_EPS))
+
+
+def _dim(d: Any) -> int:
+    """ONNX dim (int, symbolic name or None) -> int, -1 when dynamic."""
+    return int(d) if isinstance(d, int) and d > 0 else -1
+
+
+class OnnxBackend:
+    """Flow network on onnxruntime's CPU provider: graph optimisation on, sequential, `threads` intra-op."""
+
+    def __init__(self, model_path: str | Path, threads: int = 2, name: str | None = None) -> None:
+        import onnxruntime as ort
+
+        path = Path(model_path)
+        if not path.is_file():
+            raise ModelError(f"{path}: ONNX model file not found")
+        opts = ort.SessionOptions()
+        opts.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
+        opts.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
+        opts.intra_op_num_threads = max(1, int(threads))
+        opts.inter_op_num_threads = 1
+        opts.log_severity_level = 3
+        try:
+            self._session = ort.InferenceSession(str(path), sess_options=opts, providers=["CPUExecutionProvider"])
+        except Exception as exc:  # onnxruntime raises its own Fail/InvalidGraph/... types
+            first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            raise ModelError(f"{path}: not a loadable ONNX model ({first[:200]})") from None
+        inputs, outputs = self._session.get_inputs(), self._session.get_outputs()
+        if len(inputs) != 1 or len(outputs) < 1:
+            raise ModelError(f"{path}: expected 1 input and 1 output, model has {len(inputs)} inputs "
+                             f"{[i.name for i in inputs]} and {len(outputs)} outputs")
+        ishape, oshape = list(inputs[0].shape), list(outputs[0].shape)
+        if len(ishape) != 4 or _dim(ishape[1]) not in (6, -1):
+            raise ModelError(f"{path}: input {inputs[0].name!r} has shape {ishape}, expected (B,6,H,W) "
+                             "[frame1 BGR, frame2 BGR]")
+        if len(oshape) != 4 or _dim(oshape[1]) not in (4, -1):
+            raise ModelError(f"{path}: output {outputs[0].name!r} has shape {oshape}, expected (B,4,H,W) "
+                             "[flow x, flow y, S_x, S_y]")
+        if inputs[0].type != "tensor(float)":
+            raise ModelError(f"{path}: input {inputs[0].name!r} is {inputs[0].type}, expected tensor(float) 0-255")
+        self.path = path
+        self.name = name or f"onnx:{path.stem}"
+        self.input_shape = (_dim(ishape[0]), _dim(ishape[2]), _dim(ishape[3]), 6)
+        self._in_name, self._out_name = inputs[0].name, outputs[0].name
+
+    def infer(self, batch_u8: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(B,H,W,6) u8 -> (flow (B,H,W,2) float32 px, unc (B,H,W,2) float32 px)."""
+        if batch_u8.ndim != 4 or batch_u8.shape[3] != 6:
+            raise BackendError(f"{self.name}: expected a (B,H,W,6) batch, got {batch_u8.shape}")
+        for want, got, what in zip(self.input_shape[:3], batch_u8.shape[:3], ("batch", "height", "width")):
+            if want != -1 and want != got:
+                raise BackendError(f"{self.name}: model has fixed {what} {want}, got {got}")
+        x = np.ascontiguousarray(batch_u8.transpose(0, 3, 1, 2), dtype=np.float32)
+        try:
+            (out,) = self._session.run([self._out_name], {self._in_name: x})
+        except Exception as exc:
+            raise BackendError(f"{self.name}: inference on {x.shape} failed: {str(exc).splitlines()[0][:200]}") from None
+        if out.ndim != 4 or out.shape[1] < 4 or out.shape[2:] != x.shape[2:]:
+            raise BackendError(f"{self.name}: output shape {out.shape} does not match input {x.shape} "
+                               "(expected (B,4,H,W))")
+        return split_outputs_nchw(out)

@@ -1,0 +1,143 @@
+"""LiteRT (TFLite) backend, CPU/XNNPACK or the Coral EdgeTPU delegate: fixed-shape full-integer NHWC model.
+
+Model I/O (API): input (B,H,W,6) int8/uint8 (fixed, e.g. (4,176,240,6)), output (B,H,W,4) int8/uint8
+[flow x px, flow y px, S_x, S_y]; (scale, zero_point) of each are read from the tensor details. The backend
+owns quantisation: u8 frames -> input integers, output integers -> px. `ai-edge-litert` is an optional extra
+(pip install 'efn-pilot[tflite]') and is imported only when this backend is built.
+"""
+from __future__ import annotations
+
+import ctypes
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..types import BackendError, ModelError
+from .onnx_backend import UNC_EPS, softplus
+
+EDGETPU_LIBRARY = "libedgetpu.so.1"
+
+
+def import_litert() -> Any:
+    """The ai_edge_litert.interpreter module, or BackendError saying how to install it."""
+    try:
+        from ai_edge_litert import interpreter
+    except ImportError as exc:
+        raise BackendError(f"the tflite backend needs LiteRT ({exc.name or 'ai_edge_litert'} not importable): "
+                           "pip install 'efn-pilot[tflite]' (ai-edge-litert), or use --backend onnx") from None
+    return interpreter
+
+
+def litert_available() -> bool:
+    """True when ai_edge_litert can be imported (without raising)."""
+    try:
+        import_litert()
+    except BackendError:
+        return False
+    return True
+
+
+def _quant(detail: dict, path: Path, what: str) -> tuple[np.ndarray, np.ndarray, int]:
+    """Tensor detail -> (scale, zero_point, axis) arrays; scale 0 means 'not quantised' (float tensor)."""
+    qp = detail.get("quantization_parameters") or {}
+    scales = np.asarray(qp.get("scales", []), np.float32)
+    zps = np.asarray(qp.get("zero_points", []), np.float32)
+    if scales.size == 0:
+        scale, zp = detail.get("quantization", (0.0, 0))
+        scales, zps = np.asarray([scale], np.float32), np.asarray([zp], np.float32)
+    if np.issubdtype(detail["dtype"], np.integer) and not np.all(scales > 0):
+        raise ModelError(f"{path}: {what} tensor {detail.get('name')!r} is {np.dtype(detail['dtype']).name} "
+                         "without quantisation parameters")
+    return scales, zps, int(qp.get("quantized_dimension", 0))
+
+
+class TfliteBackend:
+    """Full-integer TFLite flow model on LiteRT; `delegate` = shared library of a delegate (EdgeTPU)."""
+
+    def __init__(self, model_path: str | Path, threads: int = 2, delegate: str | None = None,
+                 name: str | None = None) -> None:
+        litert = import_litert()
+        delegates = []
+        if delegate:
+            try:
+                ctypes.CDLL(delegate)  # dlopen first: LiteRT's Delegate leaves a broken object behind on failure
+                delegates.append(litert.load_delegate(delegate))
+            except (ValueError, OSError, RuntimeError) as exc:
+                msg = str(exc).strip().splitlines()[0][:160] if str(exc).strip() else type(exc).__name__
+                raise BackendError(f"EdgeTPU delegate {delegate} could not be loaded ({msg}): install the Coral "
+                                   "runtime (libedgetpu1-std) and plug in the device, or use --backend tflite") from None
+        path = Path(model_path)
+        if not path.is_file():
+            raise ModelError(f"{path}: TFLite model file not found")
+        try:
+            self._interp = litert.Interpreter(model_path=str(path), num_threads=max(1, int(threads)),
+                                              experimental_delegates=delegates or None)
+            self._interp.allocate_tensors()
+        except Exception as exc:  # LiteRT raises ValueError/RuntimeError with the flatbuffer verifier's text
+            msg = str(exc).strip().splitlines()[0][:200] if str(exc).strip() else type(exc).__name__
+            raise ModelError(f"{path}: not a loadable TFLite model ({msg})") from None
+        ins, outs = self._interp.get_input_details(), self._interp.get_output_details()
+        if len(ins) != 1 or len(outs) != 1:
+            raise ModelError(f"{path}: expected 1 input and 1 output, model has {len(ins)} and {len(outs)}")
+        self._in, self._out = ins[0], outs[0]
+        ishape, oshape = tuple(int(d) for d in self._in["shape"]), tuple(int(d) for d in self._out["shape"])
+        if len(ishape) != 4 or ishape[3] != 6:
+            raise ModelError(f"{path}: input shape {ishape}, expected NHWC (B,H,W,6) [frame1 BGR, frame2 BGR]")
+        if len(oshape) != 4 or oshape[3] != 4 or oshape[:3] != ishape[:3]:
+            raise ModelError(f"{path}: output shape {oshape}, expected (B,H,W,4) matching input {ishape}")
+        self._in_scale, self._in_zp, _ = _quant(self._in, path, "input")
+        self._out_scale, self._out_zp, axis = _quant(self._out, path, "output")
+        if self._out_scale.size > 1:  # per-channel output: broadcast along its axis
+            shape = [1, 1, 1, 1]
+            shape[axis] = self._out_scale.size
+            self._out_scale, self._out_zp = self._out_scale.reshape(shape), self._out_zp.reshape(shape)
+        self.path = path
+        self.delegate = delegate
+        self.name = name or (f"edgetpu:{path.stem}" if delegate else f"tflite:{path.stem}")
+        self.input_shape = ishape
+
+    def _quantise(self, batch_u8: np.ndarray) -> np.ndarray:
+        """(B,H,W,6) u8 -> input tensor dtype with the input's (scale, zero_point)."""
+        dtype = np.dtype(self._in["dtype"])
+        if not np.issubdtype(dtype, np.integer):
+            return batch_u8.astype(dtype)
+        scale, zp = float(self._in_scale[0]), float(self._in_zp[0])
+        if scale == 1.0 and dtype == np.int8 and zp == -128.0:
+            return (batch_u8 ^ np.uint8(0x80)).view(np.int8)  # x - 128 exactly
+        if scale == 1.0 and dtype == np.uint8 and zp == 0.0:
+            return batch_u8
+        info = np.iinfo(dtype)
+        q = np.rint(batch_u8.astype(np.float32) / scale) + zp
+        return np.clip(q, info.min, info.max).astype(dtype)
+
+    def _dequantise(self, out: np.ndarray) -> np.ndarray:
+        """Output tensor -> (B,H,W,4) float32 real values."""
+        if not np.issubdtype(out.dtype, np.integer):
+            return out.astype(np.float32, copy=False)
+        return (out.astype(np.float32) - self._out_zp) * self._out_scale
+
+    def _run(self, batch_u8: np.ndarray) -> np.ndarray:
+        self._interp.set_tensor(self._in["index"], self._quantise(batch_u8))
+        try:
+            self._interp.invoke()
+        except Exception as exc:
+            raise BackendError(f"{self.name}: invoke failed: {str(exc).splitlines()[0][:200]}") from None
+        return self._dequantise(self._interp.get_tensor(self._out["index"]))
+
+    def infer(self, batch_u8: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(B,H,W,6) u8 -> (flow (B,H,W,2) float32 px, unc (B,H,W,2) float32 px); any B, fixed H,W."""
+        fb, fh, fw, _ = self.input_shape
+        if batch_u8.ndim != 4 or batch_u8.shape[1:] != (fh, fw, 6):
+            raise BackendError(f"{self.name}: fixed-shape model takes (B,{fh},{fw},6) chunks, got {batch_u8.shape}")
+        batch_u8 = np.ascontiguousarray(batch_u8, np.uint8)
+        n = batch_u8.shape[0]
+        parts = []
+        for i in range(0, n, fb):  # run in model-sized batches, zero-padding the last
+            part = batch_u8[i:i + fb]
+            if part.shape[0] < fb:
+                part = np.concatenate([part, np.zeros((fb - part.shape[0], fh, fw, 6), np.uint8)])
+            parts.append(self._run(part)[: min(fb, n - i)])
+        out = parts[0] if len(parts) == 1 else np.concatenate(parts)
+        flow = np.ascontiguousarray(out[..., :2], np.float32)
+        return flow, softplus(out[..., 2:4] + np.float32(UNC_EPS))

@@ -1,0 +1,194 @@
+"""`efn-pilot bench`: FPS and per-stage latency (chunk, infer, stitch, total) of each available engine x layout.
+
+At 480x352 on one real frame pair (bikes.mp4 frames from the shared data when present, else a generated pair):
+onnx fp32 / onnx int8 / tflite int8, each on the full frame (1x352x480) and on 2x2 chunks (4x176x240), beside
+OpenCV DIS ultrafast / fast / medium (grey) in the same run; speed column = FPS / FPS of DIS medium.
+Missing models are reported as skipped (an error only when no model at all is found). Uses time.perf_counter:
+this is a measurement, not flight logic.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from .backends import DEFAULT_ONNX, DEFAULT_ONNX_FP32, DEFAULT_TFLITE, DisBackend, OnnxBackend, TfliteBackend
+from .backends import litert_available, resolve_model_path
+from .backends.dis_backend import DIS_PRESETS
+from .chunker import ChunkLayout
+from .estimator import FlowEstimator
+from .types import Backend, ConfigError, EfnError, ModelError
+
+WORK_HW = (352, 480)
+LAYOUTS = (("full", ChunkLayout(1, 1, 0)), ("2x2", ChunkLayout(2, 2, 0)))
+STAGES = ("chunk", "infer", "stitch", "total")
+DEFAULT_VIDEO = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "video" / "bikes.mp4"
+
+
+def synthetic_pair(height: int, width: int, shift_px: tuple[float, float] = (3.0, 2.0),
+                   seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """Smooth multi-scale random texture and its copy translated by shift_px (x, y): (H,W,3) u8 BGR x2."""
+    rng = np.random.default_rng(seed)
+    pad = 16
+    hh, ww = height + 2 * pad, width + 2 * pad
+    tex = np.zeros((hh, ww, 3), np.float32)
+    for sigma, weight in ((1.0, 0.3), (3.0, 0.4), (9.0, 0.6)):
+        noise = rng.standard_normal((hh, ww, 3)).astype(np.float32)
+        tex += weight * cv2.GaussianBlur(noise, (0, 0), sigma) * sigma
+    tex = (tex - tex.min()) / max(float(np.ptp(tex)), 1e-6) * 255.0
+    dx, dy = shift_px
+    crop = np.float32([[1, 0, pad], [0, 1, pad]])
+    moved = np.float32([[1, 0, pad - dx], [0, 1, pad - dy]])
+    img1 = cv2.warpAffine(tex, crop, (width, height), flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP)
+    img2 = cv2.warpAffine(tex, moved, (width, height), flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP)
+    return np.clip(img1, 0, 255).astype(np.uint8), np.clip(img2, 0, 255).astype(np.uint8)
+
+
+def load_pair(video: Path | None, hw: tuple[int, int] = WORK_HW) -> tuple[np.ndarray, np.ndarray, str]:
+    """Two consecutive video frames resized to hw (H, W) px, else a generated pair; + where it came from."""
+    if video is not None and Path(video).is_file():
+        cap = cv2.VideoCapture(str(video))
+        ok1, f1 = cap.read()
+        ok2, f2 = cap.read()
+        cap.release()
+        if ok1 and ok2:
+            size = (hw[1], hw[0])
+            return (cv2.resize(f1, size, interpolation=cv2.INTER_AREA),
+                    cv2.resize(f2, size, interpolation=cv2.INTER_AREA), f"{Path(video).name} frames 0-1")
+    a, b = synthetic_pair(*hw, shift_px=(3.0, 2.0), seed=0)
+    return a, b, "generated pair (3, 2) px shift"
+
+
+@dataclass(frozen=True)
+class Engine:
+    """One network engine to benchmark: label, kind ('onnx' | 'tflite') and model file."""
+
+    label: str
+    kind: str
+    model: Path
+
+
+def _percentiles(values_ms: list[float]) -> dict[str, float]:
+    v = np.asarray(values_ms, np.float64)
+    return {"p50": round(float(np.percentile(v, 50)), 3), "p99": round(float(np.percentile(v, 99)), 3)}
+
+
+def time_estimator(est: FlowEstimator, img1: np.ndarray, img2: np.ndarray, frames: int, warmup: int) -> dict:
+    """Run est on the pair warmup + frames times -> fps and p50/p99 ms per stage."""
+    for _ in range(warmup):
+        est.estimate(img1, img2)
+    per_stage: dict[str, list[float]] = {s: [] for s in STAGES}
+    for _ in range(frames):
+        t0 = time.perf_counter()
+        est.estimate(img1, img2)
+        per_stage["total"].append((time.perf_counter() - t0) * 1e3)
+        for s in ("chunk", "infer", "stitch"):
+            per_stage[s].append(est.last_timings_ms[s])
+    mean_total_ms = float(np.mean(per_stage["total"]))
+    return {"fps": round(1e3 / mean_total_ms, 2), "latency_ms": {s: _percentiles(v) for s, v in per_stage.items()}}
+
+
+def _backend(engine: Engine, threads: int) -> Backend:
+    if engine.kind == "tflite":
+        return TfliteBackend(engine.model, threads, name=engine.label)
+    return OnnxBackend(engine.model, threads, name=engine.label)
+
+
+def run_bench(engines: list[Engine], frames: int, warmup: int, threads: int, video: Path | None) -> dict:
+    """Benchmark every engine x layout plus DIS presets -> report dict (results, skipped, pair, settings)."""
+    img1, img2, pair_desc = load_pair(video)
+    results, skipped = [], []
+    found_any = False
+    for engine in engines:
+        if engine.kind == "tflite" and not litert_available():
+            skipped.append({"engine": engine.label, "reason": "ai-edge-litert not installed"})
+            continue
+        if not engine.model.is_file():
+            skipped.append({"engine": engine.label, "reason": f"{engine.model} not found"})
+            continue
+        found_any = True
+        backend = _backend(engine, threads)
+        for layout_name, layout in LAYOUTS:
+            try:
+                est = FlowEstimator(backend, layout, WORK_HW)
+            except ModelError as exc:
+                skipped.append({"engine": engine.label, "layout": layout_name, "reason": str(exc)})
+                continue
+            batch = est.chunker_for(*WORK_HW).batch_shape
+            row = {"engine": engine.label, "model": str(engine.model), "layout": layout_name,
+                   "batch_shape": list(batch)}
+            row.update(time_estimator(est, img1, img2, frames, warmup))
+            results.append(row)
+    if not found_any:
+        raise ModelError("bench found no flow model: " + "; ".join(s["reason"] for s in skipped)
+                         + " (pass --model-onnx / --model-tflite)")
+    for preset in ("ultrafast", "fast", "medium"):
+        est = FlowEstimator(DisBackend(preset), ChunkLayout(1, 1, 0), WORK_HW)
+        row = {"engine": f"dis-{preset}", "model": "opencv (grey)", "layout": "full", "batch_shape": [1, *WORK_HW, 6]}
+        row.update(time_estimator(est, img1, img2, frames, warmup))
+        results.append(row)
+    ref_fps = next(r["fps"] for r in results if r["engine"] == "dis-medium")
+    for r in results:
+        r["speed_vs_dis_medium"] = round(r["fps"] / ref_fps, 3)
+    return {"work_hw": list(WORK_HW), "pair": pair_desc, "threads": threads, "frames": frames, "warmup": warmup,
+            "opencv": cv2.__version__, "results": results, "skipped": skipped}
+
+
+def format_table(report: dict) -> str:
+    """Report dict -> fixed-width text table (ms as p50/p99)."""
+    head = f"{'engine':<16} {'layout':<6} {'batch':<12} {'fps':>8} " + " ".join(f"{s + ' p50/p99':>17}" for s in STAGES)
+    lines = [f"bench at {report['work_hw'][1]}x{report['work_hw'][0]}, {report['threads']} threads, "
+             f"{report['frames']} frames ({report['warmup']} warm-up), pair: {report['pair']}", head + "  x DIS-med"]
+    for r in report["results"]:
+        cells = " ".join(f"{r['latency_ms'][s]['p50']:>8.2f}/{r['latency_ms'][s]['p99']:<8.2f}" for s in STAGES)
+        batch = "x".join(str(d) for d in r["batch_shape"][:3])
+        lines.append(f"{r['engine']:<16} {r['layout']:<6} {batch:<12} {r['fps']:>8.1f} {cells} "
+                     f"{r['speed_vs_dis_medium']:>9.2f}")
+    for s in report["skipped"]:
+        lines.append(f"skipped {s['engine']}{' ' + s['layout'] if 'layout' in s else ''}: {s['reason']}")
+    return "\n".join(lines)
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # one-line error through the CLI instead of argparse's exit
+        exc = ConfigError(f"bench: {message}")
+        exc.exit_code = 2  # type: ignore[attr-defined]
+        raise exc
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="efn-pilot bench", description=__doc__.splitlines()[0])
+    p.add_argument("--model-onnx", default=DEFAULT_ONNX, help="int8 (QDQ) ONNX model")
+    p.add_argument("--model-onnx-fp32", default=DEFAULT_ONNX_FP32, help="fp32 ONNX model (skipped when absent)")
+    p.add_argument("--model-tflite", default=DEFAULT_TFLITE, help="full-integer TFLite model")
+    p.add_argument("--frames", type=int, default=100, help="timed frames per case")
+    p.add_argument("--warmup", type=int, default=10, help="untimed frames per case first")
+    p.add_argument("--threads", type=int, default=2, help="backend intra-op threads")
+    p.add_argument("--video", type=Path, default=DEFAULT_VIDEO, help="video whose first two frames are used")
+    p.add_argument("--report", type=Path, default=None, help="write the report JSON here")
+    return p
+
+
+def main(argv: list[str]) -> int:
+    args = build_parser().parse_args(argv)
+    if args.frames < 1 or args.warmup < 0 or args.threads < 1:
+        raise ConfigError(f"bench: --frames {args.frames} must be >= 1, --warmup {args.warmup} >= 0, "
+                          f"--threads {args.threads} >= 1")
+    engines = [Engine("onnx-fp32", "onnx", resolve_model_path(args.model_onnx_fp32)),
+               Engine("onnx-int8", "onnx", resolve_model_path(args.model_onnx)),
+               Engine("tflite-int8", "tflite", resolve_model_path(args.model_tflite))]
+    report = run_bench(engines, args.frames, args.warmup, args.threads, args.video)
+    print(format_table(report))
+    if args.report:
+        try:
+            args.report.parent.mkdir(parents=True, exist_ok=True)
+            args.report.write_text(json.dumps(report, indent=2))
+        except OSError as exc:
+            raise EfnError(f"{args.report}: cannot write report ({exc.strerror})") from None
+        print(f"wrote {args.report}")
+    return 0

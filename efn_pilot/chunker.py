@@ -1,0 +1,153 @@
+"""Split a frame pair into an MxN grid of equal chunks with overlap (one batch), and stitch the flow back.
+
+Why: the int8 network runs faster on a batch of small chunks than on one large frame (paper table V), and a
+fixed-shape TFLite/EdgeTPU model only accepts one chunk size. Layout (per axis, n parts):
+- the (padded) frame is cut into n equal cores; every chunk is its core extended by the overlap d past each
+  interior seam, so for 2 parts a chunk is core+d (the paper's 240x176 + 16 -> 256x192), for 3+ parts all
+  chunks are core+2d (edge chunks reach 2d inwards instead) so they stack into one batch;
+- chunk sizes are multiples of 16 (the network's stride): the core grows and the frame is edge-padded on the
+  bottom/right as needed, and the padding is cropped off again when stitching;
+- stitching is a hard cut at the seams: each chunk gives back only its core, the overlap is discarded.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from .types import BackendError, ConfigError
+
+NETWORK_MULTIPLE_PX = 16  # EdgeFlowNet downsamples by 16: H and W of every chunk must be multiples of it
+
+_LAYOUT_RE = re.compile(r"^\s*(\d+)\s*[xX]\s*(\d+)\s*$")
+
+
+@dataclass(frozen=True)
+class ChunkLayout:
+    """Chunk grid: rows x cols chunks, each extended overlap_px past the interior seams."""
+
+    rows: int
+    cols: int
+    overlap_px: int = 0
+
+    def __post_init__(self) -> None:
+        if self.rows < 1 or self.cols < 1 or self.rows > 64 or self.cols > 64:
+            raise ConfigError(f"chunk layout {self.rows}x{self.cols}: rows and cols must be in [1, 64]")
+        if self.overlap_px < 0:
+            raise ConfigError(f"chunk overlap_px {self.overlap_px}: must be >= 0")
+
+    @staticmethod
+    def parse(text: str, overlap_px: int = 0) -> "ChunkLayout":
+        """'RxC' (e.g. '2x2'; '1x1' = full frame) -> ChunkLayout; ConfigError for anything else."""
+        m = _LAYOUT_RE.match(str(text))
+        if not m:
+            raise ConfigError(f"chunks {text!r}: expected ROWSxCOLS such as '2x2' or '1x1'")
+        return ChunkLayout(int(m.group(1)), int(m.group(2)), int(overlap_px))
+
+    @property
+    def n_chunks(self) -> int:
+        return self.rows * self.cols
+
+    def __str__(self) -> str:
+        return f"{self.rows}x{self.cols}" + (f"+{self.overlap_px}" if self.overlap_px else "")
+
+
+@dataclass(frozen=True)
+class AxisPlan:
+    """One axis of the grid (px): core length, chunk (window) length, window starts and core offsets."""
+
+    core: int
+    window: int
+    starts: tuple[int, ...]
+    core_offsets: tuple[int, ...]
+
+    @property
+    def padded(self) -> int:
+        return self.core * len(self.starts)
+
+
+def plan_axis(size_px: int, parts: int, overlap_px: int, multiple_px: int = NETWORK_MULTIPLE_PX) -> AxisPlan:
+    """Cut an axis of size_px into `parts` equal cores; windows = core + overlap past each interior seam."""
+    if size_px < 1:
+        raise ConfigError(f"image size {size_px} px: must be >= 1")
+    ext = min(parts - 1, 2) * overlap_px
+    core = -(-size_px // parts)
+    while (core + ext) % multiple_px:
+        core += 1
+    window = core + ext
+    padded = core * parts
+    if window > padded:
+        raise ConfigError(f"chunk overlap {overlap_px} px is too large for {parts} chunks over {size_px} px "
+                          f"(core {core} px); use overlap <= {(parts - 1) * core // max(min(parts - 1, 2), 1)}")
+    starts = tuple(min(max(i * core - overlap_px, 0), padded - window) for i in range(parts))
+    offsets = tuple(i * core - s for i, s in enumerate(starts))
+    return AxisPlan(core, window, starts, offsets)
+
+
+class Chunker:
+    """Splits (H,W,3) u8 pairs of one fixed size into a (rows*cols, ch, cw, 6) u8 batch and stitches flow back."""
+
+    def __init__(self, layout: ChunkLayout, height: int, width: int, multiple_px: int = NETWORK_MULTIPLE_PX) -> None:
+        self.layout = layout
+        self.height, self.width = int(height), int(width)
+        self.rows_plan = plan_axis(self.height, layout.rows, layout.overlap_px, multiple_px)
+        self.cols_plan = plan_axis(self.width, layout.cols, layout.overlap_px, multiple_px)
+
+    @property
+    def chunk_hw(self) -> tuple[int, int]:
+        """(ch, cw) px of every chunk."""
+        return self.rows_plan.window, self.cols_plan.window
+
+    @property
+    def padded_hw(self) -> tuple[int, int]:
+        """(H, W) px of the edge-padded frame the grid covers."""
+        return self.rows_plan.padded, self.cols_plan.padded
+
+    @property
+    def batch_shape(self) -> tuple[int, int, int, int]:
+        """(rows*cols, ch, cw, 6): what the backend receives."""
+        return (self.layout.n_chunks, *self.chunk_hw, 6)
+
+    def split(self, img1: np.ndarray, img2: np.ndarray) -> np.ndarray:
+        """(H,W,3) u8 x2 -> (rows*cols, ch, cw, 6) u8 [frame1 BGR, frame2 BGR], row-major chunk order."""
+        for name, img in (("img1", img1), ("img2", img2)):
+            if img.shape != (self.height, self.width, 3) or img.dtype != np.uint8:
+                raise BackendError(f"chunker for {self.height}x{self.width}x3 u8 got {name} "
+                                   f"{'x'.join(map(str, img.shape))} {img.dtype}")
+        ph, pw = self.padded_hw
+        pair = np.concatenate([img1, img2], axis=2)
+        if (ph, pw) != (self.height, self.width):
+            pair = np.pad(pair, ((0, ph - self.height), (0, pw - self.width), (0, 0)), mode="edge")
+        ch, cw = self.chunk_hw
+        if self.layout.n_chunks == 1:
+            return pair[None, :ch, :cw]
+        out = np.empty(self.batch_shape, np.uint8)
+        i = 0
+        for y0 in self.rows_plan.starts:
+            for x0 in self.cols_plan.starts:
+                out[i] = pair[y0:y0 + ch, x0:x0 + cw]
+                i += 1
+        return out
+
+    def stitch(self, flow_b: np.ndarray, unc_b: np.ndarray | None) -> tuple[np.ndarray, np.ndarray | None]:
+        """(rows*cols, ch, cw, 2) x2 -> (flow (H,W,2), unc (H,W,2)): each chunk's core, hard cut at the seams."""
+        expect = (self.layout.n_chunks, *self.chunk_hw)
+        if flow_b.shape[:3] != expect or (unc_b is not None and unc_b.shape[:3] != expect):
+            raise BackendError(f"stitch expected chunks {expect}, got flow {flow_b.shape}"
+                               + ("" if unc_b is None else f", unc {unc_b.shape}"))
+        flow = np.empty((self.height, self.width, flow_b.shape[3]), flow_b.dtype)
+        unc = None if unc_b is None else np.empty((self.height, self.width, unc_b.shape[3]), unc_b.dtype)
+        rp, cp = self.rows_plan, self.cols_plan
+        i = 0
+        for r in range(self.layout.rows):
+            y0, y1 = r * rp.core, min((r + 1) * rp.core, self.height)
+            for c in range(self.layout.cols):
+                x0, x1 = c * cp.core, min((c + 1) * cp.core, self.width)
+                if y1 > y0 and x1 > x0:
+                    oy, ox = rp.core_offsets[r], cp.core_offsets[c]
+                    flow[y0:y1, x0:x1] = flow_b[i, oy:oy + y1 - y0, ox:ox + x1 - x0]
+                    if unc is not None:
+                        unc[y0:y1, x0:x1] = unc_b[i, oy:oy + y1 - y0, ox:ox + x1 - x0]
+                i += 1
+        return flow, unc

@@ -1,0 +1,177 @@
+"""The network perception path: frame pair -> (resize to the work size) -> chunks -> backend -> stitched flow.
+
+FlowEstimator returns flow at the input resolution for any input size: without a work size the chunker pads the
+frame to its grid; with one (work_hw = (H, W) px) frames are resized to it and the flow is resized back with
+x/y rescaled by the resize factors. NetworkPerception wraps it as a Perception (two Frames -> FlowField).
+"""
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass
+from typing import Callable, Optional
+
+import cv2
+import numpy as np
+
+from .backends import BACKEND_KINDS, DEFAULT_ONNX, DisBackend, make_backend
+from .backends.dis_backend import DIS_PRESETS
+from .chunker import NETWORK_MULTIPLE_PX, Chunker, ChunkLayout
+from .flow import FlowField, Intrinsics
+from .params_schema import param
+from .types import Backend, ConfigError, Frame, ModelError, SourceError
+
+log = logging.getLogger(__name__)
+
+DEFAULT_HFOV_DEG = 90.0  # used only when neither the config nor the frame gives intrinsics
+Timer = Callable[[], float]  # seconds; stage timings are measurements, not logic, so perf_counter by default
+
+
+@dataclass(frozen=True)
+class PerceptionParams:
+    """Config section "perception": which backend runs the flow, on what model, with which chunking."""
+
+    backend: str = param("auto", "flow engine; auto = tflite if available, else onnx, else dis",
+                         choices=BACKEND_KINDS)
+    model_path: str = param(DEFAULT_ONNX, "flow model file (.onnx; tflite/edgetpu use the .tflite beside it "
+                            "or models/edgeflownet-int8.tflite)")
+    chunks: str = param("2x2", "chunk grid ROWSxCOLS run as one batch; 1x1 = full frame")
+    overlap_px: int = param(0, "each chunk extends this far past the interior seams (hard cut when stitching)",
+                            unit="px", lo=0, hi=128)
+    threads: int = param(2, "intra-op threads of the backend", lo=1, hi=64)
+    work_width: int = param(480, "frames are resized to this width before inference; 0 = input width",
+                            unit="px", lo=0, hi=4096)
+    work_height: int = param(352, "frames are resized to this height before inference; 0 = input height",
+                             unit="px", lo=0, hi=4096)
+    dis_preset: str = param("medium", "OpenCV DIS preset when backend is dis (or auto falls back to it)",
+                            choices=tuple(DIS_PRESETS))
+
+    def work_hw(self) -> tuple[int, int] | None:
+        """(H, W) px to run at, or None for the input resolution."""
+        if self.work_width == 0 and self.work_height == 0:
+            return None
+        if self.work_width <= 0 or self.work_height <= 0:
+            raise ConfigError(f"perception.work_width {self.work_width} / work_height {self.work_height}: "
+                              "set both > 0, or both 0 for the input resolution")
+        return self.work_height, self.work_width
+
+
+def as_bgr(img: np.ndarray, what: str) -> np.ndarray:
+    """(H,W) grey, (H,W,3) BGR or (H,W,4) BGRA u8 -> (H,W,3) u8 BGR."""
+    img = np.asarray(img)
+    if img.dtype != np.uint8:
+        raise SourceError(f"{what}: expected u8 pixels, got {img.dtype}")
+    if img.ndim == 2:
+        return cv2.cvtColor(img, cv2.COLOR_GRAY2BGR)
+    if img.ndim == 3 and img.shape[2] == 3:
+        return img
+    if img.ndim == 3 and img.shape[2] == 4:
+        return np.ascontiguousarray(img[..., :3])
+    raise SourceError(f"{what}: expected an (H,W), (H,W,3) or (H,W,4) image, got shape {img.shape}")
+
+
+class FlowEstimator:
+    """Chunker + Backend: (H,W,3) u8 pair -> (flow (H,W,2) px, unc (H,W,2) px) at the input resolution."""
+
+    def __init__(self, backend: Backend, layout: ChunkLayout, work_hw: tuple[int, int] | None = None,
+                 timer: Timer = time.perf_counter) -> None:
+        self.backend = backend
+        self.layout = layout
+        self.work_hw = (int(work_hw[0]), int(work_hw[1])) if work_hw else None
+        self._timer = timer
+        self._multiple = int(getattr(backend, "size_multiple_px", NETWORK_MULTIPLE_PX))
+        self._chunkers: dict[tuple[int, int], Chunker] = {}
+        self.last_timings_ms: dict[str, float] = {"chunk": 0.0, "infer": 0.0, "stitch": 0.0}
+        if self.work_hw:
+            self.chunker_for(*self.work_hw)  # a fixed-shape model that cannot take these chunks fails now
+
+    def chunker_for(self, height: int, width: int) -> Chunker:
+        """The (cached) Chunker for frames of height x width px; ModelError if the backend cannot take its chunks."""
+        chunker = self._chunkers.get((height, width))
+        if chunker is None:
+            chunker = Chunker(self.layout, height, width, self._multiple)
+            want = tuple(self.backend.input_shape[1:3])
+            if any(w != -1 and w != g for w, g in zip(want, chunker.chunk_hw)):
+                raise ModelError(f"{self.backend.name} takes fixed {want[0]}x{want[1]} (HxW) chunks, but layout "
+                                 f"{self.layout} at {height}x{width} makes {chunker.chunk_hw[0]}x"
+                                 f"{chunker.chunk_hw[1]}: use chunks/work size that match, or an onnx model")
+            if len(self._chunkers) >= 8:
+                self._chunkers.clear()
+            self._chunkers[(height, width)] = chunker
+        return chunker
+
+    def estimate(self, img1_u8: np.ndarray, img2_u8: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(H,W,3) u8 x2 -> (flow (H,W,2) float32 px, unc (H,W,2) float32 px); timings in last_timings_ms."""
+        a, b = as_bgr(img1_u8, "img1"), as_bgr(img2_u8, "img2")
+        if a.shape != b.shape:
+            raise SourceError(f"frames differ in size: {a.shape[1]}x{a.shape[0]} vs {b.shape[1]}x{b.shape[0]} (WxH)")
+        h, w = a.shape[:2]
+        t0 = self._timer()
+        resized = self.work_hw is not None and self.work_hw != (h, w)
+        if resized:
+            wh, ww = self.work_hw
+            interp = cv2.INTER_AREA if ww < w and wh < h else cv2.INTER_LINEAR
+            a, b = cv2.resize(a, (ww, wh), interpolation=interp), cv2.resize(b, (ww, wh), interpolation=interp)
+        chunker = self.chunker_for(*a.shape[:2])
+        batch = chunker.split(a, b)
+        t1 = self._timer()
+        flow_b, unc_b = self.backend.infer(batch)
+        t2 = self._timer()
+        flow, unc = chunker.stitch(flow_b, unc_b)
+        if resized:
+            scale = np.array([w / self.work_hw[1], h / self.work_hw[0]], np.float32)
+            flow = cv2.resize(flow, (w, h), interpolation=cv2.INTER_LINEAR) * scale
+            unc = cv2.resize(unc, (w, h), interpolation=cv2.INTER_LINEAR) * scale
+        t3 = self._timer()
+        self.last_timings_ms = {"chunk": (t1 - t0) * 1e3, "infer": (t2 - t1) * 1e3, "stitch": (t3 - t2) * 1e3}
+        return flow, unc
+
+
+class NetworkPerception:
+    """Perception over a FlowEstimator: two Frames -> FlowField (flow from prev to cur, unc, intrinsics)."""
+
+    def __init__(self, estimator: FlowEstimator, intrinsics: Optional[Intrinsics] = None,
+                 name: str | None = None) -> None:
+        self.estimator = estimator
+        self.intrinsics = intrinsics
+        self.name = name or f"{estimator.backend.name} {estimator.layout}"
+        self._warned_intrinsics = False
+
+    def _intrinsics_for(self, cur: Frame) -> Intrinsics:
+        if self.intrinsics is not None:
+            return self.intrinsics
+        meta = cur.meta.get("intrinsics")
+        if isinstance(meta, Intrinsics):
+            return meta
+        if not self._warned_intrinsics:
+            log.warning("%s: no camera intrinsics given: assuming a %.0f deg horizontal FOV", self.name,
+                        DEFAULT_HFOV_DEG)
+            self._warned_intrinsics = True
+        h, w = cur.image.shape[:2]
+        return Intrinsics.from_hfov(w, h, DEFAULT_HFOV_DEG)
+
+    def perceive(self, prev: Frame, cur: Frame) -> FlowField:
+        """prev, cur (H,W,3) u8 -> FlowField (H,W,2) px; dt_s = cur.timestamp_s - prev.timestamp_s."""
+        flow, unc = self.estimator.estimate(prev.image, cur.image)
+        meta = {"timings_ms": dict(self.estimator.last_timings_ms), "backend": self.estimator.backend.name,
+                "layout": str(self.estimator.layout)}
+        return FlowField(flow, unc, cur.timestamp_s, cur.timestamp_s - prev.timestamp_s,
+                         self._intrinsics_for(cur), meta)
+
+
+def make_perception(params: PerceptionParams, intrinsics: Intrinsics | None = None,
+                    timer: Timer = time.perf_counter) -> NetworkPerception:
+    """PerceptionParams -> NetworkPerception; ModelError for a missing/corrupt/wrong-shape model.
+
+    DIS (chosen, or the auto fallback) always runs on the full frame: chunk seams only cost it accuracy.
+    """
+    layout = ChunkLayout.parse(params.chunks, params.overlap_px)
+    work_hw = params.work_hw()
+    chunk_hw = Chunker(layout, *work_hw).chunk_hw if work_hw else None
+    kind = f"dis-{params.dis_preset}" if params.backend == "dis" else params.backend
+    backend = make_backend(kind, params.model_path, params.threads, chunk_hw=chunk_hw)
+    if isinstance(backend, DisBackend):
+        if params.backend == "auto" and params.dis_preset != backend.preset:
+            backend = DisBackend(params.dis_preset)
+        layout = ChunkLayout(1, 1, 0)
+    return NetworkPerception(FlowEstimator(backend, layout, work_hw, timer), intrinsics)

@@ -1,0 +1,199 @@
+"""Backends (onnxruntime, LiteRT, EdgeTPU delegate, DIS), the auto choice, and the FlowEstimator/Perception path."""
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+import pytest
+
+from efn_pilot.backends import DisBackend, OnnxBackend, TfliteBackend, litert_available, make_backend
+from efn_pilot.bench import synthetic_pair
+from efn_pilot.chunker import ChunkLayout
+from efn_pilot.estimator import FlowEstimator, NetworkPerception, PerceptionParams, make_perception
+from efn_pilot.flow import FlowField, Intrinsics
+from efn_pilot.types import BackendError, ConfigError, Frame, ModelError, SourceError
+
+from model_fixtures import (corrupt_file, pointwise_model, pointwise_reference, tflite_pointwise_model,
+                            wrong_io_model)
+
+needs_litert = pytest.mark.skipif(not litert_available(), reason="ai-edge-litert not installed (optional extra)")
+
+
+def _softplus(x: np.ndarray) -> np.ndarray:
+    return np.logaddexp(0.0, x.astype(np.float64) + 1e-3)
+
+
+@pytest.fixture()
+def batch():
+    return np.random.default_rng(0).integers(0, 256, (3, 32, 48, 6), dtype=np.uint8)
+
+
+# ------------------------------------------------------------------ onnxruntime
+
+def test_onnx_outputs_flow_and_softplus_unc(tmp_path, batch):
+    path = pointwise_model(tmp_path / "m.onnx", seed=4)
+    be = OnnxBackend(path, threads=1)
+    assert be.input_shape == (-1, -1, -1, 6)
+    flow, unc = be.infer(batch)
+    ref = pointwise_reference(path, batch)
+    assert flow.shape == unc.shape == (3, 32, 48, 2) and flow.dtype == unc.dtype == np.float32
+    np.testing.assert_allclose(flow, ref[..., :2], atol=1e-4)
+    np.testing.assert_allclose(unc, _softplus(ref[..., 2:]), rtol=1e-5, atol=1e-5)
+    assert (unc > 0).all()
+
+
+def test_onnx_model_errors_name_file_and_problem(tmp_path):
+    with pytest.raises(ModelError, match=r"missing\.onnx: ONNX model file not found"):
+        make_backend("onnx", str(tmp_path / "missing.onnx"))
+    bad = corrupt_file(tmp_path / "corrupt.onnx")
+    with pytest.raises(ModelError, match=r"corrupt\.onnx: not a loadable ONNX model"):
+        make_backend("onnx", str(bad))
+    wrong = wrong_io_model(tmp_path / "wrong.onnx")
+    with pytest.raises(ModelError, match=r"wrong\.onnx: input 'frames' has shape .*3.*expected \(B,6,H,W\)"):
+        make_backend("onnx", str(wrong))
+
+
+def test_onnx_bad_batch_is_backend_error(tmp_path):
+    be = OnnxBackend(pointwise_model(tmp_path / "m.onnx"))
+    with pytest.raises(BackendError, match=r"\(B,H,W,6\)"):
+        be.infer(np.zeros((1, 16, 16, 3), np.uint8))
+
+
+# ------------------------------------------------------------------ LiteRT / EdgeTPU
+
+@needs_litert
+@pytest.mark.parametrize("in_dtype", ["int8", "uint8"])
+def test_tflite_quantises_and_dequantises(tmp_path, in_dtype):
+    path, w, b = tflite_pointwise_model(tmp_path / "m.tflite", seed=5, shape=(4, 32, 48), in_dtype=in_dtype)
+    be = TfliteBackend(path, threads=1)
+    assert be.input_shape == (4, 32, 48, 6)
+    rng = np.random.default_rng(1)
+    for n in (4, 1, 6):  # model batch, smaller (zero-padded) and larger (run twice)
+        x = rng.integers(0, 256, (n, 32, 48, 6), dtype=np.uint8)
+        flow, unc = be.infer(x)
+        ref = x.astype(np.float64) @ w.T + b
+        assert flow.shape == unc.shape == (n, 32, 48, 2) and flow.dtype == np.float32
+        np.testing.assert_allclose(flow, ref[..., :2], atol=0.5 + 1e-6)  # output scale 1.0: half a step
+        np.testing.assert_allclose(unc, _softplus(np.rint(ref[..., 2:])), atol=1e-4)
+
+
+@needs_litert
+def test_tflite_fixed_shape_and_model_errors(tmp_path):
+    path, _, _ = tflite_pointwise_model(tmp_path / "m.tflite", shape=(4, 32, 48))
+    be = make_backend("tflite", str(path))
+    with pytest.raises(BackendError, match=r"fixed-shape model takes \(B,32,48,6\)"):
+        be.infer(np.zeros((4, 64, 48, 6), np.uint8))
+    with pytest.raises(ModelError, match=r"corrupt\.tflite: not a loadable TFLite model"):
+        make_backend("tflite", str(corrupt_file(tmp_path / "corrupt.tflite")))
+    with pytest.raises(ModelError, match=r"nope\.tflite: TFLite model file not found"):
+        make_backend("tflite", str(tmp_path / "nope.tflite"))
+
+
+def test_edgetpu_without_delegate_says_what_is_missing(tmp_path):
+    if litert_available():
+        path, _, _ = tflite_pointwise_model(tmp_path / "m.tflite", shape=(4, 32, 48))
+        with pytest.raises(BackendError, match=r"EdgeTPU delegate libedgetpu\.so\.1 could not be loaded"):
+            make_backend("edgetpu", str(path))
+    else:
+        with pytest.raises(BackendError, match=r"ai-edge-litert"):
+            make_backend("edgetpu", str(tmp_path / "m.tflite"))
+
+
+# ------------------------------------------------------------------ DIS
+
+@pytest.mark.parametrize("preset", ["ultrafast", "fast", "medium"])
+def test_dis_recovers_a_translation(preset):
+    a, b = synthetic_pair(120, 160, shift_px=(3.0, -2.0), seed=2)
+    be = make_backend(f"dis-{preset}", None)
+    flow, unc = be.infer(np.concatenate([a, b], axis=2)[None])
+    centre = flow[0, 30:90, 40:120].reshape(-1, 2)
+    np.testing.assert_allclose(np.median(centre, axis=0), [3.0, -2.0], atol=0.35)
+    assert not unc.any() and be.name == f"dis-{preset}"
+    with pytest.raises(ConfigError, match="DIS preset 'slow'"):
+        make_backend("dis-slow", None)
+
+
+# ------------------------------------------------------------------ auto
+
+def test_auto_prefers_tflite_then_onnx_then_dis(tmp_path, caplog):
+    onnx_path = pointwise_model(tmp_path / "net.onnx")
+    assert isinstance(make_backend("auto", str(onnx_path)), OnnxBackend)
+    if litert_available():
+        tflite_pointwise_model(tmp_path / "net.tflite", shape=(4, 32, 48))
+        assert isinstance(make_backend("auto", str(onnx_path)), TfliteBackend)
+        assert isinstance(make_backend("auto", str(onnx_path), chunk_hw=(32, 48)), TfliteBackend)
+        assert isinstance(make_backend("auto", str(onnx_path), chunk_hw=(176, 240)), OnnxBackend)
+    with pytest.raises(ModelError, match="other.onnx: model file not found"):
+        make_backend("auto", str(tmp_path / "other.onnx"))
+    with pytest.raises(ConfigError, match="backend 'cuda'"):
+        make_backend("cuda", None)
+
+
+def test_auto_falls_back_to_dis_with_warning(tmp_path, monkeypatch, caplog):
+    monkeypatch.chdir(tmp_path)  # default model paths resolve nowhere from here...
+    import efn_pilot.backends as backends
+    monkeypatch.setattr(backends, "_PACKAGE_ROOT", tmp_path)  # ...nor beside the package
+    with caplog.at_level(logging.WARNING, logger="efn_pilot.backends"):
+        be = make_backend("auto", None)
+    assert isinstance(be, DisBackend)
+    assert "falling back to OpenCV DIS" in caplog.text
+
+
+# ------------------------------------------------------------------ estimator / perception
+
+def test_estimator_any_size_and_timings(tmp_path):
+    path = pointwise_model(tmp_path / "m.onnx", seed=6)
+    est = FlowEstimator(OnnxBackend(path, 1), ChunkLayout(2, 2, 16))
+    rng = np.random.default_rng(3)
+    a, b = (rng.integers(0, 256, (75, 131, 3), dtype=np.uint8) for _ in range(2))
+    flow, unc = est.estimate(a, b)
+    ref = pointwise_reference(path, np.concatenate([a, b], axis=2)[None])[0]
+    assert flow.shape == unc.shape == (75, 131, 2)
+    np.testing.assert_allclose(flow, ref[..., :2], atol=1e-4)
+    assert set(est.last_timings_ms) == {"chunk", "infer", "stitch"}
+    assert all(v >= 0 for v in est.last_timings_ms.values())
+    grey_flow, _ = est.estimate(a[..., 0], b[..., 0])  # grey in -> same size out
+    assert grey_flow.shape == (75, 131, 2)
+    with pytest.raises(SourceError, match="frames differ in size"):
+        est.estimate(a, b[:-1])
+
+
+def test_estimator_work_size_rescales_flow():
+    """Frames 2x the work size: flow comes back at input resolution with x/y scaled back up."""
+    a, b = synthetic_pair(240, 320, shift_px=(6.0, 4.0), seed=4)
+    est = FlowEstimator(DisBackend("medium"), ChunkLayout(1, 1, 0), work_hw=(120, 160))
+    flow, unc = est.estimate(a, b)
+    assert flow.shape == (240, 320, 2) and unc.shape == (240, 320, 2)
+    np.testing.assert_allclose(np.median(flow[60:180, 80:240].reshape(-1, 2), axis=0), [6.0, 4.0], atol=0.5)
+
+
+@needs_litert
+def test_estimator_rejects_chunks_a_fixed_model_cannot_take(tmp_path):
+    path, _, _ = tflite_pointwise_model(tmp_path / "m.tflite", shape=(4, 176, 240))
+    with pytest.raises(ModelError, match=r"takes fixed 176x240 .* layout 1x1 at 352x480 makes 352x480"):
+        FlowEstimator(TfliteBackend(path, 1), ChunkLayout(1, 1, 0), work_hw=(352, 480))
+    est = FlowEstimator(TfliteBackend(path, 1), ChunkLayout(2, 2, 0), work_hw=(352, 480))
+    a, b = synthetic_pair(480, 640, shift_px=(1.0, 1.0), seed=1)
+    assert est.estimate(a, b)[0].shape == (480, 640, 2)
+
+
+def test_make_perception_and_perceive(tmp_path):
+    path = pointwise_model(tmp_path / "m.onnx")
+    params = PerceptionParams(backend="onnx", model_path=str(path), chunks="2x2", overlap_px=16,
+                              threads=1, work_width=160, work_height=96)
+    intr = Intrinsics(100.0, 100.0, 79.5, 47.5)
+    perc = make_perception(params, intr)
+    assert isinstance(perc, NetworkPerception) and "2x2+16" in perc.name
+    a, b = synthetic_pair(96, 160, shift_px=(1.0, 0.0), seed=5)
+    ff = perc.perceive(Frame(a, 10.0, 1), Frame(b, 10.05, 2))
+    assert isinstance(ff, FlowField) and ff.shape == (96, 160)
+    assert ff.dt_s == pytest.approx(0.05) and ff.timestamp_s == 10.05 and ff.intrinsics == intr
+    assert set(ff.meta["timings_ms"]) == {"chunk", "infer", "stitch"}
+    dis = make_perception(PerceptionParams(backend="dis", dis_preset="fast", chunks="2x2"))
+    assert dis.estimator.backend.name == "dis-fast" and str(dis.estimator.layout) == "1x1"
+    ff = dis.perceive(Frame(a, 0.0, 1), Frame(b, 0.1, 2))
+    assert ff.intrinsics.fx == pytest.approx(80.0)  # 90 deg default FOV at 160 px: f = 80
+    with pytest.raises(ConfigError, match="work_width 160 / work_height 0"):
+        make_perception(PerceptionParams(backend="dis", work_width=160, work_height=0))
+    with pytest.raises(ConfigError, match="chunks '2by2'"):
+        make_perception(PerceptionParams(backend="dis", chunks="2by2"))
