@@ -1,0 +1,212 @@
+"""`efn-pilot eval`: EPE and FPS per dataset for fp32/int8 ONNX, full frame and 2x2 chunks, beside OpenCV DIS.
+
+One run covers the paper's tables IV-V: full frame and 2x2 chunks with overlap 0/16/32/64 px, for the fp32 and
+int8 models, plus DIS fast/medium on grey images. Inputs stay at their native resolution (the chunker pads to
+the chunk grid, flow comes back at the input size). Output: a table on stdout and a JSON report with per-pair
+and per-dataset numbers, the int8-vs-fp32 relative EPE difference and the ratio to DIS medium.
+No torch: runs on the flight computer with the runtime dependencies only.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Optional
+
+import numpy as np
+
+from .flow import endpoint_error
+from .model.datasets import FlowDataset, detect_datasets
+from .types import ConfigError
+
+OVERLAPS_PX = (0, 16, 32, 64)
+QUICK_OVERLAPS_PX = (0, 32)
+MODEL_FILES = {"fp32": "edgeflownet-fp32.onnx", "int8": "edgeflownet-int8.onnx"}
+DIS_PRESETS = ("fast", "medium")
+REFERENCE = "dis-medium"
+
+Timer = Callable[[], float]  # monotonic seconds, for the FPS numbers only
+
+
+@dataclass(frozen=True)
+class EvalConfig:
+    """One configuration: a backend kind ("onnx" or "dis"), its model or preset, the chunk layout text."""
+
+    name: str
+    kind: str
+    model: str  # model path for onnx, preset for dis
+    chunks: str = "1x1"
+    overlap_px: int = 0
+
+
+def default_configs(models_dir: Path, quick: bool = False) -> tuple[list[EvalConfig], dict[str, str]]:
+    """All configurations whose model file exists, and {name: reason} for those skipped."""
+    configs: list[EvalConfig] = []
+    skipped: dict[str, str] = {}
+    overlaps = QUICK_OVERLAPS_PX if quick else OVERLAPS_PX
+    for prec, fname in MODEL_FILES.items():
+        path = models_dir / fname
+        names = [f"{prec}-full"] + [f"{prec}-2x2+{d}" for d in overlaps]
+        if not path.is_file():
+            skipped.update({n: f"{path} not found" for n in names})
+            continue
+        configs.append(EvalConfig(names[0], "onnx", str(path)))
+        configs += [EvalConfig(n, "onnx", str(path), "2x2", d) for n, d in zip(names[1:], overlaps)]
+    configs += [EvalConfig(f"dis-{p}", "dis", p) for p in DIS_PRESETS]
+    return configs, skipped
+
+
+class _Runner:
+    """A config made runnable: (H,W,3) u8 x2 -> (H,W,2) px at the input resolution."""
+
+    def __init__(self, cfg: EvalConfig, backends: dict[str, object], threads: int) -> None:
+        from .backends import make_backend
+
+        self.cfg = cfg
+        if cfg.kind == "dis":
+            self.backend = make_backend(f"dis-{cfg.model}", None, threads)
+            self.estimator = None
+        else:
+            from .chunker import ChunkLayout
+            from .estimator import FlowEstimator
+
+            if cfg.model not in backends:  # one session per model file, shared by its layouts
+                backends[cfg.model] = make_backend(cfg.kind, cfg.model, threads)
+            self.backend = backends[cfg.model]
+            self.estimator = FlowEstimator(self.backend, ChunkLayout.parse(cfg.chunks, cfg.overlap_px), None)
+
+    def __call__(self, img1: np.ndarray, img2: np.ndarray) -> np.ndarray:
+        if self.estimator is None:  # DIS: grey, native resolution, no padding
+            flow, _ = self.backend.infer(np.concatenate([img1, img2], 2)[None])
+            return flow[0]
+        flow, _ = self.estimator.estimate(img1, img2)
+        return flow
+
+
+def evaluate(datasets: list[FlowDataset], configs: list[EvalConfig], max_pairs: Optional[int] = None,
+             threads: int = 2, timer: Timer = time.perf_counter, log: Callable[[str], None] = print) -> dict:
+    """EPE (px) and FPS of every config on every dataset -> report dict (per pair, per dataset, summaries)."""
+    backends: dict[str, object] = {}
+    runners = [_Runner(c, backends, threads) for c in configs]
+    pairs: list[dict] = []
+    per_ds: dict[str, dict] = {}
+    for ds in datasets:
+        samples = ds.samples[:max_pairs] if max_pairs else ds.samples
+        epes: dict[str, list[float]] = {c.name: [] for c in configs}
+        secs: dict[str, float] = {c.name: 0.0 for c in configs}
+        for i, s in enumerate(samples):
+            pair = s.load()
+            row: dict = {"dataset": ds.name, "id": s.id, "height": int(pair.img1.shape[0]),
+                         "width": int(pair.img1.shape[1]), "epe": {}}
+            for r in runners:
+                try:
+                    if i == 0:
+                        r(pair.img1, pair.img2)  # warm-up: first run at a new size allocates, keep it out of FPS
+                    t0 = timer()
+                    flow = r(pair.img1, pair.img2)
+                    secs[r.cfg.name] += timer() - t0
+                    e = endpoint_error(flow, pair.flow, pair.valid)
+                except ConfigError as exc:  # e.g. an overlap too large for a small image: NaN, not a crash
+                    row.setdefault("unsupported", {})[r.cfg.name] = str(exc)
+                    e = float("nan")
+                epes[r.cfg.name].append(e)
+                row["epe"][r.cfg.name] = e
+            pairs.append(row)
+            log(f"{ds.name} {s.id}: " + " ".join(f"{k} {v:.3f}" for k, v in row["epe"].items()))
+        n = len(samples)
+        per_ds[ds.name] = {"pairs": n, "epe": {k: _nanmean(v) for k, v in epes.items()},
+                           "fps": {k: (n / secs[k] if secs[k] > 0 else float("nan")) for k in secs}}
+    for d in per_ds.values():
+        d["int8_vs_fp32_rel"] = _int8_vs_fp32(d["epe"])
+        ref = d["epe"].get(REFERENCE, float("nan"))
+        d["ratio_to_dis_medium"] = {k: (v / ref if ref and np.isfinite(ref) else float("nan"))
+                                    for k, v in d["epe"].items()}
+    return {"configs": [c.__dict__ for c in configs], "datasets": per_ds, "pairs": pairs}
+
+
+def to_json(obj: object) -> object:
+    """Report -> strict-JSON-safe structure (NaN/inf become null)."""
+    if isinstance(obj, dict):
+        return {str(k): to_json(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [to_json(v) for v in obj]
+    if isinstance(obj, (float, np.floating)):
+        return float(obj) if np.isfinite(obj) else None
+    if isinstance(obj, np.integer):
+        return int(obj)
+    return obj
+
+
+def _nanmean(v: list[float]) -> float:
+    arr = np.asarray(v, float)
+    return float(np.nanmean(arr)) if np.isfinite(arr).any() else float("nan")
+
+
+def _int8_vs_fp32(epe: dict[str, float]) -> dict[str, float]:
+    """(EPE int8 - EPE fp32) / EPE fp32 per layout present for both precisions."""
+    out = {}
+    for name, e8 in epe.items():
+        if name.startswith("int8-"):
+            e32 = epe.get("fp32-" + name[5:])
+            if e32 is not None and e32 > 0:
+                out[name[5:]] = (e8 - e32) / e32
+    return out
+
+
+def format_table(report: dict) -> str:
+    """Rows = configs, columns = EPE per dataset then FPS per dataset."""
+    ds = list(report["datasets"])
+    names = [c["name"] for c in report["configs"]]
+    head = f"{'config':<14}" + "".join(f"{d[:12]:>13}" for d in ds) + "".join(f"{'fps ' + d[:8]:>13}" for d in ds)
+    lines = ["EPE px (lower is better); fps = pairs/s at native resolution", head, "-" * len(head)]
+    for n in names:
+        epe = "".join(f"{report['datasets'][d]['epe'][n]:>13.3f}" for d in ds)
+        fps = "".join(f"{report['datasets'][d]['fps'][n]:>13.1f}" for d in ds)
+        lines.append(f"{n:<14}{epe}{fps}")
+    for d in ds:
+        rel = report["datasets"][d]["int8_vs_fp32_rel"]
+        if rel:
+            lines.append(f"{d}: int8 vs fp32 EPE " + ", ".join(f"{k} {100 * v:+.1f}%" for k, v in rel.items()))
+    return "\n".join(lines)
+
+
+def _datasets_from_args(data: Path, pairs: Optional[Path]) -> list[FlowDataset]:
+    if pairs is not None:
+        p = pairs if pairs.is_absolute() or pairs.exists() else data / pairs
+        return detect_datasets(p)
+    return detect_datasets(data)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="efn-pilot eval", description=__doc__.splitlines()[0])
+    ap.add_argument("--data", type=Path, required=True,
+                    help="a pairs.csv folder, a FlyingChairs2/FlyingThings3D/Sintel/KITTI root, or a folder of them")
+    ap.add_argument("--pairs", type=Path, default=None, help="pairs csv (relative to --data if not found)")
+    ap.add_argument("--report", type=Path, default=None, help="write the JSON report here")
+    ap.add_argument("--models-dir", type=Path, default=Path("models"))
+    ap.add_argument("--quick", action="store_true", help="2 pairs per dataset, overlaps 0 and 32 only")
+    ap.add_argument("--max-pairs", type=int, default=None, help="at most this many pairs per dataset")
+    ap.add_argument("--threads", type=int, default=2)
+    a = ap.parse_args(argv)
+    if a.max_pairs is not None and a.max_pairs < 1:
+        raise ConfigError(f"--max-pairs {a.max_pairs}: must be >= 1")
+    datasets = _datasets_from_args(a.data, a.pairs)
+    configs, skipped = default_configs(a.models_dir, a.quick)
+    for name, why in skipped.items():
+        print(f"skip {name}: {why}", file=sys.stderr)
+    max_pairs = a.max_pairs or (2 if a.quick else None)
+    report = evaluate(datasets, configs, max_pairs, a.threads)
+    report["skipped"] = skipped
+    report["command"] = "efn-pilot eval " + " ".join(argv if argv is not None else sys.argv[1:])
+    print(format_table(report))
+    if a.report:
+        a.report.parent.mkdir(parents=True, exist_ok=True)
+        a.report.write_text(json.dumps(to_json(report), indent=2, allow_nan=False) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

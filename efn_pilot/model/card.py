@@ -1,0 +1,116 @@
+"""Model card writer: models/edgeflownet.yaml records what the shipped files are, how they were made and measured.
+
+Why a generated card: the I/O contract, the deviations from the paper's network, the training command and
+the measured EPE/FPS must match the files exactly; writing it from the export and eval reports keeps it so.
+No torch here: the network's deviations are read from network.py's docstring as text.
+"""
+from __future__ import annotations
+
+import ast
+import datetime as _dt
+from pathlib import Path
+from typing import Any, Mapping
+
+import yaml
+
+NETWORK_PY = Path(__file__).with_name("network.py")
+TRAIN_COMMAND = "efn-pilot train --config params/train.yaml"
+EXPORT_COMMAND = "efn-pilot export --checkpoint models/checkpoint-fp16.pt --out-dir models"
+EVAL_COMMAND = "efn-pilot eval --data ../shared/data/flow-dev --report runs/eval.json"
+EDGETPU_COMMAND = "edgetpu_compiler -s -o models models/edgeflownet-int8.tflite"
+
+
+def network_deviations(path: Path = NETWORK_PY) -> list[str]:
+    """The '- ...' bullets under 'Deviations' in network.py's module docstring, one string each."""
+    doc = ast.get_docstring(ast.parse(path.read_text())) or ""
+    items: list[str] = []
+    in_list = False
+    for line in doc.splitlines():
+        if line.lower().startswith("deviations"):
+            in_list = True
+            continue
+        if not in_list:
+            continue
+        if line.startswith("- "):
+            items.append(line[2:].strip())
+        elif line.startswith("  ") and items:
+            items[-1] += " " + line.strip()
+        elif line.strip():
+            break
+    return items
+
+
+def card_dict(measured: Mapping[str, Any], training: Mapping[str, Any]) -> dict:
+    """The card as a plain dict (what write_card dumps)."""
+    int8 = dict(measured.get("int8", {}))
+    return {
+        "name": "EdgeFlowNet (efn-pilot int8 layout)",
+        "written": _dt.date.today().isoformat(),
+        "files": {
+            "fp32_onnx": "models/edgeflownet-fp32.onnx",
+            "int8_onnx": "models/edgeflownet-int8.onnx",
+            "int8_tflite": "models/edgeflownet-int8.tflite",
+            "edgetpu_tflite": "models/edgeflownet-int8_edgetpu.tflite (made by edgetpu_compiler, see edgetpu)",
+        },
+        "input": {
+            "onnx": "frames float32 (B,6,H,W), dynamic B/H/W, H and W multiples of 16",
+            "tflite": "frames uint8 (4,176,240,6) NHWC, scale 1.0 zero point 0 (raw pixels, exact)",
+            "channels": "[frame1 B,G,R, frame2 B,G,R] raw 0-255 (OpenCV BGR order, no normalisation)",
+        },
+        "output": {
+            "onnx": "flow_unc float32 (B,4,H,W) = [flow x px, flow y px, S_x, S_y] from frame1 to frame2",
+            "tflite": "int8 (4,176,240,4) NHWC, dequantise with the output tensor's scale/zero point",
+            "uncertainty": "unc px = softplus(S + 1e-3) (the loss's scale term)",
+        },
+        "operating_point": {
+            "frame": "480x352 (W x H) work resolution",
+            "chunks": "2x2 with overlap 0 -> batch 4x176x240 (paper table V); overlap d -> (176+d)x(240+d), "
+                      "ONNX only (the TFLite file has the fixed no-overlap shape)",
+            "stitch": "hard cut at the seams, overlap discarded",
+        },
+        "quantisation": {
+            "onnx_int8": "onnxruntime quantize_static, QDQ, per-channel symmetric int8 weights, asymmetric int8 "
+                         "activations; quant_pre_process(skip_symbolic_shape=True)",
+            "calibration": {"method": int8.get("method"), "frames": int8.get("calib_frames"),
+                            "data": "seeded procedural FlyingChairs-style pairs + consecutive frames of the "
+                                    "shared videos; method chosen by EPE on held-out generated pairs",
+                            "scores": int8.get("scores")},
+            "tflite": "TFLiteConverter full-integer (TFLITE_BUILTINS_INT8) from a Keras NHWC rebuild of the "
+                      "same weights, representative dataset from the same calibration frames",
+        },
+        "edgetpu": {
+            "command": EDGETPU_COMMAND,
+            "note": "Coral's edgetpu_compiler is not on PyPI/Debian and cannot run on the build machines; run it "
+                    "on a host that has it, ship the _edgetpu.tflite beside the .tflite and select backend "
+                    "edgetpu (loads libedgetpu.so.1 lazily, fails with a clear message when absent). -s prints "
+                    "which ops map to the TPU: every op here (CONV_2D, ADD, PAD, DEPTH_TO_SPACE, "
+                    "RESIZE_BILINEAR) is in the EdgeTPU op list.",
+        },
+        "network_deviations": network_deviations(),
+        "training": {"command": TRAIN_COMMAND, **dict(training)},
+        "export": {"command": EXPORT_COMMAND},
+        "measured": dict(measured),
+    }
+
+
+def write_card(path: Path, measured: Mapping[str, Any], training: Mapping[str, Any]) -> Path:
+    """Write the model card YAML to path (measured: export/eval numbers incl. their commands; training: data,
+    steps, samples)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    text = yaml.safe_dump(_plain(card_dict(measured, training)), sort_keys=False, width=110, allow_unicode=True)
+    path.write_text("# EdgeFlowNet model card, written by efn_pilot/model/card.py (do not edit by hand)\n" + text)
+    return path
+
+
+def _plain(obj: Any) -> Any:
+    """numpy scalars/tuples/paths -> YAML-safe builtins; NaN stays .nan."""
+    if isinstance(obj, Mapping):
+        return {str(k): _plain(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_plain(v) for v in obj]
+    if isinstance(obj, Path):
+        return str(obj)
+    if hasattr(obj, "item") and callable(obj.item):
+        return obj.item()
+    return obj

@@ -1,0 +1,195 @@
+"""`efn-pilot export`: checkpoint -> fp32 ONNX -> static int8 QDQ ONNX (+ full-integer TFLite), each verified.
+
+The exported graph takes raw 0-255 BGR frames "frames" (B,6,H,W) float32 and returns "flow_unc" (B,4,H,W)
+[flow x px, flow y px, S_x, S_y] with dynamic B/H/W (H,W multiples of 16). torch is only imported here and
+in the other model/ modules: the daemon reads the files this writes with onnxruntime alone.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import warnings
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from ..types import ModelError
+from .network import EdgeFlowNet, ExportWrapper, count_parameters
+
+INPUT_NAME = "frames"
+OUTPUT_NAME = "flow_unc"
+OPSET = 17
+FP32_NAME = "edgeflownet-fp32.onnx"
+INT8_NAME = "edgeflownet-int8.onnx"
+TFLITE_NAME = "edgeflownet-int8.tflite"
+CARD_NAME = "edgeflownet.yaml"
+CHUNK_SHAPE_NHWC = (4, 176, 240, 6)  # the 2x2-chunk operating point of a 480x352 frame
+
+
+def export_onnx(net: EdgeFlowNet, path: Path, sample_hw: tuple[int, int] = (176, 240)) -> Path:
+    """Trace ExportWrapper(net) to ONNX opset 17 with dynamic batch/height/width; returns path."""
+    wrapper = ExportWrapper(net).eval()
+    x = torch.zeros(1, 6, *sample_hw)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with torch.no_grad(), warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)  # the TorchScript exporter: DepthToSpace CRD, no onnxscript
+        torch.onnx.export(
+            wrapper, (x,), str(path), dynamo=False, opset_version=OPSET, do_constant_folding=True,
+            input_names=[INPUT_NAME], output_names=[OUTPUT_NAME],
+            dynamic_axes={INPUT_NAME: {0: "batch", 2: "height", 3: "width"},
+                          OUTPUT_NAME: {0: "batch", 2: "height", 3: "width"}},
+        )
+    return path
+
+
+def graph_summary(path: Path) -> dict[str, int]:
+    """Op-type counts of an ONNX file; raises ModelError when it holds ops that int8 onnxruntime runs badly.
+
+    Every upsampling must be DepthToSpace in CRD order (PixelShuffle) and there must be no ConvTranspose
+    (onnxruntime has no int8 kernel for it, reference section 4).
+    """
+    import onnx
+
+    model = onnx.load(str(path))
+    ops = Counter(n.op_type for n in model.graph.node)
+    if ops.get("ConvTranspose"):
+        raise ModelError(f"{path}: graph has {ops['ConvTranspose']} ConvTranspose nodes (no int8 kernel)")
+    for node in model.graph.node:
+        if node.op_type == "DepthToSpace":
+            mode = next((a.s.decode() for a in node.attribute if a.name == "mode"), "DCR")
+            if mode != "CRD":
+                raise ModelError(f"{path}: DepthToSpace {node.name} has mode {mode}, expected CRD (PixelShuffle)")
+    names_in = [i.name for i in model.graph.input]
+    names_out = [o.name for o in model.graph.output]
+    if names_in != [INPUT_NAME] or names_out != [OUTPUT_NAME]:
+        raise ModelError(f"{path}: I/O names {names_in} -> {names_out}, expected [{INPUT_NAME}] -> [{OUTPUT_NAME}]")
+    return dict(ops)
+
+
+def ort_session(path: Path, threads: int = 2):
+    """onnxruntime CPU session with a fixed thread count (the 2-core budget)."""
+    import onnxruntime as ort
+
+    so = ort.SessionOptions()
+    so.intra_op_num_threads = threads
+    so.inter_op_num_threads = 1
+    return ort.InferenceSession(str(path), so, providers=["CPUExecutionProvider"])
+
+
+def run_onnx(session, frames_nchw: np.ndarray) -> np.ndarray:
+    """(B,6,H,W) float32 0-255 -> (B,4,H,W) float32 through an onnxruntime session."""
+    return session.run([OUTPUT_NAME], {INPUT_NAME: np.ascontiguousarray(frames_nchw, np.float32)})[0]
+
+
+def torch_reference(net: EdgeFlowNet, frames_nchw: np.ndarray) -> np.ndarray:
+    """(B,6,H,W) float32 0-255 -> (B,4,H,W) finest-scale output of the torch network itself (not the wrapper)."""
+    net = net.eval()
+    with torch.no_grad():
+        return net(torch.from_numpy(frames_nchw.astype(np.float32)))[-1].numpy()
+
+
+def verify_fp32(net: EdgeFlowNet, onnx_path: Path, frames_nchw: np.ndarray) -> float:
+    """Max abs difference (px) between onnxruntime on the fp32 ONNX and torch on the same (B,6,H,W) input."""
+    got = run_onnx(ort_session(onnx_path), frames_nchw)
+    ref = torch_reference(net, frames_nchw)
+    if got.shape != ref.shape:
+        raise ModelError(f"{onnx_path}: output shape {got.shape} != torch {ref.shape}")
+    return float(np.abs(got - ref).max())
+
+
+def weights_nhwc(net: EdgeFlowNet) -> dict[str, np.ndarray]:
+    """State dict of the folded ExportWrapper as numpy arrays (for the TFLite builder, which has no torch)."""
+    wrapper = ExportWrapper(net)
+    return {k.removeprefix("net."): v.detach().float().numpy() for k, v in wrapper.state_dict().items()}
+
+
+def _test_frames(seed: int, n: int, hw: tuple[int, int]) -> np.ndarray:
+    """(n,6,H,W) float32 0-255 generator pairs for the export checks."""
+    from .quantize import generator_pairs
+
+    pairs = generator_pairs(n, seed, hw)
+    return np.stack([np.concatenate([p.img1, p.img2], 2).transpose(2, 0, 1) for p in pairs]).astype(np.float32)
+
+
+def export_all(checkpoint: Path, out_dir: Path, calib_frames: int = 64, tflite: bool = True, seed: int = 7,
+               methods: tuple[str, ...] = ("minmax", "percentile", "entropy")) -> dict:
+    """The whole export: fp32 ONNX, int8 QDQ ONNX (best calibration by EPE), TFLite; returns a report dict."""
+    from .quantize import quantize_best
+    from .train import load_network
+
+    if not checkpoint.exists():
+        raise ModelError(f"{checkpoint}: checkpoint not found")
+    net, blob = load_network(checkpoint)
+    net.eval()
+    out_dir.mkdir(parents=True, exist_ok=True)
+    fp32 = export_onnx(net, out_dir / FP32_NAME)
+    report: dict = {"checkpoint": str(checkpoint), "step": int(blob.get("step", 0)),
+                    "samples": int(blob.get("samples", 0)), "params": count_parameters(net),
+                    "width": net.spec.width, "fp32_ops": graph_summary(fp32)}
+    frames = _test_frames(seed + 1000, 2, (176, 240))
+    report["fp32_max_abs_diff_px"] = verify_fp32(net, fp32, frames)
+    report["fp32_max_abs_diff_px_480x352"] = verify_fp32(net, fp32, _test_frames(seed + 1001, 1, (352, 480)))
+    report["int8"] = quantize_best(fp32, out_dir / INT8_NAME, calib_frames=calib_frames, seed=seed, methods=methods)
+    graph_summary(out_dir / INT8_NAME)
+    if tflite:
+        from .tflite_export import convert_tflite
+
+        report["tflite"] = convert_tflite(weights_nhwc(net), out_dir / TFLITE_NAME, calib_frames=calib_frames,
+                                          seed=seed, fp32_onnx=fp32)
+    return report
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="efn-pilot export", description=__doc__.splitlines()[0])
+    ap.add_argument("--checkpoint", type=Path, default=Path("models/checkpoint-fp16.pt"))
+    ap.add_argument("--out-dir", type=Path, default=Path("models"))
+    ap.add_argument("--calib-frames", type=int, default=64, help="calibration pairs (generator + video)")
+    ap.add_argument("--methods", default="minmax,percentile,entropy",
+                    help="int8 calibration methods to compare by EPE (comma list)")
+    ap.add_argument("--no-tflite", action="store_true", help="skip the TFLite conversion (needs tensorflow-cpu)")
+    ap.add_argument("--seed", type=int, default=7)
+    ap.add_argument("--report", type=Path, default=None, help="write the export report JSON here")
+    ap.add_argument("--eval-report", type=Path, default=None,
+                    help="an `efn-pilot eval --report` JSON whose per-dataset EPE/FPS go into the model card")
+    ap.add_argument("--no-card", action="store_true", help="do not (re)write OUT_DIR/edgeflownet.yaml")
+    a = ap.parse_args(argv)
+    torch.set_num_threads(2)
+    methods = tuple(m.strip() for m in a.methods.split(",") if m.strip())
+    report = export_all(a.checkpoint, a.out_dir, a.calib_frames, not a.no_tflite, a.seed, methods)
+    text = json.dumps(report, indent=2, default=float)
+    if a.report:
+        a.report.write_text(text + "\n")
+    print(text)
+    if not a.no_card:
+        _write_card(a.out_dir / CARD_NAME, report, a.eval_report, argv if argv is not None else sys.argv[1:])
+    return 0
+
+
+def _write_card(path: Path, report: dict, eval_report: Path | None, argv: list[str]) -> None:
+    """Model card from the export report (+ an eval report's per-dataset numbers)."""
+    from .card import write_card
+
+    measured: dict = {"export_command": "efn-pilot export " + " ".join(argv),
+                      "fp32_onnx_vs_torch_max_abs_px": report["fp32_max_abs_diff_px"],
+                      "int8": report["int8"]}
+    if "tflite" in report:
+        measured["tflite"] = report["tflite"]
+    if eval_report is not None:
+        if not eval_report.is_file():
+            raise ModelError(f"{eval_report}: eval report not found")
+        ev = json.loads(eval_report.read_text())
+        measured["eval"] = {"command": ev.get("command"), "datasets": {
+            name: {k: d[k] for k in ("pairs", "epe", "fps", "int8_vs_fp32_rel", "ratio_to_dis_medium") if k in d}
+            for name, d in ev.get("datasets", {}).items()}}
+    training = {"checkpoint": report["checkpoint"], "step": report["step"], "samples": report["samples"],
+                "params": report["params"], "width": report["width"],
+                "data": "procedural FlyingChairs-style pairs (efn_pilot/model/generator.py, seeded), curriculum "
+                        "in params/train.yaml"}
+    write_card(path, measured, training)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,150 @@
+"""Static int8 quantisation of the fp32 ONNX (QDQ, per-channel weights, int8 activations), method chosen by EPE.
+
+Calibration frames are seeded generator pairs plus consecutive frames of the shared videos (real-looking
+pairs; the dev flow set is never used, it is the evaluation data). Each calibration method (MinMax,
+Percentile, Entropy) is tried and the int8 model with the lowest EPE on held-out generator pairs is kept.
+"""
+from __future__ import annotations
+
+import shutil
+import tempfile
+from pathlib import Path
+from typing import Iterator
+
+import cv2
+import numpy as np
+
+from ..types import ModelError
+from .generator import FlowPair, generate_pair
+from .textures import TextureBank
+
+INPUT_NAME = "frames"
+OUTPUT_NAME = "flow_unc"
+VIDEO_DIR = Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "video"
+METHODS = ("minmax", "percentile", "entropy")
+
+
+def generator_pairs(n: int, seed: int, hw: tuple[int, int], texture_count: int = 12) -> list[FlowPair]:
+    """n seeded FlyingChairs-style pairs of size hw=(H,W) with exact flow (small texture bank: fast)."""
+    rng = np.random.default_rng(seed)
+    bank = TextureBank(rng, count=texture_count, size=256, refresh_every=0)
+    return [generate_pair(rng, bank, hw[0], hw[1]) for _ in range(n)]
+
+
+def video_pairs(n: int, hw: tuple[int, int], video_dir: Path = VIDEO_DIR, stride: int = 7) -> list[np.ndarray]:
+    """Up to n (H,W,6) u8 pairs of consecutive frames from the shared videos, resized to hw; [] if absent."""
+    out: list[np.ndarray] = []
+    videos = sorted(p for p in video_dir.glob("*") if p.suffix in (".mp4", ".avi")) if video_dir.is_dir() else []
+    per_video = max(1, -(-n // max(len(videos), 1)))
+    for path in videos:
+        cap = cv2.VideoCapture(str(path))
+        prev, idx, got = None, 0, 0
+        while got < per_video and len(out) < n:
+            ok, frame = cap.read()
+            if not ok:
+                break
+            frame = cv2.resize(frame, (hw[1], hw[0]), interpolation=cv2.INTER_AREA)
+            if prev is not None and idx % stride == 0:
+                out.append(np.concatenate([prev, frame], 2))
+                got += 1
+            prev, idx = frame, idx + 1
+        cap.release()
+    return out
+
+
+def calibration_frames(n: int, seed: int, hw: tuple[int, int] = (176, 240)) -> list[np.ndarray]:
+    """n (1,6,H,W) float32 0-255 calibration inputs: 3/4 generator pairs, 1/4 video pairs (if present)."""
+    vids = video_pairs(n // 4, hw)
+    gens = generator_pairs(n - len(vids), seed, hw)
+    stacks = [np.concatenate([p.img1, p.img2], 2) for p in gens] + vids
+    return [s.transpose(2, 0, 1)[None].astype(np.float32) for s in stacks]
+
+
+class _Reader:
+    """onnxruntime CalibrationDataReader over a list of (1,6,H,W) float32 inputs."""
+
+    def __init__(self, frames: list[np.ndarray]) -> None:
+        self._frames = frames
+        self._it: Iterator[np.ndarray] = iter(frames)
+
+    def get_next(self) -> dict[str, np.ndarray] | None:
+        x = next(self._it, None)
+        return None if x is None else {INPUT_NAME: x}
+
+    def rewind(self) -> None:
+        self._it = iter(self._frames)
+
+
+def _method(name: str):
+    from onnxruntime.quantization import CalibrationMethod
+
+    table = {"minmax": CalibrationMethod.MinMax, "percentile": CalibrationMethod.Percentile,
+             "entropy": CalibrationMethod.Entropy}
+    if name not in table:
+        raise ModelError(f"calibration method {name!r}: allowed {', '.join(table)}")
+    return table[name]
+
+
+def quantize_int8(fp32_path: Path, out_path: Path, frames: list[np.ndarray], method: str = "minmax") -> Path:
+    """fp32 ONNX -> int8 QDQ ONNX (per-channel int8 weights, int8 activations) calibrated on frames."""
+    from onnxruntime.quantization import QuantFormat, QuantType, quantize_static
+    from onnxruntime.quantization.shape_inference import quant_pre_process
+
+    out_path.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        pre = Path(tmp) / "pre.onnx"
+        # dynamic H/W Resize: the symbolic shape pass fails on it (reference section 4)
+        quant_pre_process(str(fp32_path), str(pre), skip_symbolic_shape=True)
+        extra = {"ActivationSymmetric": False, "WeightSymmetric": True}
+        if method == "percentile":
+            extra["CalibPercentile"] = 99.999
+        quantize_static(
+            str(pre), str(out_path), _Reader(frames), quant_format=QuantFormat.QDQ, per_channel=True,
+            activation_type=QuantType.QInt8, weight_type=QuantType.QInt8, calibrate_method=_method(method),
+            extra_options=extra,
+        )
+    return out_path
+
+
+def _epe(pred_nchw: np.ndarray, gt_hw2: np.ndarray) -> float:
+    """Mean EPE px between (1,4,H,W) network output and (H,W,2) ground truth."""
+    return float(np.linalg.norm(pred_nchw[0, :2].transpose(1, 2, 0) - gt_hw2, axis=-1).mean())
+
+
+def score_int8(fp32_path: Path, int8_path: Path, pairs: list[FlowPair]) -> dict[str, float]:
+    """EPE of fp32 and int8 vs ground truth and the int8-vs-fp32 EPE on held-out pairs (px)."""
+    from .export import ort_session, run_onnx
+
+    s32, s8 = ort_session(fp32_path), ort_session(int8_path)
+    e32, e8, d = [], [], []
+    for p in pairs:
+        x = np.concatenate([p.img1, p.img2], 2).transpose(2, 0, 1)[None].astype(np.float32)
+        y32, y8 = run_onnx(s32, x), run_onnx(s8, x)
+        e32.append(_epe(y32, p.flow))
+        e8.append(_epe(y8, p.flow))
+        d.append(_epe(y8, y32[0, :2].transpose(1, 2, 0)))
+    return {"epe_fp32": float(np.mean(e32)), "epe_int8": float(np.mean(e8)), "int8_vs_fp32_px": float(np.mean(d))}
+
+
+def quantize_best(fp32_path: Path, out_path: Path, calib_frames: int = 64, seed: int = 7,
+                  methods: tuple[str, ...] = METHODS, eval_pairs: int = 8) -> dict:
+    """Quantise with each method, keep the lowest-EPE one at out_path; returns scores per method and the choice.
+
+    Ties (EPE within 1%) go to the smaller int8-vs-fp32 deviation, which has far less noise.
+    """
+    if not methods:
+        raise ModelError("no calibration method given")
+    frames = calibration_frames(calib_frames, seed)
+    held_out = generator_pairs(eval_pairs, seed + 1, (176, 240))
+    scores: dict[str, dict[str, float]] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for m in methods:
+            cand = Path(tmp) / f"{m}.onnx"
+            quantize_int8(fp32_path, cand, frames, m)
+            scores[m] = score_int8(fp32_path, cand, held_out)
+        best_epe = min(s["epe_int8"] for s in scores.values())
+        near = [m for m in methods if scores[m]["epe_int8"] <= best_epe * 1.01]
+        best = min(near, key=lambda m: scores[m]["int8_vs_fp32_px"])
+        shutil.copyfile(Path(tmp) / f"{best}.onnx", out_path)
+    return {"method": best, "calib_frames": len(frames), "eval_pairs": eval_pairs, "scores": scores,
+            "size_bytes": out_path.stat().st_size}

@@ -1,0 +1,163 @@
+"""Full-integer TFLite export for LiteRT / EdgeTPU: the same network rebuilt in Keras NHWC from numpy weights.
+
+Why a rebuild instead of an ONNX->TF converter: the network is 19 convs, 4 DepthToSpace, 2 bilinear resizes
+and adds, so a direct Keras graph is short, exact (verified against the fp32 ONNX) and needs only
+tensorflow-cpu at export time (a [train]-time tool, never a runtime dependency). Porting details handled here:
+- stride-2 convs: TF "same" pads asymmetrically; torch pads k//2 on both sides -> explicit ZeroPadding2D.
+- PixelShuffle is DepthToSpace CRD; TF's depth_to_space is DCR -> the conv's output channels are permuted.
+- bilinear x2 with half-pixel centres (UpSampling2D bilinear == torch align_corners=False).
+Fixed shape (4,176,240,6) NHWC uint8 in (raw 0-255, scale 1, zero point 0), (4,176,240,4) int8 out.
+EdgeTPU: `edgetpu_compiler -s models/edgeflownet-int8.tflite` (not runnable here; see the model card).
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from ..types import ModelError
+
+SHAPE_NHWC = (4, 176, 240, 6)
+_STRIDE2 = ("enc1", "enc2", "enc3", "enc4")
+_UPCONVS = ("up3.conv", "up2.conv", "up1.conv", "up0.conv")
+
+
+def _tf():
+    try:
+        import tensorflow as tf
+    except ModuleNotFoundError:
+        raise ModelError("TFLite export needs tensorflow-cpu at export time: pip install tensorflow-cpu "
+                         "(or pass --no-tflite)") from None
+    return tf
+
+
+def _kernel(w: dict[str, np.ndarray], name: str) -> tuple[np.ndarray, np.ndarray]:
+    """torch (O,I,kh,kw) conv weight -> TF (kh,kw,I,O) kernel and bias; DCR channel order for upconvs."""
+    k = w[f"{name}.weight"].transpose(2, 3, 1, 0)
+    b = w[f"{name}.bias"]
+    if name in _UPCONVS:
+        c = k.shape[-1] // 4
+        perm = [ch * 4 + r for r in range(4) for ch in range(c)]  # torch o = c*4 + r  ->  TF o = r*C + c
+        k, b = k[..., perm], b[perm]
+    return np.ascontiguousarray(k), np.ascontiguousarray(b)
+
+
+def build_keras(w: dict[str, np.ndarray], shape_nhwc: tuple[int, int, int, int] = SHAPE_NHWC):
+    """Keras model (B,H,W,6) float 0-255 -> (B,H,W,4) px mirroring ExportWrapper.forward."""
+    tf = _tf()
+    keras = tf.keras
+    L = keras.layers
+    convs: list[tuple[object, str]] = []
+
+    def conv(x, name: str, relu: bool = False):
+        k, _ = _kernel(w, name)
+        stride = 2 if name in _STRIDE2 else 1
+        if stride == 2:
+            x = L.ZeroPadding2D(k.shape[0] // 2)(x)
+        layer = L.Conv2D(k.shape[-1], k.shape[0], strides=stride, padding="valid" if stride == 2 else "same",
+                         activation="relu" if relu else None, name=name.replace(".", "_"))
+        convs.append((layer, name))
+        return layer(x)
+
+    def res(x, name: str):
+        y = conv(conv(x, f"{name}.conv1", relu=True), f"{name}.conv2")
+        return L.ReLU()(L.Add()([x, y]))
+
+    def up(x, name: str):
+        y = conv(x, f"{name}.conv")
+        return L.ReLU()(L.Lambda(lambda t: tf.nn.depth_to_space(t, 2))(y))
+
+    inp = keras.Input(batch_shape=shape_nhwc, name="frames")
+    x = conv(inp, "enc1", relu=True)
+    x = conv(x, "enc2", relu=True)
+    x = res(x, "res2")
+    x = res(conv(x, "enc3", relu=True), "res3")
+    x = res(conv(x, "enc4", relu=True), "res4")
+    x = res(up(x, "up3"), "dres3")
+    t4 = up(x, "up2")
+    out1 = conv(t4, "head1")
+    t2 = up(t4, "up1")
+    bil = lambda: L.UpSampling2D(2, interpolation="bilinear")  # noqa: E731
+    out2 = L.Add()([bil()(out1), conv(t2, "head2")])
+    t1 = up(t2, "up0")
+    out = L.Add(name="flow_unc")([bil()(out2), conv(t1, "head3")])
+    model = keras.Model(inp, out)
+    for layer, name in convs:
+        layer.set_weights(list(_kernel(w, name)))
+    return model
+
+
+def _representative(frames_nchw: list[np.ndarray], batch: int):
+    """Generator of [(batch,H,W,6) float32] for the converter; the first holds exact 0 and 255 pixels."""
+    stacks = [f[0].transpose(1, 2, 0) for f in frames_nchw]
+    stacks[0] = stacks[0].copy()
+    stacks[0][0, 0, :], stacks[0][0, 1, :] = 0.0, 255.0  # pins the uint8 input to scale 1, zero point 0
+
+    def gen():
+        for i in range(0, len(stacks) - batch + 1, batch):
+            yield [np.stack(stacks[i : i + batch]).astype(np.float32)]
+
+    return gen
+
+
+def to_tflite(model, frames_nchw: list[np.ndarray], path: Path, batch: int = SHAPE_NHWC[0]) -> Path:
+    """Full-integer conversion (int8 weights and activations, uint8 input, int8 output) -> path."""
+    tf = _tf()
+    if len(frames_nchw) < batch:
+        raise ModelError(f"TFLite calibration needs >= {batch} frames, got {len(frames_nchw)}")
+    conv = tf.lite.TFLiteConverter.from_keras_model(model)
+    conv.optimizations = [tf.lite.Optimize.DEFAULT]
+    conv.representative_dataset = _representative(frames_nchw, batch)
+    conv.target_spec.supported_ops = [tf.lite.OpsSet.TFLITE_BUILTINS_INT8]
+    conv.inference_input_type = tf.uint8
+    conv.inference_output_type = tf.int8
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_bytes(conv.convert())
+    return path
+
+
+def run_tflite(path: Path, batch_nhwc_u8: np.ndarray, threads: int = 2) -> np.ndarray:
+    """(4,176,240,6) u8 -> (4,176,240,4) float32 through the TFLite interpreter, dequantised with its params."""
+    try:
+        from ai_edge_litert.interpreter import Interpreter
+    except ModuleNotFoundError:
+        Interpreter = _tf().lite.Interpreter
+    it = Interpreter(model_path=str(path), num_threads=threads)
+    it.allocate_tensors()
+    inp, out = it.get_input_details()[0], it.get_output_details()[0]
+    s_in, z_in = inp["quantization"]
+    x = batch_nhwc_u8.astype(np.float32)
+    if s_in:
+        x = np.round(x / s_in + z_in)
+    it.set_tensor(inp["index"], np.clip(x, np.iinfo(inp["dtype"]).min, np.iinfo(inp["dtype"]).max).astype(inp["dtype"]))
+    it.invoke()
+    y = it.get_tensor(out["index"])
+    s_out, z_out = out["quantization"]
+    return (y.astype(np.float32) - z_out) * s_out if s_out else y.astype(np.float32)
+
+
+def convert_tflite(weights: dict[str, np.ndarray], path: Path, calib_frames: int = 64, seed: int = 7,
+                   fp32_onnx: Path | None = None) -> dict:
+    """Build, check the float Keras graph against the fp32 ONNX, convert to full-int8, score it; report dict."""
+    from .quantize import calibration_frames, generator_pairs
+
+    model = build_keras(weights)
+    frames = calibration_frames(max(calib_frames, SHAPE_NHWC[0]), seed, SHAPE_NHWC[1:3])
+    pairs = generator_pairs(SHAPE_NHWC[0], seed + 1, SHAPE_NHWC[1:3])
+    x_u8 = np.stack([np.concatenate([p.img1, p.img2], 2) for p in pairs])
+    report: dict = {"shape_in": list(SHAPE_NHWC)}
+    if fp32_onnx is not None:
+        from .export import ort_session, run_onnx
+
+        ref = run_onnx(ort_session(fp32_onnx), x_u8.transpose(0, 3, 1, 2).astype(np.float32)).transpose(0, 2, 3, 1)
+        keras_out = np.asarray(model(x_u8.astype(np.float32)))
+        report["keras_vs_onnx_max_abs_px"] = float(np.abs(keras_out - ref).max())
+    to_tflite(model, frames, path)
+    y = run_tflite(path, x_u8)
+    gt = np.stack([p.flow for p in pairs])
+    report["epe_int8"] = float(np.linalg.norm(y[..., :2] - gt, axis=-1).mean())
+    if fp32_onnx is not None:
+        report["epe_fp32"] = float(np.linalg.norm(ref[..., :2] - gt, axis=-1).mean())
+        report["int8_vs_fp32_px"] = float(np.linalg.norm(y[..., :2] - ref[..., :2], axis=-1).mean())
+    report["size_bytes"] = path.stat().st_size
+    return report

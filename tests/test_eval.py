@@ -1,0 +1,116 @@
+"""`efn-pilot eval`: real onnxruntime sessions on a tiny exported model, real OpenCV DIS, real dataset files."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from efn_pilot import cli, evaluate
+from efn_pilot.flow import endpoint_error
+from efn_pilot.model.datasets import detect_datasets, write_kitti_flow
+
+DEV = Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "flow-dev"
+
+
+@pytest.fixture(scope="module")
+def models_dir(tmp_path_factory) -> Path:
+    """fp32 + int8 ONNX of a random width-8 EdgeFlowNet under the shipped file names."""
+    torch = pytest.importorskip("torch", reason="making the tiny test model needs torch")
+    from efn_pilot.model.export import FP32_NAME, INT8_NAME, export_onnx
+    from efn_pilot.model.network import EdgeFlowNet, NetworkSpec
+    from efn_pilot.model.quantize import quantize_int8, calibration_frames
+
+    d = tmp_path_factory.mktemp("models")
+    torch.manual_seed(0)
+    net = EdgeFlowNet(NetworkSpec(width=8)).eval()
+    with torch.no_grad():
+        for head in (net.head1, net.head2, net.head3):
+            head.weight.mul_(30.0)
+    export_onnx(net, d / FP32_NAME)
+    quantize_int8(d / FP32_NAME, d / INT8_NAME, calibration_frames(2, 0))
+    return d
+
+
+def _kitti_shift_tree(root: Path, dx: int = 3, dy: int = -2, h: int = 160, w: int = 224) -> None:
+    """A KITTI-2015 tree with one pair: a smooth texture translated by (dx, dy) px, exact flow, all valid."""
+    rng = np.random.default_rng(4)
+    big = cv2.GaussianBlur(rng.integers(0, 256, (h + 40, w + 40, 3)).astype(np.float32), (0, 0), 2.0)
+    big = cv2.normalize(big, None, 0, 255, cv2.NORM_MINMAX).astype(np.uint8)
+    y0 = x0 = 20
+    img1 = big[y0 : y0 + h, x0 : x0 + w]
+    img2 = big[y0 - dy : y0 - dy + h, x0 - dx : x0 - dx + w]  # img2(p + d) = img1(p): flow = d
+    base = root / "training"
+    (base / "image_2").mkdir(parents=True)
+    (base / "flow_occ").mkdir()
+    cv2.imwrite(str(base / "image_2" / "000000_10.png"), img1)
+    cv2.imwrite(str(base / "image_2" / "000000_11.png"), img2)
+    flow = np.broadcast_to(np.array([dx, dy], np.float32), (h, w, 2))
+    write_kitti_flow(base / "flow_occ" / "000000_10.png", flow, np.ones((h, w), bool))
+
+
+def test_eval_on_a_kitti_tree_scores_dis_and_network_configs(tmp_path: Path, models_dir: Path) -> None:
+    _kitti_shift_tree(tmp_path / "kitti")
+    configs, skipped = evaluate.default_configs(models_dir)
+    assert not skipped
+    names = [c.name for c in configs]
+    assert names == ["fp32-full", "fp32-2x2+0", "fp32-2x2+16", "fp32-2x2+32", "fp32-2x2+64", "int8-full",
+                     "int8-2x2+0", "int8-2x2+16", "int8-2x2+32", "int8-2x2+64", "dis-fast", "dis-medium"]
+    rep = evaluate.evaluate(detect_datasets(tmp_path / "kitti"), configs, log=lambda s: None)
+    d = rep["datasets"]["KITTI-2015"]
+    assert d["pairs"] == 1 and len(rep["pairs"]) == 1
+    assert d["epe"]["dis-medium"] < 1.0 < np.hypot(3, 2)  # DIS finds the shift; zero flow would score 3.6
+    assert d["ratio_to_dis_medium"]["dis-medium"] == pytest.approx(1.0)
+    assert d["epe"]["fp32-full"] != d["epe"]["fp32-2x2+0"]  # chunking really changes what the network sees
+    rel = d["int8_vs_fp32_rel"]["2x2+32"]
+    assert rel == pytest.approx((d["epe"]["int8-2x2+32"] - d["epe"]["fp32-2x2+32"]) / d["epe"]["fp32-2x2+32"])
+    assert all(v > 0 for v in d["fps"].values())
+    table = evaluate.format_table(rep)
+    assert "int8-2x2+64" in table and "KITTI-2015" in table
+
+
+def test_overlap_too_large_for_a_small_image_gives_nan_not_a_crash(tmp_path: Path, models_dir: Path) -> None:
+    _kitti_shift_tree(tmp_path, h=96, w=128)  # 2x2 cores of 48 px cannot carry a 64 px overlap
+    cfgs = [evaluate.EvalConfig("fp32-2x2+64", "onnx", str(models_dir / "edgeflownet-fp32.onnx"), "2x2", 64),
+            evaluate.EvalConfig("fp32-2x2+16", "onnx", str(models_dir / "edgeflownet-fp32.onnx"), "2x2", 16)]
+    rep = evaluate.evaluate(detect_datasets(tmp_path), cfgs, log=lambda s: None)
+    epe = rep["datasets"]["KITTI-2015"]["epe"]
+    assert np.isnan(epe["fp32-2x2+64"]) and np.isfinite(epe["fp32-2x2+16"])
+    assert "overlap" in rep["pairs"][0]["unsupported"]["fp32-2x2+64"]
+
+
+def test_missing_models_are_skipped_and_dis_still_runs(tmp_path: Path) -> None:
+    _kitti_shift_tree(tmp_path / "kitti")
+    out = tmp_path / "r.json"
+    assert evaluate.main(["--data", str(tmp_path), "--models-dir", str(tmp_path / "none"),
+                          "--report", str(out)]) == 0
+    rep = json.loads(out.read_text())
+    assert [c["name"] for c in rep["configs"]] == ["dis-fast", "dis-medium"]
+    assert "fp32-full" in rep["skipped"] and "int8-2x2+64" in rep["skipped"]
+    assert rep["datasets"]["KITTI-2015"]["int8_vs_fp32_rel"] == {}
+
+
+@pytest.mark.skipif(not (DEV / "pairs.csv").is_file(), reason="shared dev flow set (../shared/data/flow-dev) absent")
+def test_eval_cli_on_dev_pairs_writes_the_report(tmp_path: Path, models_dir: Path) -> None:
+    out = tmp_path / "eval.json"
+    rc = cli.main(["eval", "--data", str(DEV), "--models-dir", str(models_dir), "--quick", "--max-pairs", "1",
+                   "--report", str(out)])
+    assert rc == 0
+    rep = json.loads(out.read_text())
+    assert {"FlyingChairs", "Middlebury", "Yosemite"} <= set(rep["datasets"])
+    assert {c["name"] for c in rep["configs"]} >= {"fp32-full", "int8-2x2+32", "dis-fast", "dis-medium"}
+    first = next(p for p in rep["pairs"] if p["dataset"] == "FlyingChairs")
+    sample = detect_datasets(DEV)[0].samples[0].load()
+    dis = cv2.DISOpticalFlow_create(cv2.DISOPTICAL_FLOW_PRESET_MEDIUM)
+    grey = [cv2.cvtColor(im, cv2.COLOR_BGR2GRAY) for im in (sample.img1, sample.img2)]
+    expect = endpoint_error(dis.calc(grey[0], grey[1], None), sample.flow, sample.valid)
+    assert first["epe"]["dis-medium"] == pytest.approx(expect, rel=1e-6)
+    assert all(np.isfinite(v) for p in rep["pairs"] for v in p["epe"].values())
+
+
+def test_bad_data_path_is_a_one_line_error(tmp_path: Path, capsys) -> None:
+    assert cli.main(["eval", "--data", str(tmp_path / "nowhere")]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "nowhere" in err[0] and "no such file" in err[0]

@@ -1,0 +1,121 @@
+"""Export: a random small EdgeFlowNet -> fp32 ONNX (== torch), int8 QDQ (agreed I/O), TFLite, model card."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+torch = pytest.importorskip("torch", reason="export needs the [train] extra (torch)")
+onnx = pytest.importorskip("onnx", reason="export needs onnx")
+
+from efn_pilot.backends import OnnxBackend  # noqa: E402
+from efn_pilot.model import export  # noqa: E402
+from efn_pilot.model.network import EdgeFlowNet, NetworkSpec  # noqa: E402
+from efn_pilot.model.quantize import quantize_best  # noqa: E402
+from efn_pilot.model.train import save_checkpoint  # noqa: E402
+from efn_pilot.types import ModelError  # noqa: E402
+
+
+def small_net(seed: int = 0) -> EdgeFlowNet:
+    """Random width-8 net with heads scaled up so outputs are several px (a zero output would hide bugs)."""
+    torch.manual_seed(seed)
+    net = EdgeFlowNet(NetworkSpec(width=8)).eval()
+    with torch.no_grad():
+        for head in (net.head1, net.head2, net.head3):
+            head.weight.mul_(30.0)
+            head.bias.uniform_(-1.0, 1.0)
+    return net
+
+
+@pytest.fixture(scope="module")
+def exported(tmp_path_factory) -> tuple[EdgeFlowNet, Path, Path, dict]:
+    d = tmp_path_factory.mktemp("export")
+    net = small_net()
+    fp32 = export.export_onnx(net, d / "fp32.onnx")
+    info = quantize_best(fp32, d / "int8.onnx", calib_frames=4, methods=("minmax",), eval_pairs=1)
+    return net, fp32, d / "int8.onnx", info
+
+
+def test_fp32_onnx_matches_torch_at_dynamic_shapes(exported) -> None:
+    net, fp32, _, _ = exported
+    for n, hw in ((2, (176, 240)), (1, (64, 96))):
+        x = np.random.default_rng(n).uniform(0, 255, (n, 6, *hw)).astype(np.float32)
+        ref = export.torch_reference(net, x)
+        assert np.abs(ref[:, :2]).mean() > 0.5  # the check is not comparing zeros
+        assert export.verify_fp32(net, fp32, x) < 1e-3
+
+
+def test_fp32_graph_has_crd_depth_to_space_and_no_conv_transpose(exported) -> None:
+    ops = export.graph_summary(exported[1])
+    assert ops["DepthToSpace"] == 4 and "ConvTranspose" not in ops
+    model = onnx.load(str(exported[1]))
+    assert model.opset_import[0].version == export.OPSET
+    dims = [d.dim_param or d.dim_value for d in model.graph.input[0].type.tensor_type.shape.dim]
+    assert dims[1] == 6 and all(isinstance(v, str) for v in (dims[0], dims[2], dims[3]))
+
+
+def test_int8_is_qdq_runs_with_agreed_io_and_tracks_fp32(exported) -> None:
+    _, fp32, int8, info = exported
+    ops = export.graph_summary(int8)
+    assert ops["QuantizeLinear"] > 10 and ops["DequantizeLinear"] > 10
+    assert info["method"] == "minmax" and info["size_bytes"] == int8.stat().st_size
+    backend = OnnxBackend(int8, threads=1)  # the runtime's own loader checks frames / flow_unc
+    batch = np.random.default_rng(5).integers(0, 256, (4, 176, 240, 6), dtype=np.uint8)
+    flow8, unc8 = backend.infer(batch)
+    flow32, _ = OnnxBackend(fp32, threads=1).infer(batch)
+    assert flow8.shape == (4, 176, 240, 2) and unc8.shape == (4, 176, 240, 2) and (unc8 > 0).all()
+    rel_rms = np.sqrt(np.mean((flow8 - flow32) ** 2)) / np.sqrt(np.mean(flow32**2))
+    assert rel_rms < 0.35, rel_rms
+
+
+def test_graph_summary_rejects_conv_transpose(tmp_path: Path) -> None:
+    from onnx import TensorProto, helper, numpy_helper
+
+    w = numpy_helper.from_array(np.zeros((6, 4, 2, 2), np.float32), "w")
+    node = helper.make_node("ConvTranspose", ["frames", "w"], ["flow_unc"], strides=[2, 2])
+    g = helper.make_graph([node], "g", [helper.make_tensor_value_info("frames", TensorProto.FLOAT, [1, 6, 4, 4])],
+                          [helper.make_tensor_value_info("flow_unc", TensorProto.FLOAT, [1, 4, 8, 8])], [w])
+    onnx.save(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)]), str(tmp_path / "ct.onnx"))
+    with pytest.raises(ModelError, match="ConvTranspose"):
+        export.graph_summary(tmp_path / "ct.onnx")
+
+
+def test_tflite_full_integer_matches_the_onnx_graph(exported, tmp_path: Path) -> None:
+    pytest.importorskip("tensorflow", reason="TFLite export needs tensorflow-cpu (export-time tool only)")
+    from efn_pilot.model.tflite_export import convert_tflite, run_tflite
+
+    net, fp32, _, _ = exported
+    path = tmp_path / "m.tflite"
+    rep = convert_tflite(export.weights_nhwc(net), path, calib_frames=4, fp32_onnx=fp32)
+    assert rep["keras_vs_onnx_max_abs_px"] < 1e-3  # padding, DepthToSpace order and resize ported exactly
+    import tensorflow as tf
+
+    it = tf.lite.Interpreter(model_path=str(path))
+    inp, out = it.get_input_details()[0], it.get_output_details()[0]
+    assert tuple(inp["shape"]) == (4, 176, 240, 6) and inp["dtype"] == np.uint8
+    assert inp["quantization"] == (1.0, 0) and out["dtype"] == np.int8 and tuple(out["shape"]) == (4, 176, 240, 4)
+    batch = np.random.default_rng(2).integers(0, 256, (4, 176, 240, 6), dtype=np.uint8)
+    y = run_tflite(path, batch)
+    ref = export.run_onnx(export.ort_session(fp32), batch.transpose(0, 3, 1, 2).astype(np.float32))
+    ref = ref.transpose(0, 2, 3, 1)
+    assert np.sqrt(np.mean((y - ref) ** 2)) / np.sqrt(np.mean(ref**2)) < 0.35
+
+
+def test_export_cli_writes_models_and_card(tmp_path: Path) -> None:
+    ckpt = tmp_path / "ckpt.pt"
+    save_checkpoint(ckpt, small_net(1), None, step=12, samples=96, half=True)
+    out = tmp_path / "models"
+    rc = export.main(["--checkpoint", str(ckpt), "--out-dir", str(out), "--calib-frames", "4",
+                      "--methods", "minmax", "--no-tflite", "--report", str(tmp_path / "r.json")])
+    assert rc == 0
+    assert (out / export.FP32_NAME).is_file() and (out / export.INT8_NAME).is_file()
+    card = yaml.safe_load((out / export.CARD_NAME).read_text())
+    assert card["training"]["step"] == 12 and card["training"]["samples"] == 96
+    assert card["quantisation"]["calibration"]["method"] == "minmax"
+    assert "edgetpu_compiler -s" in card["edgetpu"]["command"]
+    assert any("PixelShuffle" in d for d in card["network_deviations"])
+    assert card["measured"]["fp32_onnx_vs_torch_max_abs_px"] < 1e-2  # fp16 checkpoint, fp32 graph
+    with pytest.raises(ModelError, match="checkpoint not found"):
+        export.main(["--checkpoint", str(tmp_path / "nope.pt"), "--out-dir", str(out)])
