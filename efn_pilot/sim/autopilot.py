@@ -57,6 +57,18 @@ class AcceptedSetpoint:
 
 
 @dataclass(frozen=True)
+class PeerHeartbeat:
+    """A HEARTBEAT heard from the companion/GCS side: time (s, sim clock), ids, MAV_TYPE, MAV_AUTOPILOT, MAV_STATE."""
+
+    time_s: float
+    sysid: int
+    compid: int
+    mav_type: int
+    autopilot: int
+    system_status: int
+
+
+@dataclass(frozen=True)
 class GuidedTarget:
     """Current GUIDED target in NED: position (m), velocity (m/s), accel (m/s^2) each optional, yaw / yaw rate."""
 
@@ -129,6 +141,8 @@ class SimArduCopter:
         self.accepted: list[AcceptedSetpoint] = []
         self.rejected: list[str] = []
         self.commands: list[tuple[int, tuple[float, ...]]] = []
+        self.statustexts: list[tuple[int, str]] = []  # (severity, text) received
+        self.peer_heartbeat: Optional[PeerHeartbeat] = None  # newest HEARTBEAT from a companion / GCS
         self.guid_timeouts = 0
         self.bad_packets = 0
         self.telemetry_sent = 0
@@ -147,6 +161,11 @@ class SimArduCopter:
         """The GUIDED target in force now (NED)."""
         with self._lock:
             return self._target
+
+    @property
+    def peer_url(self) -> str:
+        """The "udpout:HOST:PORT" a Commander uses to reach this endpoint."""
+        return "udpout:" + self.url_bind[len("udpin:"):]
 
     @property
     def time_s(self) -> float:
@@ -233,6 +252,12 @@ class SimArduCopter:
             self._on_command(msg)
         elif kind == "SET_POSITION_TARGET_LOCAL_NED" and msg.target_system == self.sysid:
             self._on_setpoint(msg)
+        elif kind == "HEARTBEAT":
+            self.peer_heartbeat = PeerHeartbeat(self._clock(), msg.get_srcSystem(), msg.get_srcComponent(),
+                                                int(msg.type), int(msg.autopilot), int(msg.system_status))
+        elif kind == "STATUSTEXT":
+            text = msg.text if isinstance(msg.text, str) else bytes(msg.text).decode("utf-8", "replace")
+            self.statustexts.append((int(msg.severity), text.rstrip("\x00")))
 
     def _ack(self, command: int, result: int) -> None:
         self._send(lambda m: m.command_ack_send(command, result))
@@ -290,8 +315,10 @@ class SimArduCopter:
         self._target = self._hold_here()  # entering GUIDED (or a hold mode) holds the current position
 
     def _hold_here(self) -> GuidedTarget:
+        """Hold at the stopping point (position + velocity / P gain), so the stop does not overshoot and return."""
         st = self.dynamics.state
-        return GuidedTarget(pos_ned_m=tuple(float(v) for v in st.pos_ned_m))  # type: ignore[arg-type]
+        stop = st.pos_ned_m + st.vel_ned_m_s / POS_P_PER_S
+        return GuidedTarget(pos_ned_m=tuple(float(v) for v in stop))  # type: ignore[arg-type]
 
     def _stop_vehicle(self, reason: str) -> None:
         self.rejected.append(reason)
