@@ -19,7 +19,6 @@ import numpy as np
 
 from .backends import DEFAULT_ONNX, DEFAULT_ONNX_FP32, DEFAULT_TFLITE, DisBackend, OnnxBackend, TfliteBackend
 from .backends import litert_available, resolve_model_path
-from .backends.dis_backend import DIS_PRESETS
 from .chunker import ChunkLayout
 from .estimator import FlowEstimator
 from .types import Backend, ConfigError, EfnError, ModelError

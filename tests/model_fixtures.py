@@ -90,6 +90,31 @@ def corrupt_file(path: Path) -> Path:
     return path
 
 
+def qdq_int8_model(src: Path, dst: Path, seed: int = 0, hw: tuple[int, int] = (32, 48)) -> Path:
+    """onnxruntime static QDQ int8 (per-channel weights) of an fp32 model, calibrated on random frames."""
+    import logging
+
+    from onnxruntime.quantization import CalibrationDataReader, QuantFormat, QuantType, quantize_static
+
+    class _Frames(CalibrationDataReader):
+        def __init__(self) -> None:
+            rng = np.random.default_rng(seed)
+            self._it = iter([{"frames": rng.integers(0, 256, (1, 6, *hw)).astype(np.float32)} for _ in range(4)])
+
+        def get_next(self):
+            return next(self._it, None)
+
+    root = logging.getLogger()
+    level = root.level
+    root.setLevel(logging.ERROR)  # quantize_static warns about pre-processing on the root logger
+    try:
+        quantize_static(str(src), str(dst), _Frames(), quant_format=QuantFormat.QDQ, per_channel=True,
+                        activation_type=QuantType.QInt8, weight_type=QuantType.QInt8)
+    finally:
+        root.setLevel(level)
+    return Path(dst)
+
+
 # ---------------------------------------------------------------- TFLite (needs ai_edge_litert's schema)
 
 def tflite_pointwise_model(path: Path, seed: int = 0, shape: tuple[int, int, int] = (4, 176, 240),

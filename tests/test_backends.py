@@ -13,8 +13,8 @@ from efn_pilot.estimator import FlowEstimator, NetworkPerception, PerceptionPara
 from efn_pilot.flow import FlowField, Intrinsics
 from efn_pilot.types import BackendError, ConfigError, Frame, ModelError, SourceError
 
-from model_fixtures import (corrupt_file, pointwise_model, pointwise_reference, tflite_pointwise_model,
-                            wrong_io_model)
+from model_fixtures import (corrupt_file, pointwise_model, pointwise_reference, qdq_int8_model, spatial_model,
+                            tflite_pointwise_model, wrong_io_model)
 
 needs_litert = pytest.mark.skipif(not litert_available(), reason="ai-edge-litert not installed (optional extra)")
 
@@ -40,6 +40,16 @@ def test_onnx_outputs_flow_and_softplus_unc(tmp_path, batch):
     np.testing.assert_allclose(flow, ref[..., :2], atol=1e-4)
     np.testing.assert_allclose(unc, _softplus(ref[..., 2:]), rtol=1e-5, atol=1e-5)
     assert (unc > 0).all()
+
+
+def test_onnx_runs_qdq_int8_close_to_fp32(tmp_path, batch):
+    """The shipped int8 format (QDQ): same I/O, output within int8 quantisation error of fp32."""
+    fp32 = spatial_model(tmp_path / "fp32.onnx", seed=3)
+    int8 = qdq_int8_model(fp32, tmp_path / "int8.onnx")
+    f32, _ = OnnxBackend(fp32, 1).infer(batch)
+    f8, u8 = OnnxBackend(int8, 1).infer(batch)
+    rel_rms = np.sqrt(np.mean((f8 - f32) ** 2) / np.mean(f32 ** 2))
+    assert 0 < rel_rms < 0.05 and f8.shape == u8.shape == f32.shape
 
 
 def test_onnx_model_errors_name_file_and_problem(tmp_path):
