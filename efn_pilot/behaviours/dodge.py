@@ -155,7 +155,7 @@ class DodgeBehaviour:
         if cf is not None:
             self.governor.observe(perception_latency_s(cf, now))
             flow_t, _ = self.derotator.apply(cf.flow_px, cf.intrinsics, cf.dt_s, state)
-            obs = detect_obstacle(cf, flow_t, p) if self.state == DodgeState.WATCH else None
+            obs = detect_obstacle(cf, flow_t, p)  # every frame: debug and detection-rate metrics need it
         if self.state == DodgeState.WATCH and cf is not None:
             self._watch(obs, cf, now)
         elif self.state == DodgeState.DODGE and now - self._entered_s >= p.dodge_s:
