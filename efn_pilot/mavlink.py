@@ -5,49 +5,28 @@ SET_POSITION_TARGET_LOCAL_NED in BODY_NED at setpoint_rate_hz while the vehicle 
 is still valid, STATUSTEXT, COMMAND_LONG. In (one reader thread): HEARTBEAT, ATTITUDE, LOCAL_POSITION_NED,
 COMMAND_ACK -> VehicleState stamped by the injected clock. Link loss = no vehicle heartbeat for vehicle_timeout_s.
 
-type_mask (POSITION_TARGET_TYPEMASK; ArduCopter ignores a whole group when any of its bits is set):
-  bits 0-2 pos 0x007, 3-5 vel 0x038, 6-8 accel 0x1C0, 9 force 0x200, 10 yaw 0x400, 11 yaw rate 0x800.
-  velocity only          = pos|acc|yaw|yaw_rate = 0x007|0x1C0|0x400|0x800 = 3527 (0x0DC7)
-  velocity + yaw rate    = pos|acc|yaw          = 0x007|0x1C0|0x400       = 1479 (0x05C7)
-  acceleration only      = pos|vel|yaw|yaw_rate = 0x007|0x038|0x400|0x800 = 3135 (0x0C3F)
-  acceleration + yaw rate= pos|vel|yaw          = 0x007|0x038|0x400       = 1087 (0x043F)
-  velocity + accel ff    = pos|yaw|yaw_rate     = 0x007|0x400|0x800       = 3079 (0x0C07)
-  velocity + accel + yaw rate = pos|yaw         = 0x007|0x400             = 1031 (0x0407)
-All six are valid in ArduCopter 4.x (pos ignored; vel and/or accel used; yaw rate used when its bit is clear).
+type_mask values and their bit arithmetic: see efn_pilot.mavlink_link (MASK_*, type_mask_for).
 """
 from __future__ import annotations
 
 import math
+import os
 import threading
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Optional
 
-from . import mavlink_link
-from .mavlink_link import MavConnection, TlogWriter, mavlink
-from .params_schema import param
-from .types import Clock, Command, ConfigError, LinkError, VehicleState
+os.environ["MAVLINK20"] = "1"  # before pymavlink's mavutil is first imported (via mavlink_link): signing needs v2
+from . import mavlink_link  # noqa: E402
+from .mavlink_link import (MASK_ACCEL, MASK_ACCEL_YAW_RATE, MASK_VELOCITY, MASK_VELOCITY_ACCEL,  # noqa: F401,E402
+                           MASK_VELOCITY_ACCEL_YAW_RATE, MASK_VELOCITY_YAW_RATE, VALID_MASKS, COPTER_MODE_GUIDED,
+                           MavConnection, TlogWriter, apply_telemetry, mavlink, type_mask_for)
+from .params_schema import param  # noqa: E402
+from .types import Clock, Command, ConfigError, LinkError, VehicleState  # noqa: E402
 
-MASK_POS_IGNORE = 0x007
-MASK_VEL_IGNORE = 0x038
-MASK_ACC_IGNORE = 0x1C0
-MASK_FORCE_SET = 0x200
-MASK_YAW_IGNORE = 0x400
-MASK_YAW_RATE_IGNORE = 0x800
-MASK_VELOCITY = 3527
-MASK_VELOCITY_YAW_RATE = 1479
-MASK_ACCEL = 3135
-MASK_ACCEL_YAW_RATE = 1087
-MASK_VELOCITY_ACCEL = 3079
-MASK_VELOCITY_ACCEL_YAW_RATE = 1031
-VALID_MASKS = frozenset({MASK_VELOCITY, MASK_VELOCITY_YAW_RATE, MASK_ACCEL, MASK_ACCEL_YAW_RATE,
-                         MASK_VELOCITY_ACCEL, MASK_VELOCITY_ACCEL_YAW_RATE})
-
-COPTER_MODE_GUIDED = 4
 COPTER_MODE_BRAKE = 17
 COPTER_MODE_LAND = 9
-MAV_STATE_ACTIVE = 4
 INTERVAL_RETRY_S = 2.0  # re-request telemetry streams when none arrived this long after asking
 
 
@@ -80,21 +59,6 @@ class MavlinkParams:
     ack_timeout_s: float = param(3.0, "how long to wait for a COMMAND_ACK", "s", 0.1, 30.0)
 
 
-def type_mask_for(cmd: Command) -> int:
-    """Command -> SET_POSITION_TARGET_LOCAL_NED type_mask (one of VALID_MASKS); ValueError when nothing is set."""
-    mask = MASK_POS_IGNORE | MASK_YAW_IGNORE
-    if cmd.velocity_frd_m_s is None and cmd.accel_frd_m_s2 is None:
-        raise ValueError("command has neither velocity nor acceleration")
-    if cmd.velocity_frd_m_s is None:
-        mask |= MASK_VEL_IGNORE
-    if cmd.accel_frd_m_s2 is None:
-        mask |= MASK_ACC_IGNORE
-    if cmd.yaw_rate_rad_s is None:
-        mask |= MASK_YAW_RATE_IGNORE
-    assert mask in VALID_MASKS, mask
-    return mask
-
-
 def _vec3(v: Optional[tuple[float, float, float]]) -> tuple[float, float, float]:
     return (0.0, 0.0, 0.0) if v is None else (float(v[0]), float(v[1]), float(v[2]))
 
@@ -104,6 +68,9 @@ class Commander:
 
     def __init__(self, params: MavlinkParams, clock: Clock, tlog_path: str | Path | None = None,
                  wall_clock: Callable[[], float] = time.time) -> None:
+        for name in ("setpoint_rate_hz", "heartbeat_hz", "telemetry_rate_hz", "vehicle_timeout_s", "ack_timeout_s"):
+            if not getattr(params, name) > 0:
+                raise ConfigError(f"mavlink.{name} = {getattr(params, name)!r}: must be > 0")
         self.params = params
         self._clock = clock
         self._tlog_path = tlog_path
@@ -141,12 +108,19 @@ class Commander:
         if self._conn is not None:
             return
         p = self.params
-        conn = mavlink_link.open_connection(p.url, p.source_system, p.source_component)
-        if p.signing_key_file:
-            mavlink_link.setup_signing(conn, mavlink_link.load_signing_key(p.signing_key_file), p.allow_unsigned_in)
-        if self._tlog_path is not None:
-            self._tlog = TlogWriter(self._tlog_path, self._wall_clock)
-            conn.mav.set_send_callback(self._tlog.write_msg)
+        key = mavlink_link.load_signing_key(p.signing_key_file) if p.signing_key_file else None
+        tlog = TlogWriter(self._tlog_path, self._wall_clock) if self._tlog_path is not None else None
+        try:
+            conn = mavlink_link.open_connection(p.url, p.source_system, p.source_component)
+        except LinkError:
+            if tlog is not None:
+                tlog.close()
+            raise
+        if key is not None:
+            mavlink_link.setup_signing(conn, key, p.allow_unsigned_in)
+        if tlog is not None:
+            conn.mav.set_send_callback(tlog.write_msg)
+        self._tlog = tlog
         self._conn = conn
         self._stop.clear()
         self._reader = threading.Thread(target=self._read_loop, name="efn-mavlink-reader", daemon=True)
@@ -181,6 +155,11 @@ class Commander:
         last = self._last_vehicle_hb_s
         return last is not None and self._clock() - last <= self.params.vehicle_timeout_s
 
+    def link_age_s(self) -> float:
+        """Seconds since the vehicle's last HEARTBEAT by the injected clock (inf before the first one)."""
+        last = self._last_vehicle_hb_s
+        return math.inf if last is None else max(self._clock() - last, 0.0)
+
     def wait_vehicle(self, timeout_s: float, poll: Optional[Callable[[], None]] = None) -> bool:
         """Block up to timeout_s wall seconds for a vehicle HEARTBEAT, ticking (and calling poll, e.g. a lockstep
         simulator's step) meanwhile; True when the link is up."""
@@ -194,7 +173,7 @@ class Commander:
             left = deadline - time.monotonic()
             if left <= 0:
                 return False
-            self._vehicle_seen.wait(min(0.02, left))
+            (self._stop if self._vehicle_seen.is_set() else self._vehicle_seen).wait(min(0.02, left))
 
     # ---------------------------------------------------------------- out
     def set_health(self, mav_state: int) -> None:
@@ -277,7 +256,9 @@ class Commander:
                  ("arm", mavlink.MAV_CMD_COMPONENT_ARM_DISARM, (1,)),
                  ("takeoff", mavlink.MAV_CMD_NAV_TAKEOFF, (0, 0, 0, 0, 0, 0, float(alt_m)))]
         for name, cmd_id, args in steps:
-            for _attempt in range(3):  # ArduPilot refuses arming until its pre-arm checks pass: retry briefly
+            for attempt in range(3):  # ArduPilot refuses arming until its pre-arm checks pass: retry briefly
+                if attempt:
+                    self._idle(1.0, poll)
                 if self._command(cmd_id, args, wait_ack=True, poll=poll):
                     break
             else:
@@ -285,19 +266,28 @@ class Commander:
                                       f"{self._ack_text(cmd_id)}")
         if climb_timeout_s <= 0:
             return
-        deadline = time.monotonic() + climb_timeout_s
-        while time.monotonic() < deadline:
+        def climbed() -> bool:
             st = self.state()
-            if st.has_position and -st.position_ned_m[2] >= 0.9 * alt_m:
-                return
+            return st.has_position and -st.position_ned_m[2] >= 0.9 * alt_m
+
+        if not self._idle(climb_timeout_s, poll, until=climbed):
+            raise CommandRejected(f"arm_and_takeoff: altitude {alt_m} m not reached within {climb_timeout_s} s "
+                              f"(at {-self.state().position_ned_m[2]:.2f} m)")
+
+    # ---------------------------------------------------------------- internals
+    def _idle(self, seconds: float, poll: Optional[Callable[[], None]],
+              until: Optional[Callable[[], bool]] = None) -> bool:
+        """Keep ticking (and polling) for up to `seconds` wall time; True as soon as until() holds."""
+        deadline = time.monotonic() + seconds
+        while time.monotonic() < deadline:
+            if until is not None and until():
+                return True
             self.tick()
             if poll is not None:
                 poll()
             self._stop.wait(0.02)
-        raise CommandRejected(f"arm_and_takeoff: altitude {alt_m} m not reached within {climb_timeout_s} s "
-                              f"(at {-self.state().position_ned_m[2]:.2f} m)")
+        return until is not None and until()
 
-    # ---------------------------------------------------------------- internals
     def _may_send_setpoints(self) -> bool:
         st = self.state()
         return self.link_ok() and st.armed and st.guided
@@ -382,6 +372,7 @@ class Commander:
                 msg = conn.recv_match(blocking=True, timeout=0.05)
             except Exception:  # garbage or a socket hiccup must never kill telemetry; count and go on
                 self.parse_errors += 1
+                self._stop.wait(0.005)  # a link that fails every read must not spin a core
                 continue
             if msg is None:
                 continue
@@ -397,29 +388,19 @@ class Commander:
         if msg.get_srcSystem() != p.target_system or msg.get_srcComponent() != p.target_component:
             return
         kind = msg.get_type()
-        now = self._clock()
-        with self._state_lock:
-            st = self._state
-            if kind == "HEARTBEAT":
-                if msg.autopilot == mavlink.MAV_AUTOPILOT_INVALID:
-                    return  # another companion / GCS on this system id
-                armed = bool(msg.base_mode & mavlink.MAV_MODE_FLAG_SAFETY_ARMED)
-                self._state = replace(st, timestamp_s=now, armed=armed, custom_mode=int(msg.custom_mode),
-                                       guided=int(msg.custom_mode) == COPTER_MODE_GUIDED)
-                self._last_vehicle_hb_s = now
-                self._vehicle_seen.set()
-            elif kind == "ATTITUDE":
-                self._state = replace(st, timestamp_s=now, roll_rad=float(msg.roll), pitch_rad=float(msg.pitch),
-                                       yaw_rad=float(msg.yaw), has_attitude=True,
-                                       rates_frd_rad_s=(float(msg.rollspeed), float(msg.pitchspeed),
-                                                        float(msg.yawspeed)))
-                self._last_telemetry_s = now
-            elif kind == "LOCAL_POSITION_NED":
-                self._state = replace(st, timestamp_s=now, has_position=True,
-                                       position_ned_m=(float(msg.x), float(msg.y), float(msg.z)),
-                                       velocity_ned_m_s=(float(msg.vx), float(msg.vy), float(msg.vz)))
-                self._last_telemetry_s = now
         if kind == "COMMAND_ACK":
             with self._ack_cv:
                 self._acks[int(msg.command)] = int(msg.result)
                 self._ack_cv.notify_all()
+            return
+        now = self._clock()
+        with self._state_lock:
+            new = apply_telemetry(self._state, msg, now)
+            if new is None:
+                return
+            self._state = new
+        if kind == "HEARTBEAT":
+            self._last_vehicle_hb_s = now
+            self._vehicle_seen.set()
+        else:
+            self._last_telemetry_s = now

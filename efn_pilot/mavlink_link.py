@@ -1,4 +1,15 @@
-"""MAVLink plumbing shared by the Commander and the simulated autopilot: URL -> connection, signing keys, .tlog.
+"""MAVLink plumbing for the Commander (and the simulated autopilot): URL -> connection, signing keys, .tlog,
+Command -> type_mask, telemetry message -> VehicleState.
+
+type_mask (POSITION_TARGET_TYPEMASK; ArduCopter ignores a whole group when any of its bits is set):
+  bits 0-2 pos 0x007, 3-5 vel 0x038, 6-8 accel 0x1C0, 9 force 0x200, 10 yaw 0x400, 11 yaw rate 0x800.
+  velocity only          = pos|acc|yaw|yaw_rate = 0x007|0x1C0|0x400|0x800 = 3527 (0x0DC7)
+  velocity + yaw rate    = pos|acc|yaw          = 0x007|0x1C0|0x400       = 1479 (0x05C7)
+  acceleration only      = pos|vel|yaw|yaw_rate = 0x007|0x038|0x400|0x800 = 3135 (0x0C3F)
+  acceleration + yaw rate= pos|vel|yaw          = 0x007|0x038|0x400       = 1087 (0x043F)
+  velocity + accel ff    = pos|yaw|yaw_rate     = 0x007|0x400|0x800       = 3079 (0x0C07)
+  velocity + accel + yaw rate = pos|yaw         = 0x007|0x400             = 1031 (0x0407)
+All six are valid in ArduCopter 4.x (pos ignored; vel and/or accel used; yaw rate used when its bit is clear).
 
 Importing this module selects MAVLink2 (MAVLINK20=1 before pymavlink's mavutil is imported; if something imported
 mavutil earlier as MAVLink1, the dialect is re-selected), which signing needs.
@@ -10,6 +21,7 @@ import re
 import struct
 import threading
 import time
+from dataclasses import replace
 from pathlib import Path
 from typing import Any, BinaryIO, Callable, Optional
 
@@ -19,10 +31,27 @@ from pymavlink import mavutil  # noqa: E402
 if getattr(mavutil.mavlink, "WIRE_PROTOCOL_VERSION", "1.0") != "2.0":
     mavutil.set_dialect(mavutil.current_dialect or "ardupilotmega")
 
-from .types import ConfigError, LinkError  # noqa: E402
+from .types import Command, ConfigError, LinkError, VehicleState  # noqa: E402
 
 mavlink = mavutil.mavlink  # the selected (v2, ardupilotmega) dialect module
 MavConnection = Any  # pymavlink's mavfile subclasses carry no type information
+
+MASK_POS_IGNORE = 0x007
+MASK_VEL_IGNORE = 0x038
+MASK_ACC_IGNORE = 0x1C0
+MASK_FORCE_SET = 0x200
+MASK_YAW_IGNORE = 0x400
+MASK_YAW_RATE_IGNORE = 0x800
+MASK_VELOCITY = 3527
+MASK_VELOCITY_YAW_RATE = 1479
+MASK_ACCEL = 3135
+MASK_ACCEL_YAW_RATE = 1087
+MASK_VELOCITY_ACCEL = 3079
+MASK_VELOCITY_ACCEL_YAW_RATE = 1031
+VALID_MASKS = frozenset({MASK_VELOCITY, MASK_VELOCITY_YAW_RATE, MASK_ACCEL, MASK_ACCEL_YAW_RATE,
+                         MASK_VELOCITY_ACCEL, MASK_VELOCITY_ACCEL_YAW_RATE})
+
+COPTER_MODE_GUIDED = 4
 
 URL_FORMS = ("udpin:HOST:PORT", "udpout:HOST:PORT", "udp:HOST:PORT", "tcp:HOST:PORT", "tcpin:HOST:PORT",
              "/dev/DEVICE,BAUD", "COMn,BAUD")
@@ -113,3 +142,38 @@ class TlogWriter:
             if self._fh is not None:
                 self._fh.close()
                 self._fh = None
+
+
+def type_mask_for(cmd: Command) -> int:
+    """Command -> SET_POSITION_TARGET_LOCAL_NED type_mask (one of VALID_MASKS); ValueError when nothing is set."""
+    mask = MASK_POS_IGNORE | MASK_YAW_IGNORE
+    if cmd.velocity_frd_m_s is None and cmd.accel_frd_m_s2 is None:
+        raise ValueError("command has neither velocity nor acceleration")
+    if cmd.velocity_frd_m_s is None:
+        mask |= MASK_VEL_IGNORE
+    if cmd.accel_frd_m_s2 is None:
+        mask |= MASK_ACC_IGNORE
+    if cmd.yaw_rate_rad_s is None:
+        mask |= MASK_YAW_RATE_IGNORE
+    assert mask in VALID_MASKS, mask
+    return mask
+
+
+def apply_telemetry(state: VehicleState, msg: Any, now_s: float) -> Optional[VehicleState]:
+    """Vehicle HEARTBEAT / ATTITUDE / LOCAL_POSITION_NED -> the updated VehicleState stamped now_s; None otherwise."""
+    kind = msg.get_type()
+    if kind == "HEARTBEAT":
+        if msg.autopilot == mavlink.MAV_AUTOPILOT_INVALID:
+            return None  # another companion / GCS using this system id
+        mode = int(msg.custom_mode)
+        return replace(state, timestamp_s=now_s, armed=bool(msg.base_mode & mavlink.MAV_MODE_FLAG_SAFETY_ARMED),
+                       custom_mode=mode, guided=mode == COPTER_MODE_GUIDED)
+    if kind == "ATTITUDE":
+        return replace(state, timestamp_s=now_s, roll_rad=float(msg.roll), pitch_rad=float(msg.pitch),
+                       yaw_rad=float(msg.yaw), has_attitude=True,
+                       rates_frd_rad_s=(float(msg.rollspeed), float(msg.pitchspeed), float(msg.yawspeed)))
+    if kind == "LOCAL_POSITION_NED":
+        return replace(state, timestamp_s=now_s, has_position=True,
+                       position_ned_m=(float(msg.x), float(msg.y), float(msg.z)),
+                       velocity_ned_m_s=(float(msg.vx), float(msg.vy), float(msg.vz)))
+    return None

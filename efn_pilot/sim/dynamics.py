@@ -152,8 +152,8 @@ class QuadDynamics:
         p = self.params
         tgt = self._delayed_target(target)
         decay = math.exp(-dt_s / p.tau_s)
-        if tgt.vel_ned_m_s is not None:
-            v_t = np.asarray(tgt.vel_ned_m_s, dtype=np.float64)
+        if tgt.vel_ned_m_s is not None or tgt.accel_ned_m_s2 is None:
+            v_t = np.asarray(tgt.vel_ned_m_s if tgt.vel_ned_m_s is not None else (0.0, 0.0, 0.0), dtype=np.float64)
             ff = np.asarray(tgt.accel_ned_m_s2, dtype=np.float64) if tgt.accel_ned_m_s2 is not None else 0.0
             v_next = v_t + (self._vel - v_t) * decay  # exact first-order step, stable for any dt
             acc = (v_next - self._vel) / dt_s + ff
