@@ -79,6 +79,8 @@ def open_connection(url: str, source_system: int, source_component: int) -> MavC
     try:
         conn = mavutil.mavlink_connection(device, baud=baud, source_system=source_system,
                                           source_component=source_component, autoreconnect=True)
+    except ModuleNotFoundError as exc:
+        raise LinkError(f"cannot open mavlink url {url!r}: serial links need pyserial ({exc})") from exc
     except (OSError, ValueError) as exc:
         raise LinkError(f"cannot open mavlink url {url!r}: {exc}") from exc
     except Exception as exc:  # pyserial raises its own SerialException (not an OSError subclass everywhere)

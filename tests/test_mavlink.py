@@ -266,6 +266,16 @@ def test_bad_urls_raise_link_error(url) -> None:
         open_connection(url, 1, 191)
 
 
+def test_missing_serial_device_is_a_link_error_naming_it() -> None:
+    with pytest.raises(LinkError, match="ttyNOPE0"):
+        open_connection("/dev/ttyNOPE0,57600", 1, 191)
+
+
+def test_commander_rejects_nonpositive_rates() -> None:
+    with pytest.raises(ConfigError, match="setpoint_rate_hz"):
+        Commander(MavlinkParams(setpoint_rate_hz=0.0), time.monotonic)
+
+
 def test_arm_and_takeoff_against_realtime_sim(sim_factory, wait_until) -> None:
     sim = sim_factory(realtime=True)
     c = Commander(MavlinkParams(url=sim.peer_url, sitl_arm_takeoff=True), time.monotonic)

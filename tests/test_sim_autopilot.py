@@ -68,6 +68,13 @@ def test_accel_only_is_tracked_with_lag_and_yaw_rate_is_limited() -> None:
     assert dyn.state.yaw_rad == pytest.approx(1.0, abs=0.02)  # 1 s at the 1 rad/s limit, not 5 rad/s
 
 
+def test_empty_target_means_hover() -> None:
+    dyn = QuadDynamics(QuadParams(latency_s=0.0), pos_ned_m=(0.0, 0.0, -3.0))
+    run(dyn, QuadTarget((2.0, 0.0, 0.0)), 1.0)
+    run(dyn, QuadTarget(None, None), 2.0)
+    assert np.linalg.norm(dyn.state.vel_ned_m_s) < 0.01
+
+
 def test_ground_stops_a_descent() -> None:
     dyn = QuadDynamics(QuadParams(), pos_ned_m=(0.0, 0.0, -0.2))
     run(dyn, QuadTarget((0.0, 0.0, 2.0)), 1.0)
