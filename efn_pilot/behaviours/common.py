@@ -49,11 +49,16 @@ def clean_flow(ff: FlowField, max_flow_px: float, min_valid_frac: float) -> Clea
     if any(v is None for v in vals) or vals[0] <= 0 or vals[1] <= 0:  # type: ignore[operator]
         raise BadFlow("bad intrinsics")
     flow = flow.astype(np.float32, copy=True)
-    valid = np.isfinite(flow).all(axis=-1)
-    frac = float(valid.mean())
-    if frac < min_valid_frac:
-        raise BadFlow(f"only {frac:.0%} of the flow is finite (need {min_valid_frac:.0%})")
-    flow[~valid] = 0.0
+    with np.errstate(over="ignore", invalid="ignore"):
+        all_finite = bool(np.isfinite(flow.sum(dtype=np.float64)))
+    if all_finite:  # fast path: a finite sum means every value is finite
+        valid = np.ones((h, w), bool)
+    else:
+        valid = np.isfinite(flow).all(axis=-1)
+        frac = float(valid.mean())
+        if frac < min_valid_frac:
+            raise BadFlow(f"only {frac:.0%} of the flow is finite (need {min_valid_frac:.0%})")
+        flow[~valid] = 0.0
     mag = np.hypot(flow[..., 0], flow[..., 1])
     over = mag > max_flow_px
     if over.any():
@@ -108,19 +113,26 @@ def pool_grid(values: np.ndarray, weights: np.ndarray, rows: int, cols: int) -> 
     return means.astype(np.float32), (sw / counts).astype(np.float32)
 
 
-def median_divergence(flow_px: np.ndarray, valid: np.ndarray) -> float:
-    """(H,W,2) px -> median du/dx + dv/dy over valid interior px (per frame; 2/TTC_frames for a frontal wall)."""
-    du_dx = np.gradient(flow_px[..., 0], axis=1)
-    dv_dy = np.gradient(flow_px[..., 1], axis=0)
-    ok = valid.copy()
-    ok[0, :] = ok[-1, :] = ok[:, 0] = ok[:, -1] = False
-    ok[1:, :] &= valid[:-1, :]
-    ok[:-1, :] &= valid[1:, :]
-    ok[:, 1:] &= valid[:, :-1]
-    ok[:, :-1] &= valid[:, 1:]
-    if not ok.any():
+def median_divergence(flow_px: np.ndarray, valid: np.ndarray, stride: int = 2) -> float:
+    """(H,W,2) px -> median du/dx + dv/dy (per frame; 2/TTC in frames for a frontal wall) on a stride grid."""
+    f, ok = flow_px[::stride, ::stride], valid[::stride, ::stride].copy()
+    if min(ok.shape) < 3:
         return 0.0
-    return float(np.median((du_dx + dv_dy)[ok]))
+    div = np.gradient(f[..., 0], float(stride), axis=1) + np.gradient(f[..., 1], float(stride), axis=0)
+    ok[0, :] = ok[-1, :] = ok[:, 0] = ok[:, -1] = False
+    ok[1:, :] &= valid[::stride, ::stride][:-1, :]
+    ok[:-1, :] &= valid[::stride, ::stride][1:, :]
+    ok[:, 1:] &= valid[::stride, ::stride][:, :-1]
+    ok[:, :-1] &= valid[::stride, ::stride][:, 1:]
+    return float(np.median(div[ok])) if ok.any() else 0.0
+
+
+def sub_median(values: np.ndarray, mask: np.ndarray, stride: int = 2) -> float:
+    """Median of values[mask] over a stride x stride subsample (robust statistics need not see every px)."""
+    v, m = values[::stride, ::stride], mask[::stride, ::stride]
+    if not m.any():
+        v, m = values, mask
+    return float(np.median(v[m])) if m.any() else 0.0
 
 
 def perception_latency_s(cf: CleanFlow, now_s: float) -> float:

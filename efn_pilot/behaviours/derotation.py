@@ -31,15 +31,27 @@ def camera_rates_rad_s(rates_frd_rad_s: tuple[float, float, float]) -> tuple[flo
     return q, r, p
 
 
-def rotational_flow_px(intrinsics: Intrinsics, height: int, width: int,
-                       rates_frd_rad_s: tuple[float, float, float], dt_s: float) -> np.ndarray:
-    """Intrinsics, image size, body rates rad/s, dt s -> (H,W,2) float32 px flow a pure rotation would cause."""
-    wx, wy, wz = (w * dt_s for w in camera_rates_rad_s(rates_frd_rad_s))
+def rotation_basis_px(intrinsics: Intrinsics, height: int, width: int) -> np.ndarray:
+    """(3,H,W,2) float32 px flow per rad of camera rotation about x, y, z (the field is linear in w*dt)."""
     x = ((np.arange(width, dtype=np.float32) - intrinsics.cx) / intrinsics.fx)[None, :]
     y = ((np.arange(height, dtype=np.float32) - intrinsics.cy) / intrinsics.fy)[:, None]
-    out = np.empty((height, width, 2), np.float32)
-    out[..., 0] = intrinsics.fx * (x * y * wx - (1 + x * x) * wy + y * wz)
-    out[..., 1] = intrinsics.fy * ((1 + y * y) * wx - x * y * wy - x * wz)
+    xy = x * y
+    b = np.empty((3, height, width, 2), np.float32)
+    b[0, ..., 0], b[0, ..., 1] = intrinsics.fx * xy, intrinsics.fy * (1 + y * y)
+    b[1, ..., 0], b[1, ..., 1] = -intrinsics.fx * (1 + x * x), -intrinsics.fy * xy
+    b[2, ..., 0], b[2, ..., 1] = intrinsics.fx * y, -intrinsics.fy * x
+    return b
+
+
+def rotational_flow_px(intrinsics: Intrinsics, height: int, width: int,
+                       rates_frd_rad_s: tuple[float, float, float], dt_s: float,
+                       basis: np.ndarray | None = None) -> np.ndarray:
+    """Intrinsics, image size, body rates rad/s, dt s -> (H,W,2) float32 px flow a pure rotation would cause."""
+    b = rotation_basis_px(intrinsics, height, width) if basis is None else basis
+    wx, wy, wz = (np.float32(w * dt_s) for w in camera_rates_rad_s(rates_frd_rad_s))
+    out = b[0] * wx
+    out += b[1] * wy
+    out += b[2] * wz
     return out
 
 
@@ -48,6 +60,14 @@ class Derotator:
 
     def __init__(self, params: DerotationParams | None = None) -> None:
         self.params = params or DerotationParams()
+        self._basis_key: tuple | None = None
+        self._basis: np.ndarray | None = None
+
+    def _basis_for(self, intrinsics: Intrinsics, h: int, w: int) -> np.ndarray:
+        key = (intrinsics.fx, intrinsics.fy, intrinsics.cx, intrinsics.cy, h, w)
+        if key != self._basis_key or self._basis is None:
+            self._basis, self._basis_key = rotation_basis_px(intrinsics, h, w), key
+        return self._basis
 
     def usable_rates(self, state: VehicleState | None) -> tuple[float, float, float] | None:
         """The state's body rates when derotation applies, else None (disabled, no telemetry, bad values)."""
@@ -68,4 +88,5 @@ class Derotator:
         if rates is None or not (math.isfinite(dt_s) and dt_s > 0):
             return flow_px, False
         h, w = flow_px.shape[:2]
-        return flow_px - rotational_flow_px(intrinsics, h, w, rates, dt_s), True
+        rot = rotational_flow_px(intrinsics, h, w, rates, dt_s, self._basis_for(intrinsics, h, w))
+        return np.subtract(flow_px, rot, out=rot), True

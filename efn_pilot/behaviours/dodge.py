@@ -18,7 +18,8 @@ import numpy as np
 from ..flow import FlowField
 from ..params_schema import param
 from ..types import Command, VehicleState
-from .common import BadFlow, CleanFlow, clean_flow, perception_latency_s, safe_command, state_or_default
+from .common import (BadFlow, CleanFlow, clean_flow, perception_latency_s, safe_command, state_or_default,
+                     sub_median)
 from .derotation import Derotator
 from .governor import LatencyGovernor
 
@@ -69,10 +70,10 @@ class Obstacle:
 def detect_obstacle(cf: CleanFlow, flow_px: np.ndarray, params: DodgeParams) -> Obstacle | None:
     """(H,W,2) px flow -> the largest connected region moving against the median background, or None."""
     ok = cf.valid
-    bg = np.array([np.median(flow_px[..., 0][ok]), np.median(flow_px[..., 1][ok])], np.float32)
+    bg = np.array([sub_median(flow_px[..., 0], ok), sub_median(flow_px[..., 1], ok)], np.float32)
     resid = (flow_px - bg) / cf.dt_s  # px/s
     rmag = np.hypot(resid[..., 0], resid[..., 1])
-    mad = float(np.median(rmag[ok]))
+    mad = sub_median(rmag, ok)
     thr = np.full(rmag.shape, max(params.residual_min_px_s, params.residual_mad_k * mad), np.float32)
     if params.use_uncertainty and cf.unc_px is not None:
         thr = np.where(cf.unc_px > params.uncertainty_hi_px, thr * params.uncertainty_relax, thr)
@@ -143,6 +144,12 @@ class DodgeBehaviour:
         self.debug: dict = {"state": self.state.value, "detected": False, "reaction_s": None}
 
     def update(self, flow: FlowField, state: VehicleState, now_s: float) -> Command:
+        """One frame -> Command; debug is refreshed every call (its "reason" is the command's)."""
+        cmd = self._update(flow, state, now_s)
+        self.debug["reason"] = cmd.reason
+        return cmd
+
+    def _update(self, flow: FlowField, state: VehicleState, now_s: float) -> Command:
         p = self.params
         now = now_s if math.isfinite(now_s) else 0.0
         state = state_or_default(state)

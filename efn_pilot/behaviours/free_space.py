@@ -18,7 +18,7 @@ from ..flow import FlowField
 from ..params_schema import param
 from ..types import Command, VehicleState
 from .common import (BadFlow, SlewFilter, clean_flow, confidence_weights, median_divergence,
-                     perception_latency_s, pool_grid, safe_command, state_or_default)
+                     perception_latency_s, pool_grid, safe_command, state_or_default, sub_median)
 from .derotation import Derotator
 from .governor import LatencyGovernor
 
@@ -86,6 +86,12 @@ class FreeSpaceBehaviour:
         return (fn / (r * dt_s)).astype(np.float32)
 
     def update(self, flow: FlowField, state: VehicleState, now_s: float) -> Command:
+        """One frame -> Command; debug is refreshed every call (its "reason" is the command's)."""
+        cmd = self._update(flow, state, now_s)
+        self.debug["reason"] = cmd.reason
+        return cmd
+
+    def _update(self, flow: FlowField, state: VehicleState, now_s: float) -> Command:
         p = self.params
         state = state_or_default(state)
         try:
@@ -117,7 +123,7 @@ class FreeSpaceBehaviour:
             target = 0.0
         # looming: the whole view approaches -> slow down
         ok = cf.valid[r0:r1] & (weights > 0)
-        loom_near = float(np.median(near[ok])) if ok.any() else 0.0
+        loom_near = sub_median(near, ok)
         loom_div = 0.5 * median_divergence(flow_t, cf.valid) / cf.dt_s
         loom = max(loom_near, loom_div, 0.0)
         span = max(p.loom_stop_1_s - p.loom_slow_1_s, 1e-6)

@@ -18,7 +18,8 @@ import numpy as np
 from ..flow import FlowField
 from ..params_schema import param
 from ..types import Command, VehicleState
-from .common import BadFlow, CleanFlow, clean_flow, perception_latency_s, safe_command, state_or_default
+from .common import (BadFlow, CleanFlow, clean_flow, perception_latency_s, safe_command, state_or_default,
+                     sub_median)
 from .derotation import Derotator
 from .governor import LatencyGovernor
 
@@ -101,8 +102,9 @@ def wall_flow_px(cf: CleanFlow, flow_px: np.ndarray) -> tuple[float, float, floa
     ok = cf.valid
     if not ok.any():
         return 0.0, 0.0, 0.0
-    mag = np.hypot(flow_px[..., 0], flow_px[..., 1])[ok]
-    return float(np.median(flow_px[..., 0][ok])), float(np.median(flow_px[..., 1][ok])), float(np.median(mag)) / cf.dt_s
+    mag = np.hypot(flow_px[::2, ::2, 0], flow_px[::2, ::2, 1])
+    return (sub_median(flow_px[..., 0], ok), sub_median(flow_px[..., 1], ok),
+            sub_median(mag, ok[::2, ::2], 1) / cf.dt_s)
 
 
 def detect_gap(cf: CleanFlow, flow_px: np.ndarray, params: GapParams) -> GapDetection | None:
@@ -169,6 +171,12 @@ class GapBehaviour:
             self._hits = self._misses = self._centred = 0
 
     def update(self, flow: FlowField, state: VehicleState, now_s: float) -> Command:
+        """One frame -> Command; debug is refreshed every call (its "reason" is the command's)."""
+        cmd = self._update(flow, state, now_s)
+        self.debug["reason"] = cmd.reason
+        return cmd
+
+    def _update(self, flow: FlowField, state: VehicleState, now_s: float) -> Command:
         p = self.params
         now = now_s if math.isfinite(now_s) else 0.0
         state = state_or_default(state)

@@ -63,10 +63,10 @@ def plot_speed_png(path: Path, z_m: float, dr: float, dr_safe: float, tau_max_ms
         x, y = to_px(np.array([tau * 1e3]), np.array([v]))[0]
         cv2.circle(img, (int(x), int(y)), 5, (0, 0, 0), -1, cv2.LINE_AA)
         cv2.putText(img, f"{name} {v:.1f} m/s", (int(x) + 8, int(y) - 8), font, 0.45, (0, 0, 0), 1, cv2.LINE_AA)
-    cv2.putText(img, f"V_max vs perception latency (Z {z_m:g} m, DR_s {dr_safe:g})", (left, 25), font, 0.6,
+    cv2.putText(img, f"V_max vs perception latency (Z {z_m:g} m, DR_s {dr_safe:g})", (left + 60, 22), font, 0.6,
                 (0, 0, 0), 1, cv2.LINE_AA)
     cv2.putText(img, "perception latency tau_p (ms)", (w // 2 - 120, h - 15), font, 0.5, (0, 0, 0), 1, cv2.LINE_AA)
-    cv2.putText(img, "m/s", (10, top + 10), font, 0.5, (0, 0, 0), 1, cv2.LINE_AA)
+    cv2.putText(img, "V_max m/s", (left - 60, top - 8), font, 0.5, (0, 0, 0), 1, cv2.LINE_AA)
     path = Path(path)
     if path.parent and not path.parent.exists():
         raise ConfigError(f"--plot {path}: folder {path.parent} does not exist")
