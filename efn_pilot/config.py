@@ -131,9 +131,10 @@ def _coerce(f: dataclasses.Field, value: Any, where: str, key: str) -> Any:
     meta, default = f.metadata, _default(f)
     allowed = range_text(f)
     unit = f" {meta['unit']}" if meta.get("unit") else ""
+    raw = value
 
     def bad(why: str) -> ConfigError:
-        return ConfigError(f"{where}: {key}: {value!r} {why}; allowed {allowed}{unit}")
+        return ConfigError(f"{where}: {key}: {raw!r} {why}; allowed {allowed}{unit}")
 
     if value is None:
         if default is None or _allows_none(f):
@@ -219,6 +220,8 @@ class _Builder:
                     raise ConfigError(f"{where}: section '{name}' must be a mapping of key: value")
                 for key, value in body.items():
                     self.set(name, str(key), value, where)
+            elif isinstance(body, Mapping) and name not in self.top_fields:
+                raise ConfigError(f"{where}: unknown section '{name}'; known sections: {', '.join(self.types)}")
             else:
                 self.set(None, name, body, where)
 

@@ -21,7 +21,7 @@ import numpy as np
 from .config import Config
 from .flightlog import FlightLog, command_record, debug_scalars, run_paths
 from .health import Health, HealthMonitor, HealthReport, Thresholds
-from .types import Behaviour, Clock, Command, Frame, FrameSource, Perception, SourceEnded, SourceError
+from .types import Behaviour, Clock, Command, EfnError, Frame, FrameSource, Perception, SourceEnded, SourceError
 
 log = logging.getLogger("efn_pilot.pilot")
 
@@ -179,8 +179,7 @@ class Pilot:
                 flow, cmd, debug = self._perceive_and_behave(self.prev, frame, ms)
             self.prev = frame
         if self.cfg.mavlink.sitl_arm_takeoff and not self.took_off and self.commander.link_ok():
-            self.took_off = True
-            self.commander.arm_and_takeoff(self.cfg.mavlink.takeoff_alt_m)
+            self._sitl_takeoff()
         now = self.clock()
         report = self.health.update(self._link_age_s(now), now)
         self._transition(report, now)
@@ -196,6 +195,19 @@ class Pilot:
             if self.viz is not None and flow is not None:
                 self.viz.write(frame, flow, sent, debug, report.state.value)
         return True
+
+    def _sitl_takeoff(self) -> None:
+        """SITL/sim only: GUIDED + arm + takeoff once the link is up (skipped when already armed in GUIDED)."""
+        self.took_off = True
+        st = self.commander.state()
+        if st.armed and st.guided:
+            return
+        poll = getattr(getattr(self.source, "autopilot", None), "pump", None)  # a lockstep sim answers in pump()
+        try:
+            self.commander.arm_and_takeoff(self.cfg.mavlink.takeoff_alt_m, climb_timeout_s=0.0, poll=poll)
+            log.info("SITL: GUIDED, armed, taking off to %.1f m", self.cfg.mavlink.takeoff_alt_m)
+        except EfnError as exc:
+            log.error("SITL takeoff failed: %s (holding)", exc)
 
     def _perceive_and_behave(self, prev: Frame, frame: Frame, ms: dict[str, float]) -> tuple[Any, Any, dict]:
         """Perception + behaviour; any exception or non-finite value -> fault (None command), never a crash."""

@@ -1,0 +1,232 @@
+"""Fault tests: each gives a clear log line, a hold where a vehicle is connected, and no crash loop.
+
+Real parts throughout: SimArduCopter on loopback UDP, the real Commander, OpenCV DIS perception, real (damaged)
+video files, a subprocess daemon stopped with SIGTERM while systemd's notify socket is emulated.
+"""
+from __future__ import annotations
+
+import logging
+import os
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from efn_pilot import daemon_cli
+from efn_pilot.camera import CaptureSource
+from efn_pilot.health import Health
+from efn_pilot.sdnotify import Notifier
+from efn_pilot.sim.autopilot import SimArduCopter
+from efn_pilot.sim.dynamics import QuadDynamics, QuadParams
+
+from test_camera import Unpluggable
+from test_pilot import FaultyPerception, last_vel, make_pilot, run_until, vehicle  # noqa: F401 (fixture)
+
+REPO = Path(__file__).resolve().parents[1]
+VIDEO_DIR = REPO / ".." / "shared" / "data" / "video"
+BIKES, TREE = VIDEO_DIR / "bikes.mp4", VIDEO_DIR / "tree.avi"
+needs_video = pytest.mark.skipif(not BIKES.is_file() or not TREE.is_file(),
+                                 reason="shared videos (../shared/data/video) not present")
+HOLD = (0.0, 0.0, 0.0)
+
+
+def new_vehicle(port: int) -> SimArduCopter:
+    sim = SimArduCopter(f"udpin:127.0.0.1:{port}", QuadDynamics(QuadParams()), time.monotonic,
+                        start_armed_guided=True, start_alt_m=1.5, heartbeat_hz=10.0)
+    sim.start_realtime(rate_hz=100.0)
+    sim.port = port
+    return sim
+
+
+def daemon_args(source: Path | str, port: int, *extra: str) -> list[str]:
+    return ["--mode", "free_space", "--source", str(source), "--mavlink", f"udpout:127.0.0.1:{port}",
+            "--backend", "dis", "--set", "perception.dis_preset=ultrafast", "--set", "failsafe.startup_grace_s=1",
+            *extra]
+
+
+# ---------------------------------------------------------------- startup failures: one line, exit 3 / 2
+@needs_video
+def test_truncated_mp4_fails_startup_with_one_line(tmp_path: Path, capsys) -> None:
+    cut = tmp_path / "cut.mp4"
+    data = BIKES.read_bytes()
+    cut.write_bytes(data[: len(data) * 2 // 3])
+    assert daemon_cli.main(daemon_args(cut, 9)) == 3
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error: startup failed: file:cut.mp4: cannot open")
+
+
+@pytest.mark.parametrize("kind", ["missing", "corrupt"])
+def test_missing_or_corrupt_model_fails_startup_with_one_line(tmp_path: Path, capsys, kind: str) -> None:
+    model = tmp_path / "model.onnx"
+    if kind == "corrupt":
+        model.write_bytes(b"\x08\x07garbage, not a protobuf" * 50)
+    args = daemon_args(tmp_path, 9)
+    args[args.index("dis")] = "onnx"
+    assert daemon_cli.main(args + ["--set", f"perception.model_path='{model}'"]) == 3
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error: startup failed:") and "model.onnx" in err[0]
+
+
+def test_invalid_config_exits_2_before_touching_anything(capsys) -> None:
+    assert daemon_cli.main(["--mode", "dodge", "--set", "mavlink.setpoint_rate_hz=0"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "mavlink.setpoint_rate_hz: 0 is out of range" in err[0]
+
+
+def test_unreachable_camera_fails_startup(capsys) -> None:
+    assert daemon_cli.main(daemon_args("/dev/video-missing", 9)) == 3
+    assert "v4l2:/dev/video-missing: cannot open" in capsys.readouterr().err
+
+
+# ---------------------------------------------------------------- runtime faults with a vehicle connected
+@needs_video
+def test_truncated_avi_mid_run_ends_cleanly_with_final_hold(tmp_path: Path, caplog, vehicle) -> None:
+    cut = tmp_path / "cut.avi"
+    data = TREE.read_bytes()
+    cut.write_bytes(data[: len(data) // 8])
+    with caplog.at_level(logging.INFO):
+        rc = daemon_cli.main(daemon_args(cut, vehicle.port, "--set", "camera.file_pacing=asap"))
+    assert rc == 0
+    assert "truncated or corrupt" in caplog.text and "source ended" in caplog.text
+    time.sleep(0.1)
+    assert vehicle.setpoints_received > 0 and last_vel(vehicle) == HOLD
+
+
+def test_camera_vanishes_mid_run_then_returns(tmp_path: Path, vehicle, caplog) -> None:
+    for i in range(6):
+        img = np.zeros((112, 160, 3), np.uint8)
+        cv2.circle(img, (40 + 10 * i, 56), 20, (255, 255, 255), -1)
+        cv2.imwrite(str(tmp_path / f"{i}.png"), img)
+    plug = {"present": True, "reads": 0, "unplug_at": 10**9}
+    pilot, _ = make_pilot(vehicle, tmp_path, extra=("mavlink.brake_after_s=0",))
+    cam = CaptureSource("v4l2:fake", lambda: Unpluggable(tmp_path, plug), time.monotonic, live=True,
+                        reconnect_initial_s=0.02, reconnect_max_s=0.1)
+    pilot.source = cam
+    pilot.start()
+    with caplog.at_level(logging.WARNING):
+        assert run_until(pilot, lambda: pilot.health.report.state is Health.ACTIVE)
+        plug["unplug_at"] = plug["reads"] + 1  # the device vanishes
+        assert run_until(pilot, lambda: pilot.health.report.state is Health.DEGRADED, timeout_s=3)
+        time.sleep(0.15)
+        assert last_vel(vehicle) == HOLD
+        run_until(pilot, lambda: cam.reconnects >= 3, timeout_s=3)
+        plug["present"] = True
+        assert run_until(pilot, lambda: pilot.health.report.state is Health.ACTIVE, timeout_s=5)
+    pilot.shutdown()
+    assert "device lost" in caplog.text and "reconnected" in caplog.text
+    assert "ACTIVE->DEGRADED: frame age" in caplog.text
+
+
+@needs_video
+def test_mavlink_peer_disappears_and_returns(tmp_path: Path, vehicle) -> None:
+    pilot, _ = make_pilot(vehicle, tmp_path, extra=("mavlink.brake_after_s=0",))
+    pilot.start()
+    assert run_until(pilot, lambda: pilot.health.report.state is Health.ACTIVE)
+    vehicle.stop()  # the flight controller goes silent; its port closes
+    assert run_until(pilot, lambda: pilot.health.report.state is Health.DEGRADED, timeout_s=3)
+    assert "link" in pilot.health.report.reason_text
+    sent_while_down = pilot.commander.sent_setpoints
+    run_until(pilot, lambda: False, timeout_s=0.3)
+    assert pilot.commander.sent_setpoints == sent_while_down  # nothing streamed into the void
+    back = new_vehicle(vehicle.port)  # it comes back on the same port
+    try:
+        assert run_until(pilot, lambda: pilot.health.report.state is Health.ACTIVE, timeout_s=5)
+        assert run_until(pilot, lambda: len(back.accepted) >= 5, timeout_s=5)
+    finally:
+        pilot.shutdown()
+        back.stop()
+    assert any(t[1:3] == ("DEGRADED", "ACTIVE") for t in pilot.result.transitions)
+
+
+@needs_video
+def test_garbage_bytes_on_the_link_do_not_disturb_the_loop(tmp_path: Path, vehicle) -> None:
+    pilot, _ = make_pilot(vehicle, tmp_path)
+    pilot.start()
+    assert run_until(pilot, lambda: pilot.health.report.state is Health.ACTIVE)
+    addr = pilot.commander._conn.port.getsockname()  # the daemon's own UDP socket
+    rng = np.random.default_rng(7)
+    junk = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    n0 = len(vehicle.accepted)
+    for _ in range(40):
+        junk.sendto(rng.integers(0, 256, int(rng.integers(1, 300)), dtype=np.uint8).tobytes(), addr)
+        junk.sendto(b"\xfd\x09\x00\x00\x00\x01\x01\x00\x00\x00" + bytes(20), addr)  # a v2 start, bad CRC
+        pilot.step()
+    junk.close()
+    assert run_until(pilot, lambda: len(vehicle.accepted) >= n0 + 10, timeout_s=5)
+    assert pilot.health.report.state is Health.ACTIVE
+    pilot.shutdown()
+    assert pilot.result.faults == 0
+
+
+# ---------------------------------------------------------------- signals and sd_notify
+def test_second_signal_forces_exit() -> None:
+    stop, codes = threading.Event(), []
+    handler = daemon_cli.SignalStop(stop, force_exit=codes.append)
+    handler._handle(signal.SIGTERM, None)
+    assert stop.is_set() and codes == []
+    handler._handle(signal.SIGINT, None)
+    assert codes == [130]
+
+
+def test_notifier_abstract_socket_and_watchdog_rate() -> None:
+    name = f"@efn-test-{os.getpid()}-{time.monotonic_ns()}"
+    rx = socket.socket(socket.AF_UNIX, socket.SOCK_DGRAM)
+    rx.bind("\0" + name[1:])
+    rx.settimeout(1.0)
+    t = [0.0]
+    n = Notifier({"NOTIFY_SOCKET": name, "WATCHDOG_USEC": "1000000"}, clock=lambda: t[0])
+    n.ready(), n.ready(), n.watchdog(), n.watchdog()
+    t[0] = 0.6
+    n.watchdog()
+    n.stopping()
+    got = [rx.recv(256).decode() for _ in range(4)]
+    rx.close()
+    assert got == ["READY=1\nSTATUS=running", "WATCHDOG=1", "WATCHDOG=1", "STOPPING=1"]
+    assert not Notifier({}).enabled and Notifier({}).notify("READY=1") is False
+
+
+@needs_video
+def test_sigterm_to_subprocess_daemon_sends_final_hold(vehicle, tmp_path: Path) -> None:
+    name = f"@efn-test-{os.getpid()}-{time.monotonic_ns()}"
+    rx = socket.socket(socket.AF_UNIX, socket.SOCK_DGRAM)
+    rx.bind("\0" + name[1:])
+    rx.settimeout(0.2)
+    env = dict(os.environ, NOTIFY_SOCKET=name, WATCHDOG_USEC="400000", PYTHONUNBUFFERED="1")
+    env.pop("WATCHDOG_PID", None)
+    cmd = [sys.executable, "-m", "efn_pilot.cli", "run",
+           *daemon_args(TREE, vehicle.port, "--set", "camera.loop=true", "--log-dir", str(tmp_path))]
+    proc = subprocess.Popen(cmd, cwd=REPO, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    msgs: list[str] = []
+    try:
+        deadline = time.monotonic() + 40
+        while time.monotonic() < deadline and (len(vehicle.accepted) < 10 or "READY=1\nSTATUS=running" not in msgs):
+            assert proc.poll() is None, proc.stdout.read()
+            try:
+                msgs.append(rx.recv(256).decode())
+            except socket.timeout:
+                pass
+        assert len(vehicle.accepted) >= 10, "daemon never streamed setpoints"
+        proc.send_signal(signal.SIGTERM)
+        out, _ = proc.communicate(timeout=15)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    while True:
+        try:
+            msgs.append(rx.recv(256).decode())
+        except (socket.timeout, BlockingIOError):
+            break
+    rx.close()
+    assert proc.returncode == 0, out
+    assert "SIGTERM: stopping" in out and "ACTIVE->TERMINATION" in out
+    time.sleep(0.1)
+    assert last_vel(vehicle) == HOLD  # the final setpoint the vehicle obeyed is a zero-velocity hold
+    assert "READY=1\nSTATUS=running" in msgs and "WATCHDOG=1" in msgs and msgs[-1] == "STOPPING=1"
+    assert list(tmp_path.glob("flight-*.jsonl")) and list(tmp_path.glob("mavlink-*.tlog"))
