@@ -3,7 +3,9 @@
 Out (main thread only, from tick()/submit()): companion HEARTBEAT 1 Hz (ONBOARD_CONTROLLER, our MAV_STATE),
 SET_POSITION_TARGET_LOCAL_NED in BODY_NED at setpoint_rate_hz while the vehicle is armed + GUIDED and the command
 is still valid, STATUSTEXT, COMMAND_LONG. In (one reader thread): HEARTBEAT, ATTITUDE, LOCAL_POSITION_NED,
-COMMAND_ACK -> VehicleState stamped by the injected clock. Link loss = no vehicle heartbeat for vehicle_timeout_s.
+COMMAND_ACK -> VehicleState stamped by the injected clock. Link loss = no vehicle heartbeat for vehicle_timeout_s:
+sending stops, the connection stays open, and streams are re-requested when heartbeats return. With tlog_path,
+every message sent and received is appended to a .tlog (replays through mavutil.mavlink_connection(path)).
 
 type_mask values and their bit arithmetic: see efn_pilot.mavlink_link (MASK_*, type_mask_for).
 """
