@@ -75,17 +75,7 @@ def section_types() -> dict[str, type]:
     """Section name -> its params dataclass, imported from the owning module."""
     out: dict[str, type] = {}
     for name, (module_name, cls_name) in SECTION_OWNERS.items():
-        try:
-            module = importlib.import_module(module_name)
-        except ModuleNotFoundError as exc:
-            if exc.name != module_name:
-                raise
-            # TODO(integration): owner module not written yet; the section has no keys until it lands.
-            out[name] = dataclasses.make_dataclass(f"Pending_{name}", [], frozen=True)
-            continue
-        if getattr(module, "__file__", None) is None:  # TODO(integration): package without __init__ yet
-            out[name] = dataclasses.make_dataclass(f"Pending_{name}", [], frozen=True)
-            continue
+        module = importlib.import_module(module_name)
         try:
             out[name] = getattr(module, cls_name)
         except AttributeError:

@@ -25,7 +25,7 @@ from .types import Behaviour, Clock, Command, EfnError, Frame, FrameSource, Perc
 
 log = logging.getLogger("efn_pilot.pilot")
 
-STAGES = ("grab", "chunk", "infer", "stitch", "perceive", "behave", "send", "e2e", "loop")
+STAGES = ("grab", "chunk", "infer", "stitch", "perceive", "behave", "send", "e2e", "frame_age", "loop")
 STATS_WINDOW = 20_000  # samples kept per stage for percentiles (bounded for soak runs)
 
 
@@ -40,7 +40,13 @@ def percentile_summary(values: Any) -> dict[str, float]:
 
 @dataclass
 class PilotResult:
-    """Counters and latency percentiles of one run (stage_ms: stage -> {n, p50, p99, max} in ms)."""
+    """Counters and latency percentiles of one run.
+
+    frames: frames read; perceived: frames that produced a finite command; holds: loop iterations that submitted
+    a hold; deadline_misses: commands older than failsafe.max_age_ms when ready; faults: perception/behaviour
+    exceptions and non-finite values. stage_ms: stage -> {n, p50, p99, max} ms (perf_counter), where "e2e" is
+    frame available -> setpoint submitted and "frame_age" is capture -> submitted on the injected clock.
+    """
 
     frames: int = 0
     perceived: int = 0
@@ -188,6 +194,7 @@ class Pilot:
         ms["send"] = (time.perf_counter() - t_send) * 1e3
         if frame is not None:
             ms["e2e"] = (time.perf_counter() - t_grabbed) * 1e3
+            ms["frame_age"] = (self.clock() - frame.timestamp_s) * 1e3  # capture -> sent, incl. camera queueing
             ms["loop"] = (time.perf_counter() - t_loop) * 1e3
             for k, v in ms.items():
                 self.samples[k].append(v)

@@ -23,11 +23,11 @@ from efn_pilot import daemon_cli
 from efn_pilot.camera import CaptureSource
 from efn_pilot.health import Health
 from efn_pilot.sdnotify import Notifier
-from efn_pilot.sim.autopilot import SimArduCopter
+from efn_pilot.sim.autopilot import SimArduCopter, free_udp_port
 from efn_pilot.sim.dynamics import QuadDynamics, QuadParams
 
 from test_camera import Unpluggable
-from test_pilot import FaultyPerception, last_vel, make_pilot, run_until, vehicle  # noqa: F401 (fixture)
+from test_pilot import last_vel, make_pilot, run_until
 
 REPO = Path(__file__).resolve().parents[1]
 VIDEO_DIR = REPO / ".." / "shared" / "data" / "video"
@@ -43,6 +43,13 @@ def new_vehicle(port: int) -> SimArduCopter:
     sim.start_realtime(rate_hz=100.0)
     sim.port = port
     return sim
+
+
+@pytest.fixture
+def vehicle():
+    sim = new_vehicle(free_udp_port())
+    yield sim
+    sim.stop()
 
 
 def daemon_args(source: Path | str, port: int, *extra: str) -> list[str]:
@@ -90,9 +97,9 @@ def test_unreachable_camera_fails_startup(capsys) -> None:
 def test_truncated_avi_mid_run_ends_cleanly_with_final_hold(tmp_path: Path, caplog, vehicle) -> None:
     cut = tmp_path / "cut.avi"
     data = TREE.read_bytes()
-    cut.write_bytes(data[: len(data) // 8])
+    cut.write_bytes(data[: len(data) // 3])  # ~1.5 s at the file's own 15 fps: the link is up by then
     with caplog.at_level(logging.INFO):
-        rc = daemon_cli.main(daemon_args(cut, vehicle.port, "--set", "camera.file_pacing=asap"))
+        rc = daemon_cli.main(daemon_args(cut, vehicle.port))
     assert rc == 0
     assert "truncated or corrupt" in caplog.text and "source ended" in caplog.text
     time.sleep(0.1)

@@ -2,8 +2,8 @@
 video frames, the real behaviours; faults injected around the real perception."""
 from __future__ import annotations
 
+import json
 import logging
-import math
 import time
 from pathlib import Path
 from typing import Callable, Optional
@@ -256,3 +256,25 @@ def test_build_pilot_with_a_sim_source_uses_the_sims_link(tmp_path: Path) -> Non
     assert any(t[2] == "ACTIVE" for t in result.transitions)
     logs = sorted(tmp_path.glob("flight-*.jsonl")), sorted(tmp_path.glob("mavlink-*.tlog"))
     assert len(logs[0]) == 1 and len(logs[1]) == 1 and logs[1][0].stat().st_size > 0
+
+
+@needs_video
+def test_replay_open_loop_reports_stats(vehicle, tmp_path: Path, capsys) -> None:
+    from efn_pilot import replay
+
+    report = tmp_path / "replay.json"
+    short = tmp_path / "short.mp4"
+    w = cv2.VideoWriter(str(short), cv2.VideoWriter_fourcc(*"mp4v"), 30.0, (160, 112))
+    for img in video_frames(8):
+        w.write(img)
+    w.release()
+    rc = replay.main([str(short), "--mavlink", f"udpout:127.0.0.1:{vehicle.port}", "--loop", "--asap",
+                      "--max-frames", "30", "--backend", "dis", "--set", "perception.dis_preset=ultrafast",
+                      "--set", "failsafe.startup_grace_s=1", "--report", str(report)])
+    assert rc == 0
+    out = capsys.readouterr().out
+    assert "frames 30" in out and "RSS start" in out and "deadline misses" in out and "p99" in out
+    data = json.loads(report.read_text())
+    assert data["frames"] == 30 and data["end_reason"] == "max_frames 30"  # looped past the 8-frame file
+    assert data["rss_end_mib"] > 0 and data["stage_ms"]["perceive"]["n"] == data["perceived"] > 0
+    assert vehicle.setpoints_received > 0
