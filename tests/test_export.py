@@ -60,6 +60,11 @@ def test_int8_is_qdq_runs_with_agreed_io_and_tracks_fp32(exported) -> None:
     _, fp32, int8, info = exported
     ops = export.graph_summary(int8)
     assert ops["QuantizeLinear"] > 10 and ops["DequantizeLinear"] > 10
+    assert "Relu" not in ops  # every ReLU sits right after its Conv (moved before DepthToSpace) and fuses
+    model = onnx.load(str(int8))
+    inits = {t.name: t for t in model.graph.initializer}
+    q_in = next(n for n in model.graph.node if n.op_type == "QuantizeLinear" and n.input[0] == "frames")
+    assert inits[q_in.input[2]].data_type == onnx.TensorProto.UINT8  # U8S8: the fast x86 onnxruntime path
     assert info["method"] == "minmax" and info["size_bytes"] == int8.stat().st_size
     backend = OnnxBackend(int8, threads=1)  # the runtime's own loader checks frames / flow_unc
     batch = np.random.default_rng(5).integers(0, 256, (4, 176, 240, 6), dtype=np.uint8)

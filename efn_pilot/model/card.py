@@ -69,8 +69,10 @@ def card_dict(measured: Mapping[str, Any], training: Mapping[str, Any]) -> dict:
             "stitch": "hard cut at the seams, overlap discarded",
         },
         "quantisation": {
-            "onnx_int8": "onnxruntime quantize_static, QDQ, per-channel symmetric int8 weights, asymmetric int8 "
-                         "activations; quant_pre_process(skip_symbolic_shape=True)",
+            "onnx_int8": f"onnxruntime quantize_static, QDQ, per-channel symmetric int8 weights, asymmetric "
+                         f"{int8.get('activations', 'uint8')} activations (uint8 = U8S8, ~3x faster than S8S8 in "
+                         "onnxruntime on x86); quant_pre_process(skip_symbolic_shape=True); every ReLU moved "
+                         "before its DepthToSpace (exact) so it fuses with the Conv",
             "calibration": {"method": int8.get("method"), "frames": int8.get("calib_frames"),
                             "data": "seeded procedural FlyingChairs-style pairs + consecutive frames of the "
                                     "shared videos; method chosen by EPE on held-out generated pairs",

@@ -42,7 +42,42 @@ def export_onnx(net: EdgeFlowNet, path: Path, sample_hw: tuple[int, int] = (176,
             dynamic_axes={INPUT_NAME: {0: "batch", 2: "height", 3: "width"},
                           OUTPUT_NAME: {0: "batch", 2: "height", 3: "width"}},
         )
+    _relu_before_depth_to_space(path)
     return path
+
+
+def _relu_before_depth_to_space(path: Path) -> int:
+    """Rewrite Conv -> DepthToSpace -> Relu as Conv -> Relu -> DepthToSpace in place; returns the count.
+
+    Exact (ReLU commutes with a permutation) and lets onnxruntime fuse Conv+Relu in int8, so DepthToSpace
+    moves int8 data instead of a DQ -> Relu -> Q round trip at up to full resolution.
+    """
+    import onnx
+
+    model = onnx.load(str(path))
+    nodes = list(model.graph.node)
+    consumers: dict[str, list] = {}
+    for n in nodes:
+        for i in n.input:
+            consumers.setdefault(i, []).append(n)
+    count = 0
+    for d in [n for n in nodes if n.op_type == "DepthToSpace"]:
+        users = consumers.get(d.output[0], [])
+        if len(users) != 1 or users[0].op_type != "Relu":
+            continue
+        r = users[0]
+        x, z, mid = d.input[0], r.output[0], d.output[0]
+        r.input[0], r.output[0] = x, mid
+        d.input[0], d.output[0] = mid, z
+        i, j = nodes.index(d), nodes.index(r)
+        nodes[i], nodes[j] = nodes[j], nodes[i]
+        count += 1
+    if count:
+        del model.graph.node[:]
+        model.graph.node.extend(nodes)
+        onnx.checker.check_model(model)
+        onnx.save(model, str(path))
+    return count
 
 
 def graph_summary(path: Path) -> dict[str, int]:
@@ -115,7 +150,8 @@ def _test_frames(seed: int, n: int, hw: tuple[int, int]) -> np.ndarray:
 
 
 def export_all(checkpoint: Path, out_dir: Path, calib_frames: int = 64, tflite: bool = True, seed: int = 7,
-               methods: tuple[str, ...] = ("minmax", "percentile", "entropy")) -> dict:
+               methods: tuple[str, ...] = ("minmax", "percentile", "entropy"),
+               activations: str = "uint8") -> dict:
     """The whole export: fp32 ONNX, int8 QDQ ONNX (best calibration by EPE), TFLite; returns a report dict."""
     from .quantize import quantize_best
     from .train import load_network
@@ -132,7 +168,8 @@ def export_all(checkpoint: Path, out_dir: Path, calib_frames: int = 64, tflite: 
     frames = _test_frames(seed + 1000, 2, (176, 240))
     report["fp32_max_abs_diff_px"] = verify_fp32(net, fp32, frames)
     report["fp32_max_abs_diff_px_480x352"] = verify_fp32(net, fp32, _test_frames(seed + 1001, 1, (352, 480)))
-    report["int8"] = quantize_best(fp32, out_dir / INT8_NAME, calib_frames=calib_frames, seed=seed, methods=methods)
+    report["int8"] = quantize_best(fp32, out_dir / INT8_NAME, calib_frames=calib_frames, seed=seed, methods=methods,
+                                  activations=activations)
     graph_summary(out_dir / INT8_NAME)
     if tflite:
         from .tflite_export import convert_tflite
@@ -149,6 +186,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--calib-frames", type=int, default=64, help="calibration pairs (generator + video)")
     ap.add_argument("--methods", default="minmax,percentile,entropy",
                     help="int8 calibration methods to compare by EPE (comma list)")
+    ap.add_argument("--activations", choices=("uint8", "int8"), default="uint8",
+                    help="ONNX activation type: uint8 (U8S8, fastest in onnxruntime on x86) or int8 (S8S8)")
     ap.add_argument("--no-tflite", action="store_true", help="skip the TFLite conversion (needs tensorflow-cpu)")
     ap.add_argument("--seed", type=int, default=7)
     ap.add_argument("--report", type=Path, default=None, help="write the export report JSON here")
@@ -158,7 +197,7 @@ def main(argv: list[str] | None = None) -> int:
     a = ap.parse_args(argv)
     torch.set_num_threads(2)
     methods = tuple(m.strip() for m in a.methods.split(",") if m.strip())
-    report = export_all(a.checkpoint, a.out_dir, a.calib_frames, not a.no_tflite, a.seed, methods)
+    report = export_all(a.checkpoint, a.out_dir, a.calib_frames, not a.no_tflite, a.seed, methods, a.activations)
     text = json.dumps(report, indent=2, default=float)
     if a.report:
         a.report.write_text(text + "\n")

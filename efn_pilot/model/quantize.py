@@ -1,4 +1,8 @@
-"""Static int8 quantisation of the fp32 ONNX (QDQ, per-channel weights, int8 activations), method chosen by EPE.
+"""Static 8-bit quantisation of the fp32 ONNX (QDQ, per-channel int8 weights, 8-bit activations), chosen by EPE.
+
+Activations default to asymmetric uint8 (U8S8): measured with onnxruntime 1.32 on this project's x86 CPUs it runs
+~3x faster than int8 activations (S8S8) with the same error vs fp32 (4x176x240 chunks, 1 thread: u8s8 16.8 fps,
+s8s8 5.9, fp32 5.5 under load). `activations="int8"` gives S8S8 where a target prefers it.
 
 Calibration frames are seeded generator pairs plus consecutive frames of the shared videos (real-looking
 pairs; the dev flow set is never used, it is the evaluation data). Each calibration method (MinMax,
@@ -22,6 +26,7 @@ INPUT_NAME = "frames"
 OUTPUT_NAME = "flow_unc"
 VIDEO_DIR = Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "video"
 METHODS = ("minmax", "percentile", "entropy")
+ACTIVATIONS = ("uint8", "int8")
 
 
 def generator_pairs(n: int, seed: int, hw: tuple[int, int], texture_count: int = 12) -> list[FlowPair]:
@@ -85,11 +90,14 @@ def _method(name: str):
     return table[name]
 
 
-def quantize_int8(fp32_path: Path, out_path: Path, frames: list[np.ndarray], method: str = "minmax") -> Path:
-    """fp32 ONNX -> int8 QDQ ONNX (per-channel int8 weights, int8 activations) calibrated on frames."""
+def quantize_int8(fp32_path: Path, out_path: Path, frames: list[np.ndarray], method: str = "minmax",
+                  activations: str = "uint8") -> Path:
+    """fp32 ONNX -> QDQ ONNX (per-channel symmetric int8 weights, asymmetric 8-bit activations) calibrated on frames."""
     from onnxruntime.quantization import QuantFormat, QuantType, quantize_static
     from onnxruntime.quantization.shape_inference import quant_pre_process
 
+    if activations not in ACTIVATIONS:
+        raise ModelError(f"activation type {activations!r}: allowed {', '.join(ACTIVATIONS)}")
     out_path.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
         pre = Path(tmp) / "pre.onnx"
@@ -100,8 +108,8 @@ def quantize_int8(fp32_path: Path, out_path: Path, frames: list[np.ndarray], met
             extra["CalibPercentile"] = 99.999
         quantize_static(
             str(pre), str(out_path), _Reader(frames), quant_format=QuantFormat.QDQ, per_channel=True,
-            activation_type=QuantType.QInt8, weight_type=QuantType.QInt8, calibrate_method=_method(method),
-            extra_options=extra,
+            activation_type=QuantType.QUInt8 if activations == "uint8" else QuantType.QInt8,
+            weight_type=QuantType.QInt8, calibrate_method=_method(method), extra_options=extra,
         )
     return out_path
 
@@ -127,7 +135,7 @@ def score_int8(fp32_path: Path, int8_path: Path, pairs: list[FlowPair]) -> dict[
 
 
 def quantize_best(fp32_path: Path, out_path: Path, calib_frames: int = 64, seed: int = 7,
-                  methods: tuple[str, ...] = METHODS, eval_pairs: int = 8) -> dict:
+                  methods: tuple[str, ...] = METHODS, eval_pairs: int = 8, activations: str = "uint8") -> dict:
     """Quantise with each method, keep the lowest-EPE one at out_path; returns scores per method and the choice.
 
     Ties (EPE within 1%) go to the smaller int8-vs-fp32 deviation, which has far less noise.
@@ -140,11 +148,11 @@ def quantize_best(fp32_path: Path, out_path: Path, calib_frames: int = 64, seed:
     with tempfile.TemporaryDirectory() as tmp:
         for m in methods:
             cand = Path(tmp) / f"{m}.onnx"
-            quantize_int8(fp32_path, cand, frames, m)
+            quantize_int8(fp32_path, cand, frames, m, activations)
             scores[m] = score_int8(fp32_path, cand, held_out)
         best_epe = min(s["epe_int8"] for s in scores.values())
         near = [m for m in methods if scores[m]["epe_int8"] <= best_epe * 1.01]
         best = min(near, key=lambda m: scores[m]["int8_vs_fp32_px"])
         shutil.copyfile(Path(tmp) / f"{best}.onnx", out_path)
-    return {"method": best, "calib_frames": len(frames), "eval_pairs": eval_pairs, "scores": scores,
-            "size_bytes": out_path.stat().st_size}
+    return {"method": best, "activations": activations, "calib_frames": len(frames), "eval_pairs": eval_pairs,
+            "scores": scores, "size_bytes": out_path.stat().st_size}
