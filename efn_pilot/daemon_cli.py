@@ -57,10 +57,8 @@ def shortcut_overrides(args: argparse.Namespace) -> list[str]:
     """The shortcut options as --set overrides (so they are validated like every other key)."""
     pairs = [("mode", args.mode), ("source", args.source), ("mavlink.url", args.mavlink),
              ("perception.backend", args.backend), ("logging.viz_path", args.viz), ("logging.log_dir", args.log_dir)]
-    out = [f"{k}={v}" for k, v in pairs if v is not None and k != "source" and k != "mavlink.url"]
-    # free text values go in quoted so YAML keeps them strings (a device index "0" stays "0")
-    out += [f"{k}={_yaml_quote(v)}" for k, v in pairs if v is not None and k in ("source", "mavlink.url")]
-    return out
+    text_keys = {"source", "mavlink.url", "logging.viz_path", "logging.log_dir"}  # quoted: "0" stays a string
+    return [f"{k}={_yaml_quote(v) if k in text_keys else v}" for k, v in pairs if v is not None]
 
 
 def _yaml_quote(text: str) -> str:

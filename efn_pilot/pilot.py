@@ -27,6 +27,7 @@ log = logging.getLogger("efn_pilot.pilot")
 
 STAGES = ("grab", "chunk", "infer", "stitch", "perceive", "behave", "send", "e2e", "frame_age", "loop")
 STATS_WINDOW = 20_000  # samples kept per stage for percentiles (bounded for soak runs)
+MAX_TRANSITIONS = 1000  # health transitions kept in PilotResult
 
 
 def percentile_summary(values: Any) -> dict[str, float]:
@@ -92,11 +93,13 @@ class Pilot:
         """Open the link and the camera (typed errors propagate: the CLI reports a startup failure)."""
         if self.started:
             return
-        self.commander.start()
         try:
+            self.commander.start()
             self.source.start()
-        except Exception:
+        except Exception:  # release whatever did open, then report the startup failure
             self.commander.close(final_hold=False)
+            self.source.stop()
+            self._close_outputs()
             raise
         self.commander.set_health(Health.BOOT.mav_state)
         self.start_s = self.clock()
@@ -146,16 +149,19 @@ class Pilot:
         finally:
             self.commander.close(final_hold=True)
             self.source.stop()
-            if self.flight_log is not None:
-                self.flight_log.close()
-            if self.viz is not None:
-                self.viz.close()
+            self._close_outputs()
         self.result.sent_setpoints = int(getattr(self.commander, "sent_setpoints", 0))
         self.result.expired_drops = int(getattr(self.commander, "expired_drops", 0))
         self.result.dropped = int(self.source.dropped)
         self.result.duration_s = self.clock() - self.start_s
         self.result.final_health = self.health.report.state.value
         self.result.stage_ms = {s: percentile_summary(v) for s, v in self.samples.items() if v}
+
+    def _close_outputs(self) -> None:
+        if self.flight_log is not None:
+            self.flight_log.close()
+        if self.viz is not None:
+            self.viz.close()
 
     # -- one iteration ----------------------------------------------------------------------------------------
     def step(self) -> bool:
@@ -297,6 +303,7 @@ class Pilot:
         level = logging.INFO if report.state in (Health.ACTIVE, Health.TERMINATION) else logging.WARNING
         log.log(level, "health %s", text)
         self.result.transitions.append((round(now, 4), old.state.value, report.state.value, report.reason_text))
+        del self.result.transitions[:-MAX_TRANSITIONS]  # a flapping soak run must not grow without bound
         self.commander.set_health(report.state.mav_state)
         self._statustext(f"efn {text}"[:50], severity=6 if level == logging.INFO else 4)
         if self.flight_log is not None:

@@ -9,6 +9,7 @@ import logging
 import os
 import socket
 import time
+from collections import deque
 from typing import Callable, Mapping, Optional
 
 log = logging.getLogger("efn_pilot.sdnotify")
@@ -35,7 +36,7 @@ class Notifier:
         self._sock: Optional[socket.socket] = None
         self._ready_sent = False
         self._next_watchdog_s = -1.0
-        self.sent: list[str] = []
+        self.sent: deque[str] = deque(maxlen=64)  # the last messages sent (bounded: soak runs)
 
     @property
     def enabled(self) -> bool:

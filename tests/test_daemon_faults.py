@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import logging
 import os
+import re
 import signal
 import socket
 import subprocess
@@ -90,6 +91,24 @@ def test_invalid_config_exits_2_before_touching_anything(capsys) -> None:
 def test_unreachable_camera_fails_startup(capsys) -> None:
     assert daemon_cli.main(daemon_args("/dev/video-missing", 9)) == 3
     assert "v4l2:/dev/video-missing: cannot open" in capsys.readouterr().err
+
+
+def test_unopenable_link_fails_startup(tmp_path: Path, capsys) -> None:
+    cv2.imwrite(str(tmp_path / "a.png"), np.zeros((32, 32, 3), np.uint8))
+    args = daemon_args(tmp_path, 9)
+    args[args.index("--mavlink") + 1] = "/dev/ttyNOPE,57600"
+    assert daemon_cli.main(args) == 3
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error: startup failed: cannot open mavlink url '/dev/ttyNOPE")
+
+
+def test_sim_source_runs_with_no_hardware_and_no_mavlink_option(capsys, caplog) -> None:
+    with caplog.at_level(logging.INFO, logger="efn_pilot.daemon"):
+        rc = daemon_cli.main(["--mode", "dodge", "--source", "sim:dodge?seed=2", "--max-frames", "8",
+                              "--backend", "dis", "--set", "camera.width=96", "--set", "camera.height=64"])
+    assert rc == 0, capsys.readouterr().err
+    sent = re.search(r"done \(max_frames 8\): 8 frames, .* (\d+) setpoints sent", caplog.text)
+    assert sent and int(sent.group(1)) > 0  # talked to the simulator's own autopilot without --mavlink
 
 
 # ---------------------------------------------------------------- runtime faults with a vehicle connected
