@@ -126,3 +126,17 @@ def test_gap_wall_hole_is_transparent_and_culling_keeps_pixels_identical() -> No
     behind = Box(lo=np.array([-1.4, -0.2, -1.6]), hi=np.array([-1.0, 0.2, -1.4]))
     out2 = r.render(list(sc.primitives) + [behind], pose)
     np.testing.assert_array_equal(out.image, out2.image)
+
+
+def test_parallax_training_pair_flow_is_consistent_and_seeded() -> None:
+    from efn_pilot.sim.training_pairs import generate_parallax_pair
+
+    a = generate_parallax_pair(np.random.default_rng(5), 96, 128)
+    b = generate_parallax_pair(np.random.default_rng(5), 96, 128)
+    np.testing.assert_array_equal(a.img1, b.img1)
+    np.testing.assert_array_equal(a.flow, b.flow)
+    assert a.img1.shape == (96, 128, 3) and a.flow.shape == (96, 128, 2) and a.valid.dtype == bool
+    assert a.valid.mean() > 0.5 and np.abs(a.flow).max() > 0.5
+    err = np.abs(warp_back(a.img2, a.flow).astype(np.float32) - a.img1).mean(-1)
+    still = np.abs(a.img2.astype(np.float32) - a.img1).mean(-1)
+    assert err[a.valid].mean() < 0.5 * still[a.valid].mean()

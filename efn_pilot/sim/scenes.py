@@ -135,8 +135,8 @@ def gap_mask(rng: np.random.Generator, cell_m: float, shape: tuple[int, int], ce
 
 def _gap(rng: np.random.Generator, tex: _Textures, seed: int) -> Scene:
     """A textured wall across the room with one unknown gap; a similar-texture wall farther behind."""
-    wall_x = float(rng.uniform(3.0, 4.0))
-    back_x = wall_x + float(rng.uniform(2.0, 3.0))
+    wall_x = float(rng.uniform(2.2, 3.0))
+    back_x = wall_x + float(rng.uniform(2.5, 3.5))
     prims = _room(rng, tex, -1.5, back_x)
     wall_tex = tex()
     prims[4].texture_id = wall_tex  # the far wall is the similar-textured background seen through the gap

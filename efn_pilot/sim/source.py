@@ -49,7 +49,7 @@ class SimSource:
 
     def __init__(self, scenario: str, seed: int = 0, cam: Any = None, realtime: bool = False,
                  fps: Optional[float] = None, vehicle_radius_m: float = 0.1, lockstep_wait_s: float = 0.03,
-                 texture_size: int = 256, quad: Optional[QuadParams] = None,
+                 texture_size: int = 256, quad: Optional[QuadParams] = None, time_limit_s: Optional[float] = None,
                  wall_clock: Callable[[], float] = time.monotonic) -> None:
         if scenario not in SCENARIOS:
             raise ConfigError(f"sim source scenario {scenario!r}: allowed {', '.join(SCENARIOS)}")
@@ -61,6 +61,8 @@ class SimSource:
         self.lockstep_wait_s = float(lockstep_wait_s)
         self._wall = wall_clock
         self.scene: Scene = make_scene(scenario, self.seed, texture_size)
+        if time_limit_s is not None:  # shorter trials (CI smoke tests); a dodge keeps at least its throw
+            self.scene.time_limit_s = max(float(time_limit_s), float(self.scene.info.get("impact_s", 0.0)) + 0.5)
         self.renderer = Renderer(self.width, self.height, self.hfov_deg, self.scene.textures)
         self.clock: Callable[[], float] = wall_clock if self.realtime else SimClock()
         self.dynamics = QuadDynamics(quad or QuadParams(), pos_ned_m=self.scene.start_ned_m, yaw_rad=self.scene.start_yaw_rad)

@@ -1,0 +1,102 @@
+"""Closed-loop trials: the real daemon loop over loopback MAVLink against the simulator; metrics and report."""
+from __future__ import annotations
+
+import json
+import math
+import time
+from pathlib import Path
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from efn_pilot.sim.autopilot import SimArduCopter, free_udp_port
+from efn_pilot.sim.camera_only import CameraOnlySource
+from efn_pilot.sim.dynamics import QuadDynamics
+from efn_pilot.sim.trials import DetectionStats, iou, main, predicted_mask, summarise
+from efn_pilot.types import ConfigError
+
+SMOKE = ["--trials", "2", "--seed", "0", "--backend", "gt", "--width", "160", "--height", "128", "--time-limit", "3"]
+
+
+@pytest.mark.parametrize("scenario", ["static", "gap", "dodge"])
+def test_smoke_two_trials_write_a_report_with_the_paper_metrics(scenario: str, tmp_path: Path, capsys) -> None:
+    report = tmp_path / f"{scenario}.json"
+    assert main(["--scenario", scenario, *SMOKE, "--report", str(report)]) == 0
+    data = json.loads(report.read_text())
+    s = data["summary"]
+    for key in ("sr", "pli", "dr", "collisions", "min_clearance_m", "perception_ms_p50", "trials"):
+        assert key in s
+    assert s["trials"] == 2 and 0.0 <= s["sr"] <= 1.0
+    assert len(data["trials"]) == 2 and [t["seed"] for t in data["trials"]] == [0, 1]
+    for t in data["trials"]:
+        assert t["sent_setpoints"] > 10  # the daemon's setpoints reached the simulated ArduCopter over UDP
+        assert t["frames"] > 30 and t["perception_ms"]["n"] == t["frames"] - 1
+        assert t["success"] or t["collided"] or t["timed_out"]
+        assert t["min_clearance_m"] is not None and math.isfinite(t["min_clearance_m"])
+    if scenario == "static":
+        assert all(t["path_length_m"] > 0.3 for t in data["trials"])  # it flew forward on its own commands
+    if scenario == "dodge":
+        assert all(t["detection"]["visible_frames"] > 0 for t in data["trials"])
+        assert s["sr"] == 1.0  # with exact flow the thrown ball is dodged
+    out = capsys.readouterr().out
+    assert "SR " in out and "PLI" in out
+
+
+def test_detection_metric_uses_iou_of_mask_or_bbox() -> None:
+    true = np.zeros((40, 60), bool)
+    true[10:20, 10:30] = True
+    assert iou(true, true) == 1.0
+    box = predicted_mask({"bbox": (10, 10, 30, 20)}, true.shape)
+    assert iou(box, true) == 1.0
+    half = predicted_mask({"region_mask": np.pad(true[:, :40], ((0, 0), (0, 20)))[:, :60] & (np.arange(60) < 20)}, true.shape)
+    assert 0.4 < iou(half, true) < 0.6
+    small = predicted_mask({"region_mask": np.ones((20, 30), bool)}, true.shape)  # coarser mask is resized
+    assert small.shape == true.shape and small.all()
+    stats = DetectionStats()
+    stats.add(true, {"bbox": (10, 10, 30, 20)})
+    stats.add(true, {"bbox": (40, 30, 60, 40)})
+    stats.add(true, {})
+    stats.add(np.zeros_like(true), {"bbox": (10, 10, 30, 20)})  # nothing to detect: not counted
+    assert (stats.visible, stats.predicted, stats.hits) == (3, 2, 1)
+
+
+def test_summary_success_rate_and_pli_over_successes() -> None:
+    def rec(ok: bool, pli, clear: float, collided: bool = False) -> dict:
+        return {"success": ok, "path_length_increase": pli, "min_clearance_m": clear, "collided": collided,
+                "timed_out": not ok and not collided, "detection": {"predictions": 4, "hits": 3},
+                "perception_ms": {"p50": 2.0}}
+    s = summarise([rec(True, 0.1, 0.5), rec(True, 0.3, 0.2), rec(False, None, -0.01, collided=True)])
+    assert s["sr"] == pytest.approx(2 / 3) and s["pli"] == pytest.approx(0.2)
+    assert s["collisions"] == 1 and s["min_clearance_m"] == pytest.approx(-0.01) and s["dr"] == pytest.approx(0.75)
+
+
+def test_camera_only_renders_from_a_real_autopilot_pose_over_mavlink() -> None:
+    port = free_udp_port()
+    dyn = QuadDynamics(pos_ned_m=(0.5, 0.2, -1.4), yaw_rad=0.3)
+    vehicle = SimArduCopter(f"udpin:127.0.0.1:{port}", dyn, time.monotonic, start_armed_guided=True, start_alt_m=1.4)
+    vehicle.start_realtime()
+    cam = SimpleNamespace(width=64, height=48, hfov_deg=90.0, fps=20.0)
+    src = CameraOnlySource("static", 1, cam, url=vehicle.peer_url)
+    try:
+        src.start()
+        frames = []
+        deadline = time.monotonic() + 8.0
+        while len(frames) < 3 and time.monotonic() < deadline:
+            f = src.read(0.05)
+            if f is not None:
+                frames.append(f)
+        assert len(frames) == 3
+        pos = frames[-1].meta["pose"]["position_ned_m"]
+        np.testing.assert_allclose(pos, [0.5, 0.2, -1.4], atol=0.05)
+        assert abs(frames[-1].meta["pose"]["yaw_rad"] - 0.3) < 0.05
+        assert frames[-1].image.shape == (48, 64, 3) and "gt_flow" in frames[-1].meta
+        assert src.world is not None and not src.world.collided
+    finally:
+        src.stop()
+        vehicle.stop()
+
+
+def test_camera_only_needs_a_mavlink_url() -> None:
+    with pytest.raises(ConfigError, match="--mavlink"):
+        main(["--scenario", "static", "--camera-only"])
