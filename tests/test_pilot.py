@@ -278,3 +278,22 @@ def test_replay_open_loop_reports_stats(vehicle, tmp_path: Path, capsys) -> None
     assert data["frames"] == 30 and data["end_reason"] == "max_frames 30"  # looped past the 8-frame file
     assert data["rss_end_mib"] > 0 and data["stage_ms"]["perceive"]["n"] == data["perceived"] > 0
     assert vehicle.setpoints_received > 0
+
+
+@needs_video
+def test_build_pilot_runs_a_real_onnx_model_chunked(vehicle, tmp_path: Path) -> None:
+    from model_fixtures import spatial_model
+
+    model = spatial_model(tmp_path / "tiny.onnx")
+    cfg = load_config([], [f"mavlink.url='udpout:127.0.0.1:{vehicle.port}'", "mode=free_space",
+                           "perception.backend=onnx", f"perception.model_path='{model}'", "perception.chunks=2x2",
+                           "perception.work_width=96", "perception.work_height=64", "failsafe.startup_grace_s=1",
+                           "failsafe.max_age_ms=1000"])
+    source = PacedSource(video_frames(10), time.monotonic)
+    pilot = build_pilot(cfg, source=source)
+    assert "onnx" in pilot.perception.name.lower()
+    result = pilot.run(max_frames=40)
+    assert result.perceived >= 30 and result.faults == 0
+    for stage in ("chunk", "infer", "stitch"):  # taken from the estimator's last_timings_ms
+        assert result.stage_ms[stage]["n"] == result.perceived
+    assert vehicle.setpoints_received > 0
