@@ -1,7 +1,7 @@
 """The daemon's one main loop: grab -> perceive -> behave -> submit/tick, with failsafes and per-stage timing.
 
 Setpoints from the behaviour go out only while health is ACTIVE; otherwise a fresh zero-velocity hold every
-iteration, and BRAKE once when unhealthy past failsafe.brake_after_s. Faults (perception exceptions, NaN in flow
+iteration, and BRAKE once when unhealthy past mavlink.brake_after_s. Faults (perception exceptions, NaN in flow
 or command, stale perception, silent link) never stop the loop: they are logged once per state change and
 announced by STATUSTEXT. The grabber and the MAVLink reader are the only other threads.
 """
