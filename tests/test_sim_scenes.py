@@ -8,7 +8,7 @@ import pytest
 
 from efn_pilot.sim.gt_perception import GroundTruthPerception
 from efn_pilot.sim.scenes import SCENARIOS, make_scene
-from efn_pilot.sim.source import SimClock, SimSource, parse_sim_source
+from efn_pilot.sim.source import SimClock, parse_sim_source
 from efn_pilot.sim.world import SimWorld
 from efn_pilot.types import BackendError, ConfigError, Frame, SourceEnded
 

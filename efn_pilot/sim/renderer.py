@@ -59,35 +59,32 @@ class RenderOutput:
     offsets: np.ndarray
 
 
-def build_atlas(textures: Sequence[np.ndarray], cols: int = 8) -> tuple[list[np.ndarray], int]:
-    """Square u8 textures (S,S,3) -> per mip level a grid atlas of 1-px wrap-padded tiles; returns (atlases, S)."""
+def build_atlas(textures: Sequence[np.ndarray], cols: int = 8,
+                sky_bgr: tuple[int, int, int] = (200, 190, 180)) -> tuple[np.ndarray, np.ndarray, int]:
+    """Square u8 textures (S,S,3) -> one atlas holding MIP_LEVELS grids of 1-px wrap-padded tiles, stacked.
+
+    Returns (atlas, level_y0 (MIP_LEVELS,) row where each level's grid starts, S); the last 4x4 texels of
+    the top-right corner hold the sky colour for rays that hit nothing.
+    """
     size = int(textures[0].shape[0])
-    atlases = []
-    for level in range(MIP_LEVELS):
-        s = size >> level
-        rows = (len(textures) + cols - 1) // cols
-        atlas = np.zeros((rows * (s + 2), cols * (s + 2), 3), np.uint8)
-        for i, tex in enumerate(textures):
-            if tex.shape[:2] != (size, size):
-                raise ValueError(f"texture {i} is {tex.shape[:2]}, all must be {size}x{size}")
-            t = tex
-            for _ in range(level):
-                t = cv2.pyrDown(t)
-            r, c = divmod(i, cols)
-            atlas[r * (s + 2):(r + 1) * (s + 2), c * (s + 2):(c + 1) * (s + 2)] = cv2.copyMakeBorder(t, 1, 1, 1, 1, cv2.BORDER_WRAP)
-        atlases.append(atlas)
-    return atlases, size
-
-
-def _remap_flat(atlas: np.ndarray, x: np.ndarray, y: np.ndarray, row: int = 1024) -> np.ndarray:
-    """Bilinear lookup of N texel coordinates -> (N,3) float32 (cv2.remap wants maps under 32767 per side)."""
-    n = len(x)
-    m = -(-n // row) * row
-    mx = np.zeros(m, np.float32)
-    my = np.zeros(m, np.float32)
-    mx[:n], my[:n] = x, y
-    out = cv2.remap(atlas, mx.reshape(-1, row), my.reshape(-1, row), cv2.INTER_LINEAR)
-    return out.reshape(-1, 3)[:n].astype(np.float32)
+    rows = (len(textures) + cols - 1) // cols
+    heights = [rows * ((size >> lv) + 2) for lv in range(MIP_LEVELS)]
+    y0 = np.concatenate([[0], np.cumsum(heights)[:-1]]).astype(np.float32)
+    atlas = np.zeros((int(sum(heights)), cols * (size + 2), 3), np.uint8)
+    if atlas.shape[0] >= 32767:
+        raise ValueError(f"{len(textures)} textures of {size} px do not fit one atlas; use fewer or smaller")
+    for i, tex in enumerate(textures):
+        if tex.shape[:2] != (size, size):
+            raise ValueError(f"texture {i} is {tex.shape[:2]}, all must be {size}x{size}")
+        t = tex
+        r, c = divmod(i, cols)
+        for lv in range(MIP_LEVELS):
+            s = size >> lv
+            top = int(y0[lv]) + r * (s + 2)
+            atlas[top:top + s + 2, c * (s + 2):(c + 1) * (s + 2)] = cv2.copyMakeBorder(t, 1, 1, 1, 1, cv2.BORDER_WRAP)
+            t = cv2.pyrDown(t)
+    atlas[:4, -4:] = sky_bgr
+    return atlas, y0, size
 
 
 class Renderer:
@@ -100,9 +97,9 @@ class Renderer:
         k = self.intrinsics
         self._u, self._v = np.meshgrid(np.arange(self.width, dtype=np.float32), np.arange(self.height, dtype=np.float32))
         self._rays_cam = np.stack([(self._u - k.cx) / k.fx, (self._v - k.cy) / k.fy, np.ones_like(self._u)], -1)
-        self._atlases, self._tex_size = build_atlas(textures)
         self._cols = 8
-        self.sky_bgr = np.array(sky_bgr, np.float32)
+        self._atlas, self._level_y0, self._tex_size = build_atlas(textures, self._cols, sky_bgr)
+        self._sky_xy = (float(self._atlas.shape[1] - 2), 2.0)
 
     # ---- geometry -------------------------------------------------------------------------------------
     def project(self, points_world: np.ndarray, pose: CameraPose) -> tuple[np.ndarray, np.ndarray]:
@@ -165,13 +162,13 @@ class Renderer:
         flat_rays = rays.reshape(-1, 3)
         finite = np.where(np.isfinite(depth), depth, 0.0).astype(np.float32)
         points = pose.position_m.astype(np.float32) + finite[..., None] * rays
-        tx = np.zeros(h * w, np.float32)
-        ty = np.zeros(h * w, np.float32)
-        level = np.full(h * w, -1, np.int8)
+        tx = np.full(h * w, self._sky_xy[0], np.float32)
+        ty = np.full(h * w, self._sky_xy[1], np.float32)
         shade = np.ones(h * w, np.float32)
         inv_f = np.float32(1.0 / self.intrinsics.fx)
         s = self._tex_size
         scale_of = np.array([1.0, 0.5, 0.25], np.float32)
+        size_of = s * scale_of
         light = LIGHT_DIR.astype(np.float32)
         for k, prim in enumerate(prims):
             if boxes[k] is None:
@@ -194,22 +191,17 @@ class Renderer:
                 shade[idx] = 0.55 + 0.45 * np.abs(normal @ light)
             footprint = dep * rnorm * (inv_f * dens) / np.maximum(cos_inc, 0.2)
             lvl = (footprint > 1.414).astype(np.int8) + (footprint > 2.828)
-            scale = scale_of[lvl]
-            size_l = s * scale
             row, col = divmod(prim.texture_id, self._cols)
-            tu = (uv[:, 0] + np.float32(prim.uv_shift_m[0])) * dens * scale
-            tv = (uv[:, 1] + np.float32(prim.uv_shift_m[1])) * dens * scale
-            tx[idx] = np.mod(tu, size_l) + (1 + col * (size_l + 2))
-            ty[idx] = np.mod(tv, size_l) + (1 + row * (size_l + 2))
-            level[idx] = lvl
-        img = np.empty((h * w, 3), np.float32)
-        img[:] = self.sky_bgr
-        for lv in range(MIP_LEVELS):
-            sel = np.flatnonzero(level == lv)
-            if sel.size == 0:
-                continue
-            img[sel] = _remap_flat(self._atlases[lv], tx[sel], ty[sel]) * shade[sel, None]
-        image = np.clip(img, 0, 255).astype(np.uint8).reshape(h, w, 3)
+            base_x = 1 + col * (size_of + 2)
+            base_y = 1 + row * (size_of + 2) + self._level_y0
+            scale = scale_of[lvl]
+            size_l = size_of[lvl]
+            tu = (uv[:, 0] + np.float32(prim.uv_shift_m[0])) * (dens * scale)
+            tv = (uv[:, 1] + np.float32(prim.uv_shift_m[1])) * (dens * scale)
+            tx[idx] = np.mod(tu, size_l) + base_x[lvl]
+            ty[idx] = np.mod(tv, size_l) + base_y[lvl]
+        img = cv2.remap(self._atlas, tx.reshape(h, w), ty.reshape(h, w), cv2.INTER_LINEAR)
+        image = cv2.multiply(img, cv2.merge([shade.reshape(h, w)] * 3), dtype=cv2.CV_8U)
         return RenderOutput(image, depth, ids, points, pose, offsets)
 
     # ---- ground truth -------------------------------------------------------------------------------

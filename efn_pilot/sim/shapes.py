@@ -97,13 +97,17 @@ class Plane(Primitive):
             ok &= self.mask[ri, ci]
         return ok
 
-    def hits_unmasked(self, o: np.ndarray, d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Local ray -> (t (...) to the infinite plane, inf behind; inside-extent-but-hole (...) bool)."""
+    def _t_plane(self, o: np.ndarray, d: np.ndarray) -> np.ndarray:
+        """(...) float32 ray parameter to the infinite plane, inf when parallel or behind."""
         denom = d @ self.normal.astype(np.float32)
         num = np.float32((self.origin - o) @ self.normal)
         with np.errstate(divide="ignore", invalid="ignore"):
             t = num / denom
-        t = np.where(np.isfinite(t) & (t > NEAR_M), t, np.inf).astype(np.float32)
+        return np.where(t > NEAR_M, t, np.inf).astype(np.float32)
+
+    def hits_unmasked(self, o: np.ndarray, d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Local ray -> (t (...) to the infinite plane, inf behind; inside-extent-but-hole (...) bool)."""
+        t = self._t_plane(o, d)
         hole = np.zeros(t.shape, bool)
         if self.extent_m is not None and self.mask is not None:
             u, v = self._uv_of_ray(o, d, np.where(np.isfinite(t), t, 0).astype(np.float32))
@@ -113,7 +117,7 @@ class Plane(Primitive):
         return t, hole
 
     def intersect(self, o: np.ndarray, d: np.ndarray) -> np.ndarray:
-        t, _ = self.hits_unmasked(o, d)
+        t = self._t_plane(o, d)
         if self.extent_m is not None:
             u, v = self._uv_of_ray(o, d, np.where(np.isfinite(t), t, 0).astype(np.float32))
             t = np.where(self._solid(u, v), t, np.inf).astype(np.float32)
