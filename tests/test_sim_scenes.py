@@ -135,3 +135,18 @@ def test_sim_source_lockstep_frames_and_gt_perception() -> None:
 def test_parse_sim_source_errors_name_the_problem(spec: str, match: str) -> None:
     with pytest.raises(ConfigError, match=match):
         parse_sim_source(spec)
+
+
+def test_sim_source_realtime_renders_while_the_autopilot_runs_on_its_thread() -> None:
+    cam = SimpleNamespace(width=64, height=48, hfov_deg=90.0, fps=20.0)
+    src = parse_sim_source("sim:static?seed=1&realtime=1", cam=cam)
+    src.start()
+    try:
+        frames = [f for f in (src.read(0.06) for _ in range(40)) if f is not None]
+        assert len(frames) >= 3
+        stamps = [f.timestamp_s for f in frames]
+        assert all(b > a for a, b in zip(stamps, stamps[1:]))
+        assert all("gt_flow" in f.meta for f in frames[1:])
+        assert src.autopilot.time_s > 0.1  # the realtime thread keeps the vehicle's clock running
+    finally:
+        src.stop()

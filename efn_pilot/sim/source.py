@@ -102,6 +102,7 @@ class SimSource:
         if not self._started or self._stopped:
             raise SourceError("sim source: read() before start() or after stop()")
         if self._prev is None:
+            self._next_due = self.clock() + 1.0 / self.fps
             return self._emit(0.0)
         if self.world.done:
             raise SourceEnded(f"sim {self.scenario} seed {self.seed}: " + self._outcome())
