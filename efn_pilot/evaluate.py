@@ -18,6 +18,9 @@ from typing import Callable, Optional
 
 import numpy as np
 
+from .backends import litert_available, make_backend
+from .chunker import ChunkLayout
+from .estimator import FlowEstimator
 from .flow import endpoint_error
 from .model.datasets import FlowDataset, detect_datasets
 from .types import ConfigError
@@ -25,6 +28,8 @@ from .types import ConfigError
 OVERLAPS_PX = (0, 16, 32, 64)
 QUICK_OVERLAPS_PX = (0, 32)
 MODEL_FILES = {"fp32": "edgeflownet-fp32.onnx", "int8": "edgeflownet-int8.onnx"}
+TFLITE_FILE = "edgeflownet-int8.tflite"
+WORK_HW = (352, 480)  # the daemon's operating point: frames resized to 480x352, 2x2 chunks of 240x176
 DIS_PRESETS = ("fast", "medium")
 REFERENCE = "dis-medium"
 
@@ -33,13 +38,17 @@ Timer = Callable[[], float]  # monotonic seconds, for the FPS numbers only
 
 @dataclass(frozen=True)
 class EvalConfig:
-    """One configuration: a backend kind ("onnx" or "dis"), its model or preset, the chunk layout text."""
+    """One configuration: a backend kind ("onnx", "tflite" or "dis"), its model or preset, the chunk layout.
+
+    work_hw (H, W) px resizes frames like the daemon does (flow is scaled back); None = native resolution.
+    """
 
     name: str
     kind: str
-    model: str  # model path for onnx, preset for dis
+    model: str  # model path for onnx/tflite, preset for dis
     chunks: str = "1x1"
     overlap_px: int = 0
+    work_hw: Optional[tuple[int, int]] = None
 
 
 def default_configs(models_dir: Path, quick: bool = False) -> tuple[list[EvalConfig], dict[str, str]]:
@@ -55,6 +64,14 @@ def default_configs(models_dir: Path, quick: bool = False) -> tuple[list[EvalCon
             continue
         configs.append(EvalConfig(names[0], "onnx", str(path)))
         configs += [EvalConfig(n, "onnx", str(path), "2x2", d) for n, d in zip(names[1:], overlaps)]
+    op = f"2x2@{WORK_HW[1]}x{WORK_HW[0]}"
+    if (models_dir / MODEL_FILES["int8"]).is_file():
+        configs.append(EvalConfig(f"int8-{op}", "onnx", str(models_dir / MODEL_FILES["int8"]), "2x2", 0, WORK_HW))
+    tfl = models_dir / TFLITE_FILE
+    if tfl.is_file() and litert_available():
+        configs.append(EvalConfig(f"tflite-{op}", "tflite", str(tfl), "2x2", 0, WORK_HW))
+    else:
+        skipped[f"tflite-{op}"] = f"{tfl} not found" if not tfl.is_file() else "ai-edge-litert not installed"
     configs += [EvalConfig(f"dis-{p}", "dis", p) for p in DIS_PRESETS]
     return configs, skipped
 
@@ -63,20 +80,16 @@ class _Runner:
     """A config made runnable: (H,W,3) u8 x2 -> (H,W,2) px at the input resolution."""
 
     def __init__(self, cfg: EvalConfig, backends: dict[str, object], threads: int) -> None:
-        from .backends import make_backend
-
         self.cfg = cfg
         if cfg.kind == "dis":
             self.backend = make_backend(f"dis-{cfg.model}", None, threads)
             self.estimator = None
         else:
-            from .chunker import ChunkLayout
-            from .estimator import FlowEstimator
-
             if cfg.model not in backends:  # one session per model file, shared by its layouts
                 backends[cfg.model] = make_backend(cfg.kind, cfg.model, threads)
             self.backend = backends[cfg.model]
-            self.estimator = FlowEstimator(self.backend, ChunkLayout.parse(cfg.chunks, cfg.overlap_px), None)
+            layout = ChunkLayout.parse(cfg.chunks, cfg.overlap_px)
+            self.estimator = FlowEstimator(self.backend, layout, cfg.work_hw)
 
     def __call__(self, img1: np.ndarray, img2: np.ndarray) -> np.ndarray:
         if self.estimator is None:  # DIS: grey, native resolution, no padding
@@ -160,12 +173,12 @@ def format_table(report: dict) -> str:
     """Rows = configs, columns = EPE per dataset then FPS per dataset."""
     ds = list(report["datasets"])
     names = [c["name"] for c in report["configs"]]
-    head = f"{'config':<14}" + "".join(f"{d[:12]:>13}" for d in ds) + "".join(f"{'fps ' + d[:8]:>13}" for d in ds)
+    head = f"{'config':<20}" + "".join(f"{d[:12]:>13}" for d in ds) + "".join(f"{'fps ' + d[:8]:>13}" for d in ds)
     lines = ["EPE px (lower is better); fps = pairs/s at native resolution", head, "-" * len(head)]
     for n in names:
         epe = "".join(f"{report['datasets'][d]['epe'][n]:>13.3f}" for d in ds)
         fps = "".join(f"{report['datasets'][d]['fps'][n]:>13.1f}" for d in ds)
-        lines.append(f"{n:<14}{epe}{fps}")
+        lines.append(f"{n:<20}{epe}{fps}")
     for d in ds:
         rel = report["datasets"][d]["int8_vs_fp32_rel"]
         if rel:

@@ -54,10 +54,11 @@ def _kitti_shift_tree(root: Path, dx: int = 3, dy: int = -2, h: int = 160, w: in
 def test_eval_on_a_kitti_tree_scores_dis_and_network_configs(tmp_path: Path, models_dir: Path) -> None:
     _kitti_shift_tree(tmp_path / "kitti")
     configs, skipped = evaluate.default_configs(models_dir)
-    assert not skipped
+    assert list(skipped) == ["tflite-2x2@480x352"]  # no .tflite in the tiny model folder
     names = [c.name for c in configs]
     assert names == ["fp32-full", "fp32-2x2+0", "fp32-2x2+16", "fp32-2x2+32", "fp32-2x2+64", "int8-full",
-                     "int8-2x2+0", "int8-2x2+16", "int8-2x2+32", "int8-2x2+64", "dis-fast", "dis-medium"]
+                     "int8-2x2+0", "int8-2x2+16", "int8-2x2+32", "int8-2x2+64", "int8-2x2@480x352",
+                     "dis-fast", "dis-medium"]
     rep = evaluate.evaluate(detect_datasets(tmp_path / "kitti"), configs, log=lambda s: None)
     d = rep["datasets"]["KITTI-2015"]
     assert d["pairs"] == 1 and len(rep["pairs"]) == 1
@@ -67,6 +68,7 @@ def test_eval_on_a_kitti_tree_scores_dis_and_network_configs(tmp_path: Path, mod
     rel = d["int8_vs_fp32_rel"]["2x2+32"]
     assert rel == pytest.approx((d["epe"]["int8-2x2+32"] - d["epe"]["fp32-2x2+32"]) / d["epe"]["fp32-2x2+32"])
     assert all(v > 0 for v in d["fps"].values())
+    assert d["epe"]["int8-2x2@480x352"] != d["epe"]["int8-2x2+0"]  # resized to the work size, flow scaled back
     table = evaluate.format_table(rep)
     assert "int8-2x2+64" in table and "KITTI-2015" in table
 
@@ -114,3 +116,28 @@ def test_bad_data_path_is_a_one_line_error(tmp_path: Path, capsys) -> None:
     assert cli.main(["eval", "--data", str(tmp_path / "nowhere")]) == 1
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "nowhere" in err[0] and "no such file" in err[0]
+
+
+def test_tflite_operating_point_is_evaluated_when_the_file_exists(tmp_path: Path, models_dir: Path) -> None:
+    pytest.importorskip("tensorflow", reason="making the .tflite needs tensorflow-cpu (export-time tool only)")
+    import shutil
+
+    import torch
+
+    from efn_pilot.backends import litert_available
+    from efn_pilot.model.export import weights_nhwc
+    from efn_pilot.model.network import EdgeFlowNet, NetworkSpec
+    from efn_pilot.model.tflite_export import convert_tflite
+
+    if not litert_available():
+        pytest.skip("ai-edge-litert not installed")
+    d = tmp_path / "models"
+    shutil.copytree(models_dir, d)
+    torch.manual_seed(0)
+    convert_tflite(weights_nhwc(EdgeFlowNet(NetworkSpec(width=8))), d / evaluate.TFLITE_FILE, calib_frames=4)
+    _kitti_shift_tree(tmp_path / "kitti")
+    configs, skipped = evaluate.default_configs(d, quick=True)
+    assert "tflite-2x2@480x352" in [c.name for c in configs] and not skipped
+    rep = evaluate.evaluate(detect_datasets(tmp_path / "kitti"), [c for c in configs if c.kind == "tflite"],
+                            log=lambda s: None)
+    assert np.isfinite(rep["datasets"]["KITTI-2015"]["epe"]["tflite-2x2@480x352"])

@@ -75,8 +75,8 @@ def card_dict(measured: Mapping[str, Any], training: Mapping[str, Any]) -> dict:
                          "before its DepthToSpace (exact) so it fuses with the Conv",
             "calibration": {"method": int8.get("method"), "frames": int8.get("calib_frames"),
                             "data": "seeded procedural FlyingChairs-style pairs + consecutive frames of the "
-                                    "shared videos; method chosen by EPE on held-out generated pairs",
-                            "scores": int8.get("scores")},
+                                    "shared videos; method chosen by EPE on held-out generated pairs "
+                                    "(scores under measured.int8)"},
             "tflite": "TFLiteConverter full-integer (TFLITE_BUILTINS_INT8) from a Keras NHWC rebuild of the "
                       "same weights, representative dataset from the same calibration frames",
         },
@@ -85,8 +85,9 @@ def card_dict(measured: Mapping[str, Any], training: Mapping[str, Any]) -> dict:
             "note": "Coral's edgetpu_compiler is not on PyPI/Debian and cannot run on the build machines; run it "
                     "on a host that has it, ship the _edgetpu.tflite beside the .tflite and select backend "
                     "edgetpu (loads libedgetpu.so.1 lazily, fails with a clear message when absent). -s prints "
-                    "which ops map to the TPU: every op here (CONV_2D, ADD, PAD, DEPTH_TO_SPACE, "
-                    "RESIZE_BILINEAR) is in the EdgeTPU op list.",
+                    "which ops map to the TPU. The graph holds CONV_2D, ADD, PAD, RESIZE_BILINEAR, DEPTH_TO_SPACE and "
+                    "one QUANTIZE; check DEPTH_TO_SPACE in that log (not verified here): an op the compiler cannot "
+                    "map runs on the CPU and splits the graph.",
         },
         "network_deviations": network_deviations(),
         "training": {"command": TRAIN_COMMAND, **dict(training)},
