@@ -38,9 +38,6 @@ class ResidualBlock(nn.Module):
         super().__init__()
         self.conv1 = _conv(ch, ch, 3)
         self.conv2 = _conv(ch, ch, 3)
-        nn.init.zeros_(self.conv2.bias)
-        with torch.no_grad():
-            self.conv2.weight.mul_(0.2)  # near-identity start keeps the deep plain trunk trainable without BN
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return F.relu(x + self.conv2(F.relu(self.conv1(x))))
@@ -84,6 +81,18 @@ class EdgeFlowNet(nn.Module):
         self.head2 = _conv(c, 4, 3)
         self.up0 = UpConv(c, c // 2)  # /1, 16: T1
         self.head3 = _conv(c // 2, 4, 3)
+        self._init_weights()
+
+    def _init_weights(self) -> None:
+        """He init for every conv: PyTorch's default init shrinks the signal ~2x per layer in this BN-free trunk
+        (measured: std 0.29 after conv1, 0.015 at the bottleneck), which kept the first run at zero flow."""
+        for m in self.modules():
+            if isinstance(m, nn.Conv2d):
+                nn.init.kaiming_normal_(m.weight, mode="fan_in", nonlinearity="relu")
+                nn.init.zeros_(m.bias)
+        for block in (self.res2, self.res3, self.res4, self.dres3):
+            with torch.no_grad():
+                block.conv2.weight.mul_(0.2)  # near-identity residuals
         for head in (self.head1, self.head2, self.head3):
             nn.init.zeros_(head.bias)
             with torch.no_grad():
