@@ -9,7 +9,7 @@ camera:
   hfov_deg: 90.0  # deg, 10-179: horizontal field of view of the shipped lens
 perception:
   backend: edgetpu  # -, one of auto|onnx|tflite|edgetpu|dis: full-int8 TFLite on the EdgeTPU delegate
-  model_path: models/edgeflownet-int8.tflite  # -, string: the full-integer model (compiled for the EdgeTPU)
+  model_path: models/edgeflownet-int8_edgetpu.tflite  # -, string: output of `edgetpu_compiler -s models/edgeflownet-int8.tflite` (see models/README.md)
   chunks: 2x2  # -, string: 4 chunks of 240x176, the fixed batch of the .tflite
   threads: 4  # -, 1-64: CPU threads for the parts off the TPU (4 A53 cores)
 mavlink:
