@@ -14,6 +14,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
 from .types import BackendError, ConfigError
@@ -86,13 +87,33 @@ def plan_axis(size_px: int, parts: int, overlap_px: int, multiple_px: int = NETW
 
 
 class Chunker:
-    """Splits (H,W,3) u8 pairs of one fixed size into a (rows*cols, ch, cw, 6) u8 batch and stitches flow back."""
+    """Splits (H,W,3) u8 pairs of one fixed size into a (rows*cols, ch, cw, 6) u8 batch and stitches flow back.
+
+    The geometry (window and core rectangles) is computed once; the padded [frame1, frame2] pair lives in one
+    preallocated buffer, so a split is one cv2.merge plus one block copy per chunk and a stitch one block copy
+    per chunk (no per-frame Python arithmetic, no temporaries beyond the returned arrays).
+    """
 
     def __init__(self, layout: ChunkLayout, height: int, width: int, multiple_px: int = NETWORK_MULTIPLE_PX) -> None:
         self.layout = layout
         self.height, self.width = int(height), int(width)
         self.rows_plan = plan_axis(self.height, layout.rows, layout.overlap_px, multiple_px)
         self.cols_plan = plan_axis(self.width, layout.cols, layout.overlap_px, multiple_px)
+        ch, cw = self.chunk_hw
+        self.windows: tuple[tuple[slice, slice], ...] = tuple(
+            (slice(y0, y0 + ch), slice(x0, x0 + cw)) for y0 in self.rows_plan.starts for x0 in self.cols_plan.starts)
+        cores = []  # (chunk index, frame rows, frame cols, chunk rows, chunk cols) of every non-empty core
+        rp, cp = self.rows_plan, self.cols_plan
+        for r in range(layout.rows):
+            y0, y1 = r * rp.core, min((r + 1) * rp.core, self.height)
+            for c in range(layout.cols):
+                x0, x1 = c * cp.core, min((c + 1) * cp.core, self.width)
+                if y1 > y0 and x1 > x0:
+                    oy, ox = rp.core_offsets[r], cp.core_offsets[c]
+                    cores.append((r * layout.cols + c, slice(y0, y1), slice(x0, x1),
+                                  slice(oy, oy + y1 - y0), slice(ox, ox + x1 - x0)))
+        self.cores: tuple[tuple[int, slice, slice, slice, slice], ...] = tuple(cores)
+        self._pair = np.empty((*self.padded_hw, 6), np.uint8)  # reused by every split (internal)
 
     @property
     def chunk_hw(self) -> tuple[int, int]:
@@ -109,25 +130,56 @@ class Chunker:
         """(rows*cols, ch, cw, 6): what the backend receives."""
         return (self.layout.n_chunks, *self.chunk_hw, 6)
 
-    def split(self, img1: np.ndarray, img2: np.ndarray) -> np.ndarray:
-        """(H,W,3) u8 x2 -> (rows*cols, ch, cw, 6) u8 [frame1 BGR, frame2 BGR], row-major chunk order."""
+    def _check(self, img1: np.ndarray, img2: np.ndarray) -> None:
         for name, img in (("img1", img1), ("img2", img2)):
             if img.shape != (self.height, self.width, 3) or img.dtype != np.uint8:
                 raise BackendError(f"chunker for {self.height}x{self.width}x3 u8 got {name} "
                                    f"{'x'.join(map(str, img.shape))} {img.dtype}")
-        ph, pw = self.padded_hw
-        pair = np.concatenate([img1, img2], axis=2)
-        if (ph, pw) != (self.height, self.width):
-            pair = np.pad(pair, ((0, ph - self.height), (0, pw - self.width), (0, 0)), mode="edge")
-        ch, cw = self.chunk_hw
-        if self.layout.n_chunks == 1:
-            return pair[None, :ch, :cw]
+
+    def pair(self, img1: np.ndarray, img2: np.ndarray) -> np.ndarray:
+        """(H,W,3) u8 x2 -> the edge-padded (pH,pW,6) u8 pair in the internal buffer (valid until the next call)."""
+        self._check(img1, img2)
+        h, w = self.height, self.width
+        pair = self._pair
+        if pair.shape[:2] == (h, w):
+            cv2.merge([img1, img2], dst=pair)
+            return pair
+        pair[:h, :w, :3] = img1
+        pair[:h, :w, 3:] = img2
+        pair[h:, :w] = pair[h - 1:h, :w]  # edge padding, bottom then right (corner included)
+        pair[:, w:] = pair[:, w - 1:w]
+        return pair
+
+    def split_into(self, img1: np.ndarray, img2: np.ndarray, out: np.ndarray, channels_first: bool = False) -> None:
+        """(H,W,3) u8 x2 -> out (B,ch,cw,6) [frame1 BGR, frame2 BGR], or (B,6,ch,cw) when channels_first; out's
+        dtype (u8, f32, ...) is the caller's: the cast happens in the copy."""
+        want = (self.layout.n_chunks, 6, *self.chunk_hw) if channels_first else self.batch_shape
+        if out.shape != want:
+            raise BackendError(f"chunker output buffer {out.shape}, expected {want}")
+        pair = self.pair(img1, img2)
+        for i, (ys, xs) in enumerate(self.windows):
+            src = pair[ys, xs]
+            np.copyto(out[i], src.transpose(2, 0, 1) if channels_first else src, casting="unsafe")
+
+    def split(self, img1: np.ndarray, img2: np.ndarray) -> np.ndarray:
+        """(H,W,3) u8 x2 -> (rows*cols, ch, cw, 6) u8 [frame1 BGR, frame2 BGR], row-major chunk order (new array)."""
         out = np.empty(self.batch_shape, np.uint8)
-        i = 0
-        for y0 in self.rows_plan.starts:
-            for x0 in self.cols_plan.starts:
-                out[i] = pair[y0:y0 + ch, x0:x0 + cw]
-                i += 1
+        self.split_into(img1, img2, out)
+        return out
+
+    def stitch_into(self, chunks: np.ndarray, out: np.ndarray, channels_first: bool = False) -> np.ndarray:
+        """(B,ch,cw,...) chunks -> out (H,W,...): each chunk's core, hard cut at the seams; with channels_first
+        (B,C,ch,cw) -> (C,H,W). Any dtype (raw quantised outputs too). Returns out."""
+        n, (ch, cw) = self.layout.n_chunks, self.chunk_hw
+        got = (chunks.shape[0], *chunks.shape[2:4]) if channels_first else chunks.shape[:3]
+        if chunks.ndim < (4 if channels_first else 3) or tuple(got) != (n, ch, cw):
+            raise BackendError(f"stitch expected {n} chunks of {ch}x{cw}, got {chunks.shape}")
+        if channels_first:
+            for i, ys, xs, cys, cxs in self.cores:
+                out[:, ys, xs] = chunks[i, :, cys, cxs]
+        else:
+            for i, ys, xs, cys, cxs in self.cores:
+                out[ys, xs] = chunks[i, cys, cxs]
         return out
 
     def stitch(self, flow_b: np.ndarray, unc_b: np.ndarray | None) -> tuple[np.ndarray, np.ndarray | None]:
@@ -136,18 +188,7 @@ class Chunker:
         if flow_b.shape[:3] != expect or (unc_b is not None and unc_b.shape[:3] != expect):
             raise BackendError(f"stitch expected chunks {expect}, got flow {flow_b.shape}"
                                + ("" if unc_b is None else f", unc {unc_b.shape}"))
-        flow = np.empty((self.height, self.width, flow_b.shape[3]), flow_b.dtype)
-        unc = None if unc_b is None else np.empty((self.height, self.width, unc_b.shape[3]), unc_b.dtype)
-        rp, cp = self.rows_plan, self.cols_plan
-        i = 0
-        for r in range(self.layout.rows):
-            y0, y1 = r * rp.core, min((r + 1) * rp.core, self.height)
-            for c in range(self.layout.cols):
-                x0, x1 = c * cp.core, min((c + 1) * cp.core, self.width)
-                if y1 > y0 and x1 > x0:
-                    oy, ox = rp.core_offsets[r], cp.core_offsets[c]
-                    flow[y0:y1, x0:x1] = flow_b[i, oy:oy + y1 - y0, ox:ox + x1 - x0]
-                    if unc is not None:
-                        unc[y0:y1, x0:x1] = unc_b[i, oy:oy + y1 - y0, ox:ox + x1 - x0]
-                i += 1
+        hw = (self.height, self.width)
+        flow = self.stitch_into(flow_b, np.empty((*hw, *flow_b.shape[3:]), flow_b.dtype))
+        unc = None if unc_b is None else self.stitch_into(unc_b, np.empty((*hw, *unc_b.shape[3:]), unc_b.dtype))
         return flow, unc

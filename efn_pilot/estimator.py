@@ -82,6 +82,8 @@ class FlowEstimator:
         self._multiple = int(getattr(backend, "size_multiple_px", NETWORK_MULTIPLE_PX))
         self._chunkers: dict[tuple[int, int], Chunker] = {}
         self.last_timings_ms: dict[str, float] = {"chunk": 0.0, "infer": 0.0, "stitch": 0.0}
+        self._work_bufs: tuple[np.ndarray, np.ndarray] | None = None  # two reused work-size frames
+        self._prev: tuple[np.ndarray | None, np.ndarray | None] = (None, None)  # (last img2 given, its work copy)
         if self.work_hw:
             self.chunker_for(*self.work_hw)  # a fixed-shape model that cannot take these chunks fails now
 
@@ -100,8 +102,31 @@ class FlowEstimator:
             self._chunkers[(height, width)] = chunker
         return chunker
 
+    def _fast_path(self, chunker: Chunker) -> bool:
+        """True when the backend can fill/stitch in place (infer_stitched) for this chunker's batch."""
+        if getattr(self.backend, "infer_stitched", None) is None:
+            return False
+        want_b = int(self.backend.input_shape[0])
+        return want_b in (-1, chunker.layout.n_chunks)
+
+    def _to_work(self, img: np.ndarray, src: np.ndarray, avoid: np.ndarray | None) -> np.ndarray:
+        """(h,w,3) u8 -> (H,W,3) u8 at the work size, into whichever of the two reused buffers is not `avoid`."""
+        h, w = img.shape[:2]
+        wh, ww = self.work_hw  # type: ignore[misc]
+        if self._work_bufs is None:
+            self._work_bufs = (np.empty((wh, ww, 3), np.uint8), np.empty((wh, ww, 3), np.uint8))
+        dst = self._work_bufs[1] if avoid is self._work_bufs[0] else self._work_bufs[0]
+        interp = cv2.INTER_AREA if ww < w and wh < h else cv2.INTER_LINEAR
+        cv2.resize(img, (ww, wh), dst=dst, interpolation=interp)
+        return dst
+
     def estimate(self, img1_u8: np.ndarray, img2_u8: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(H,W,3) u8 x2 -> (flow (H,W,2) float32 px, unc (H,W,2) float32 px); timings in last_timings_ms."""
+        """(H,W,3) u8 x2 -> (flow (H,W,2) float32 px, unc (H,W,2) float32 px); timings in last_timings_ms.
+
+        The work-size copy of img2 is kept for the next call: when that call's img1 is the same array object
+        (the daemon passes the previous frame again), it is not resized twice. Input frames must not be
+        modified in place between calls. The returned arrays are new every call.
+        """
         a, b = as_bgr(img1_u8, "img1"), as_bgr(img2_u8, "img2")
         if a.shape != b.shape:
             raise SourceError(f"frames differ in size: {a.shape[1]}x{a.shape[0]} vs {b.shape[1]}x{b.shape[0]} (WxH)")
@@ -109,17 +134,40 @@ class FlowEstimator:
         t0 = self._timer()
         resized = self.work_hw is not None and self.work_hw != (h, w)
         if resized:
-            wh, ww = self.work_hw
-            interp = cv2.INTER_AREA if ww < w and wh < h else cv2.INTER_LINEAR
-            a, b = cv2.resize(a, (ww, wh), interpolation=interp), cv2.resize(b, (ww, wh), interpolation=interp)
+            prev_src, prev_work = self._prev
+            a = prev_work if prev_src is img1_u8 and prev_work is not None else self._to_work(a, img1_u8, None)
+            b = self._to_work(b, img2_u8, a)
+            self._prev = (img2_u8, b)
         chunker = self.chunker_for(*a.shape[:2])
+        scale_xy = (w / self.work_hw[1], h / self.work_hw[0]) if resized else (1.0, 1.0)  # type: ignore[index]
+        if self._fast_path(chunker):
+            t_fill = [0.0]
+            channels_first = bool(getattr(self.backend, "input_channels_first", False))
+
+            def fill(buf: np.ndarray) -> None:
+                tf = self._timer()
+                chunker.split_into(a, b, buf, channels_first=channels_first)
+                t_fill[0] = self._timer() - tf
+
+            t1 = self._timer()
+            flow, unc = self.backend.infer_stitched(chunker.batch_shape, fill, chunker.stitch_into,  # type: ignore[attr-defined]
+                                                    (chunker.height, chunker.width), scale_xy)
+            if resized:
+                flow = cv2.resize(flow, (w, h), interpolation=cv2.INTER_LINEAR)
+                unc = cv2.resize(unc, (w, h), interpolation=cv2.INTER_LINEAR)
+            t3 = self._timer()
+            infer_ms = float(getattr(self.backend, "last_invoke_ms", 0.0))
+            chunk_ms = (t1 - t0 + t_fill[0]) * 1e3
+            self.last_timings_ms = {"chunk": chunk_ms, "infer": infer_ms,
+                                    "stitch": max((t3 - t0) * 1e3 - chunk_ms - infer_ms, 0.0)}
+            return flow, unc
         batch = chunker.split(a, b)
         t1 = self._timer()
         flow_b, unc_b = self.backend.infer(batch)
         t2 = self._timer()
         flow, unc = chunker.stitch(flow_b, unc_b)
         if resized:
-            scale = np.array([w / self.work_hw[1], h / self.work_hw[0]], np.float32)
+            scale = np.array(scale_xy, np.float32)
             flow = cv2.resize(flow, (w, h), interpolation=cv2.INTER_LINEAR) * scale
             unc = cv2.resize(unc, (w, h), interpolation=cv2.INTER_LINEAR) * scale
         t3 = self._timer()

@@ -207,3 +207,44 @@ def test_make_perception_and_perceive(tmp_path):
         make_perception(PerceptionParams(backend="dis", work_width=160, work_height=0))
     with pytest.raises(ConfigError, match="chunks '2by2'"):
         make_perception(PerceptionParams(backend="dis", chunks="2by2"))
+
+
+def _slow_twin(est: FlowEstimator) -> FlowEstimator:
+    """The same backend without the in-place path (generic infer + stitch), as the reference."""
+    twin = FlowEstimator(est.backend, est.layout, est.work_hw)
+    twin._fast_path = lambda chunker: False  # type: ignore[method-assign]
+    return twin
+
+
+def test_estimator_in_place_path_matches_generic_onnx(tmp_path):
+    """onnx infer_stitched (planar stitch, in-place softplus, folded rescale) == infer + stitch + resize."""
+    path = pointwise_model(tmp_path / "m.onnx", seed=9)
+    rng = np.random.default_rng(12)
+    frames = [rng.integers(0, 256, (90, 150, 3), dtype=np.uint8) for _ in range(3)]
+    for layout, work in ((ChunkLayout(2, 2, 0), (64, 96)), (ChunkLayout(2, 3, 16), None)):
+        est = FlowEstimator(OnnxBackend(path, 1), layout, work)
+        ref = _slow_twin(est)
+        assert est._fast_path(est.chunker_for(*(work or (90, 150))))
+        for f1, f2 in zip(frames, frames[1:]):  # the second pair reuses the first pair's work-size frame
+            (flow, unc), (rflow, runc) = est.estimate(f1, f2), ref.estimate(f1, f2)
+            assert flow.shape == (90, 150, 2) and flow.flags.c_contiguous and unc.flags.c_contiguous
+            np.testing.assert_allclose(flow, rflow, rtol=1e-5, atol=1e-4)
+            np.testing.assert_allclose(unc, runc, rtol=1e-5, atol=1e-5)
+        assert est.last_timings_ms["infer"] > 0 and set(est.last_timings_ms) == {"chunk", "infer", "stitch"}
+
+
+@needs_litert
+@pytest.mark.parametrize("in_dtype", ["int8", "uint8"])
+def test_estimator_in_place_path_matches_generic_tflite(tmp_path, in_dtype):
+    """tflite infer_stitched (input written into the tensor, byte stitch + lookup-table decode) == generic."""
+    path, _, _ = tflite_pointwise_model(tmp_path / "m.tflite", seed=6, shape=(4, 32, 48), out_scale=0.25,
+                                        in_dtype=in_dtype)
+    est = FlowEstimator(TfliteBackend(path, 1), ChunkLayout(2, 2, 0), work_hw=(64, 96))
+    ref = _slow_twin(est)
+    rng = np.random.default_rng(13)
+    frames = [rng.integers(0, 256, (100, 120, 3), dtype=np.uint8) for _ in range(3)]
+    for f1, f2 in zip(frames, frames[1:]):
+        (flow, unc), (rflow, runc) = est.estimate(f1, f2), ref.estimate(f1, f2)
+        np.testing.assert_allclose(flow, rflow, rtol=1e-5, atol=1e-5)
+        np.testing.assert_allclose(unc, runc, rtol=1e-5, atol=1e-5)
+    assert np.ptp(flow) > 0  # not a constant output that would match anything

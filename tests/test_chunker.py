@@ -7,7 +7,7 @@ import pytest
 
 from efn_pilot.backends import OnnxBackend
 from efn_pilot.chunker import Chunker, ChunkLayout, plan_axis
-from efn_pilot.types import ConfigError
+from efn_pilot.types import BackendError, ConfigError
 
 from model_fixtures import pointwise_model, spatial_model
 
@@ -131,3 +131,33 @@ def test_spatial_without_overlap_breaks_at_seams(models):
     seam[176 - 2:176 + 2, :] = True
     seam[:, 240 - 2:240 + 2] = True
     assert diff[seam].any() and not diff[~seam].any()
+
+
+@pytest.mark.parametrize("layout", [(2, 2, 0), (2, 2, 16), (2, 3, 16), (1, 1, 0)], ids=lambda t: f"{t[0]}x{t[1]}+{t[2]}")
+def test_split_into_and_stitch_into_match_split_and_stitch(layout):
+    """The in-place hot path: channels-first float batch == split() transposed; raw stitch == stitch()."""
+    rng = np.random.default_rng(11)
+    for h, w in [(352, 480), (75, 131)]:  # exact grid and edge-padded
+        a, b = _pair(rng, h, w)
+        c = Chunker(ChunkLayout(*layout), h, w)
+        ref = c.split(a, b)
+        nchw = np.full((c.layout.n_chunks, 6, *c.chunk_hw), -1.0, np.float32)
+        c.split_into(a, b, nchw, channels_first=True)
+        np.testing.assert_array_equal(nchw, ref.transpose(0, 3, 1, 2).astype(np.float32))
+        ph, pw = c.padded_hw  # edge padding repeats the last row / column
+        np.testing.assert_array_equal(c.pair(a, b)[h:, :w, :3], np.broadcast_to(a[-1:], (ph - h, w, 3)))
+        chunks = rng.integers(0, 2**16, (c.layout.n_chunks, *c.chunk_hw, 2), dtype=np.uint16)
+        flow, _ = c.stitch(chunks, None)
+        np.testing.assert_array_equal(c.stitch_into(chunks[..., 1], np.empty((h, w), np.uint16)), flow[..., 1])
+        planar = np.empty((2, h, w), np.uint16)
+        c.stitch_into(np.ascontiguousarray(chunks.transpose(0, 3, 1, 2)), planar, channels_first=True)
+        np.testing.assert_array_equal(planar, flow.transpose(2, 0, 1))
+
+
+def test_split_into_rejects_wrong_buffer():
+    c = Chunker(ChunkLayout(2, 2, 0), 64, 64)
+    a = np.zeros((64, 64, 3), np.uint8)
+    with pytest.raises(BackendError, match="output buffer"):
+        c.split_into(a, a, np.empty((4, 32, 32, 3), np.uint8))
+    with pytest.raises(BackendError, match="stitch expected 4 chunks"):
+        c.stitch_into(np.zeros((3, 32, 32, 2), np.float32), np.empty((64, 64, 2), np.float32))

@@ -5,9 +5,11 @@ Model I/O (API): one input (B,6,H,W) float32 raw 0-255 BGR [frame1, frame2], one
 """
 from __future__ import annotations
 
+import time
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
+import cv2
 import numpy as np
 
 from ..types import BackendError, ModelError
@@ -18,6 +20,26 @@ UNC_EPS = 1e-3  # softplus(S + 1e-3): the loss's uncertainty parameterisation (r
 def softplus(x: np.ndarray) -> np.ndarray:
     """Numerically stable log(1 + exp(x)), float32."""
     return np.logaddexp(np.float32(0.0), x).astype(np.float32, copy=False)
+
+
+def softplus_fast(x: np.ndarray, eps: float = 0.0) -> np.ndarray:
+    """softplus(x + eps) in place on a C-contiguous float32 array (max(x,0) + log(1 + exp(-|x|)), SIMD cv2
+    exp/log: ~10x faster than np.logaddexp, within 1e-6 of it); returns x."""
+    x2 = x.reshape(-1, x.shape[-1])
+    if eps:
+        x2 += np.float32(eps)
+    t = np.abs(x2)
+    np.negative(t, out=t)
+    cv2.exp(t, dst=t)
+    t += np.float32(1.0)
+    cv2.log(t, dst=t)
+    np.maximum(x2, np.float32(0.0), out=x2)
+    x2 += t
+    return x
+
+
+Fill = Callable[[np.ndarray], None]  # writes the model's input batch into the given buffer
+Stitch = Callable[..., np.ndarray]  # Chunker.stitch_into(chunks, out, channels_first=...)
 
 
 def split_outputs_nchw(out: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -68,6 +90,10 @@ class OnnxBackend:
         self.name = name or f"onnx:{path.stem}"
         self.input_shape = (_dim(ishape[0]), _dim(ishape[2]), _dim(ishape[3]), 6)
         self._in_name, self._out_name = inputs[0].name, outputs[0].name
+        self.input_channels_first = True  # infer_stitched hands fill a (B,6,H,W) float32 buffer
+        self.last_invoke_ms = 0.0
+        self._x: np.ndarray | None = None  # reused input batch of infer_stitched
+        self._planes: np.ndarray | None = None  # reused (4,H,W) stitched output planes
 
     def infer(self, batch_u8: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(B,H,W,6) u8 -> (flow (B,H,W,2) float32 px, unc (B,H,W,2) float32 px)."""
@@ -85,3 +111,32 @@ class OnnxBackend:
             raise BackendError(f"{self.name}: output shape {out.shape} does not match input {x.shape} "
                                "(expected (B,4,H,W))")
         return split_outputs_nchw(out)
+
+    def infer_stitched(self, batch_shape: tuple[int, int, int, int], fill: Fill, stitch: Stitch,
+                       out_hw: tuple[int, int], scale_xy: tuple[float, float] = (1.0, 1.0)) -> tuple[np.ndarray, np.ndarray]:
+        """Hot path: fill writes the (B,6,h,w) float32 input in place, stitch cuts the (B,4,h,w) output into
+        (4,H,W) planes -> (flow (H,W,2) px, unc (H,W,2) px) float32, both multiplied by scale_xy (x, y).
+        Buffers are reused across frames; the returned arrays are new. last_invoke_ms = session.run alone."""
+        b, h, w, _ = batch_shape
+        if self._x is None or self._x.shape != (b, 6, h, w):
+            self._x = np.empty((b, 6, h, w), np.float32)
+        if self._planes is None or self._planes.shape != (4, *out_hw):
+            self._planes = np.empty((4, *out_hw), np.float32)
+        x, planes = self._x, self._planes
+        fill(x)
+        t0 = time.perf_counter()
+        try:
+            (out,) = self._session.run([self._out_name], {self._in_name: x})
+        except Exception as exc:
+            raise BackendError(f"{self.name}: inference on {x.shape} failed: {str(exc).splitlines()[0][:200]}") from None
+        self.last_invoke_ms = (time.perf_counter() - t0) * 1e3
+        if out.ndim != 4 or out.shape[1] < 4 or out.shape[2:] != x.shape[2:]:
+            raise BackendError(f"{self.name}: output shape {out.shape} does not match input {x.shape} "
+                               "(expected (B,4,H,W))")
+        stitch(out[:, :4], planes, channels_first=True)
+        softplus_fast(planes[2:4], UNC_EPS)
+        sx, sy = np.float32(scale_xy[0]), np.float32(scale_xy[1])
+        if sx != 1.0 or sy != 1.0:
+            planes[0::2] *= sx
+            planes[1::2] *= sy
+        return cv2.merge([planes[0], planes[1]]), cv2.merge([planes[2], planes[3]])

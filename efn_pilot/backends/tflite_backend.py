@@ -8,13 +8,15 @@ owns quantisation: u8 frames -> input integers, output integers -> px. `ai-edge-
 from __future__ import annotations
 
 import ctypes
+import time
 from pathlib import Path
 from typing import Any
 
+import cv2
 import numpy as np
 
 from ..types import BackendError, ModelError
-from .onnx_backend import UNC_EPS, softplus
+from .onnx_backend import UNC_EPS, Fill, Stitch, softplus
 
 EDGETPU_LIBRARY = "libedgetpu.so.1"
 
@@ -96,6 +98,14 @@ class TfliteBackend:
         self.delegate = delegate
         self.name = name or (f"edgetpu:{path.stem}" if delegate else f"tflite:{path.stem}")
         self.input_shape = ishape
+        self.input_channels_first = False  # infer_stitched hands fill the (B,H,W,6) u8 input tensor itself
+        self.last_invoke_ms = 0.0
+        self._luts: dict[tuple[float, float], tuple[np.ndarray, np.ndarray]] = {}
+        self._raw_bufs: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
+        self._stage: np.ndarray | None = None
+        out_dtype = np.dtype(self._out["dtype"])
+        self._lut_decode = (out_dtype.itemsize == 1 and np.issubdtype(out_dtype, np.integer)
+                            and (self._out_scale.size == 1 or axis == 3))
 
     def _quantise(self, batch_u8: np.ndarray) -> np.ndarray:
         """(B,H,W,6) u8 -> input tensor dtype with the input's (scale, zero_point)."""
@@ -141,3 +151,72 @@ class TfliteBackend:
         out = parts[0] if len(parts) == 1 else np.concatenate(parts)
         flow = np.ascontiguousarray(out[..., :2], np.float32)
         return flow, softplus(out[..., 2:4] + np.float32(UNC_EPS))
+
+    # -- hot path --------------------------------------------------------------------------------------------
+    def _decode_luts(self, scale_xy: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+        """(1,256,2) float32 tables: output byte -> flow x, y px and unc x, y px (softplus), times scale_xy."""
+        luts = self._luts.get(scale_xy)
+        if luts is None:
+            q = np.arange(256, dtype=np.uint8).view(np.dtype(self._out["dtype"])).astype(np.float64)
+            scale = np.broadcast_to(self._out_scale.reshape(-1).astype(np.float64), (4,))
+            zp = np.broadcast_to(self._out_zp.reshape(-1).astype(np.float64), (4,))
+            real = (q[:, None] - zp[None, :]) * scale[None, :]  # (256, 4)
+            s = np.asarray(scale_xy, np.float64)
+            flow = real[:, :2] * s
+            unc = np.logaddexp(0.0, real[:, 2:4] + UNC_EPS) * s
+            luts = (flow.astype(np.float32)[None], unc.astype(np.float32)[None])
+            if len(self._luts) >= 8:
+                self._luts.clear()
+            self._luts[scale_xy] = luts
+        return luts
+
+    def _fill_input(self, fill: Fill) -> None:
+        """fill writes the u8 batch straight into the interpreter's input tensor (no view may outlive this)."""
+        dtype = np.dtype(self._in["dtype"])
+        scale, zp = float(self._in_scale[0]), float(self._in_zp[0])
+        direct_u8 = dtype == np.uint8 and scale == 1.0 and zp == 0.0
+        shifted_i8 = dtype == np.int8 and scale == 1.0 and zp == -128.0
+        if direct_u8 or shifted_i8:
+            view = self._interp.tensor(self._in["index"])()
+            u8 = view.view(np.uint8)
+            fill(u8)
+            if shifted_i8:
+                np.bitwise_xor(u8, np.uint8(0x80), out=u8)  # x - 128 exactly
+            del view, u8
+            return
+        if self._stage is None:
+            self._stage = np.empty(self.input_shape, np.uint8)
+        fill(self._stage)
+        self._interp.set_tensor(self._in["index"], self._quantise(self._stage))
+
+    def infer_stitched(self, batch_shape: tuple[int, int, int, int], fill: Fill, stitch: Stitch,
+                       out_hw: tuple[int, int], scale_xy: tuple[float, float] = (1.0, 1.0)) -> tuple[np.ndarray, np.ndarray]:
+        """Hot path: fill writes the (B,h,w,6) u8 batch into the input tensor, the raw int8 output is stitched
+        as bytes and decoded by table lookup -> (flow (H,W,2) px, unc (H,W,2) px) float32 times scale_xy (x, y).
+        The batch must be the model's. last_invoke_ms = invoke alone; the returned arrays are new."""
+        if tuple(batch_shape) != self.input_shape:
+            raise BackendError(f"{self.name}: fixed-shape model takes {self.input_shape} batches, got {batch_shape}")
+        self._fill_input(fill)
+        t0 = time.perf_counter()
+        try:
+            self._interp.invoke()
+        except Exception as exc:
+            raise BackendError(f"{self.name}: invoke failed: {str(exc).splitlines()[0][:200]}") from None
+        self.last_invoke_ms = (time.perf_counter() - t0) * 1e3
+        raw = self._interp.get_tensor(self._out["index"])  # a copy: (B,h,w,4) 1-byte integers
+        sx, sy = float(scale_xy[0]), float(scale_xy[1])
+        if not self._lut_decode:
+            real = self._dequantise(raw)
+            flow = stitch(np.ascontiguousarray(real[..., :2]), np.empty((*out_hw, 2), np.float32))
+            unc = stitch(softplus(real[..., 2:4] + np.float32(UNC_EPS)), np.empty((*out_hw, 2), np.float32))
+            return flow * np.float32([sx, sy]), unc * np.float32([sx, sy])
+        bufs = self._raw_bufs.get(out_hw)
+        if bufs is None:
+            bufs = (np.empty(out_hw, np.uint16), np.empty(out_hw, np.uint16))
+            self._raw_bufs = {out_hw: bufs}
+        pairs = np.ascontiguousarray(raw).view(np.uint16)  # (B,h,w,2): byte pairs [flow x|y], [S_x|S_y]
+        flow_q, unc_q = stitch(pairs[..., 0], bufs[0]), stitch(pairs[..., 1], bufs[1])
+        lut_flow, lut_unc = self._decode_luts((sx, sy))
+        as_hw2 = (*out_hw, 2)
+        return (cv2.LUT(flow_q.view(np.uint8).reshape(as_hw2), lut_flow),
+                cv2.LUT(unc_q.view(np.uint8).reshape(as_hw2), lut_unc))
