@@ -76,14 +76,17 @@ free_space:
   min_cell_weight: 0.2  # -, 0-1: cells with less valid weight than this count as blocked
   max_flow_px: 500.0  # px, 1-100000: flow magnitudes above this are clipped
   min_valid_frac: 0.3  # -, 0-1: hold when less of the flow than this is finite
+  grid_width_px: 120  # px, 0-4096: flow is box-averaged to about this width first (0 = full resolution)
   command_validity_s: 0.3  # s, 0.02-3: validity of each command
 gap:
   explore_speed_m_s: 0.4  # m/s, 0-3: lateral speed of the exploratory manoeuvre
-  explore_period_s: 2.0  # s, 0.2-20: period of the left/right exploratory square wave
+  explore_period_s: 2.4  # s, 0.2-20: period of the left/right exploratory square wave
   min_explore_s: 0.5  # s, 0-10: exploration before detection starts
   give_up_s: 20.0  # s, 1-600: hold when no gap is centred within this time from the start
-  min_parallax_px_s: 20.0  # px/s, 0.1-10000: wall flow below this cannot separate the gap
-  gap_flow_ratio: 0.6  # -, 0.05-0.95: gap pixels: flow magnitude below this times the wall's
+  min_parallax_rad_s: 0.06  # rad/s, 0.001-10: wall flow (angular, |flow|/f) below this cannot separate the gap
+  min_translation_m_s: 0.12  # m/s, 0-5: with velocity telemetry: detect only while translating at least this fast across the view
+  max_detect_rate_rad_s: 0.35  # rad/s, 0.01-20: with attitude telemetry: detect only while body rates are below this (derotation residue looks like parallax)
+  gap_flow_ratio: 0.65  # -, 0.05-0.95: gap pixels: flow magnitude below this times the wall's
   blur_px: 5  # px, 1-31: box blur of the flow magnitude before thresholding (odd, 1 = none)
   min_gap_area_frac: 0.01  # -, 0.0001-0.9: smallest gap region, fraction of the image
   min_clearance_px: 4.0  # px, 0-500: smallest distance from safe point to the gap's edge
@@ -98,11 +101,14 @@ gap:
   centre_tol_rad: 0.03  # rad, 0.001-0.5: safe point within this of the image centre counts as centred
   settle_frames: 5  # -, 1-100: consecutive centred frames before traversing
   traverse_speed_m_s: 1.0  # m/s, 0-10: forward speed through the gap (capped by the governor)
-  traverse_s: 3.0  # s, 0.1-60: duration of the forward flight through the gap
+  traverse_s: 3.0  # s, 0.1-60: forward flight through the gap when the wall distance is unknown
+  traverse_margin_m: 1.0  # m, 0-20: flight past the wall distance estimated from parallax and speed
+  traverse_max_s: 10.0  # s, 0.1-120: longest forward flight through the gap
   use_uncertainty: true  # -, true/false: exclude high-uncertainty pixels (flow boundaries) from the gap region
   uncertainty_max_px: 2.0  # px, 0.01-100: pixels with more uncertainty than this are not gap
   max_flow_px: 500.0  # px, 1-100000: flow magnitudes above this are clipped
   min_valid_frac: 0.3  # -, 0-1: hold when less of the flow than this is finite
+  grid_width_px: 120  # px, 0-4096: flow is box-averaged to about this width first (0 = full resolution)
   command_validity_s: 0.3  # s, 0.02-3: validity of each command
 dodge:
   residual_min_px_s: 60.0  # px/s, 1-100000: obstacle pixels: flow minus the background median above this
@@ -121,6 +127,7 @@ dodge:
   default_escape: up  # -, one of up|down|left|right: escape direction when the obstacle sits on the image centre
   max_flow_px: 500.0  # px, 1-100000: flow magnitudes above this are clipped
   min_valid_frac: 0.3  # -, 0-1: hold when less of the flow than this is finite
+  grid_width_px: 120  # px, 0-4096: flow is box-averaged to about this width first (0 = full resolution)
   command_validity_s: 0.2  # s, 0.02-3: validity of each command
 governor:
   speed_cap_m_s: 2.0  # m/s, 0-30: configured forward speed cap, whatever the latency

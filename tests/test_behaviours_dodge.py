@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import math
 
+import cv2
 import numpy as np
 import pytest
 
@@ -116,7 +117,8 @@ def test_region_mask_and_bbox_match_the_disc():
     b = DodgeBehaviour()
     flow, disc = looming_disc((150.0, 60.0), 18.0, (0.0, 5.0), 0.03)
     b.update(field(flow), VehicleState(), 0.0)
-    mask = b.debug["region_mask"]
+    mask = b.debug["region_mask"]  # on the coarser working grid: compare at the input resolution
+    mask = cv2.resize(mask.astype(np.uint8), (W, H), interpolation=cv2.INTER_NEAREST) > 0
     assert (mask & disc).sum() / (mask | disc).sum() > 0.9
     x0, y0, x1, y1 = b.debug["bbox"]
     assert abs(x0 - 132) <= 2 and abs(x1 - 169) <= 2 and abs(y0 - 42) <= 2 and abs(y1 - 79) <= 2

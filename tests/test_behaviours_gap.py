@@ -1,6 +1,7 @@
 """gap: safe point of a wall with a hole, alignment signs, and every row of the transition table."""
 from __future__ import annotations
 
+import cv2
 import numpy as np
 import pytest
 
@@ -53,7 +54,8 @@ def test_safe_point_is_the_hole_centre(centre):
     det = detect_gap(cf, cf.flow_px, GapParams())
     assert det is not None
     assert np.hypot(det.safe_point_px[0] - centre[0], det.safe_point_px[1] - centre[1]) < 2.0
-    iou = (det.mask & hole).sum() / (det.mask | hole).sum()
+    mask = cv2.resize(det.mask.astype(np.uint8), (W, H), interpolation=cv2.INTER_NEAREST) > 0  # grid -> input px
+    iou = (mask & hole).sum() / (mask | hole).sum()
     assert iou > 0.7
     x0, y0, x1, y1 = det.bbox
     assert x0 <= centre[0] <= x1 and y0 <= centre[1] <= y1

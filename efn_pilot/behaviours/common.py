@@ -5,6 +5,7 @@ import math
 from dataclasses import dataclass
 from typing import Sequence
 
+import cv2
 import numpy as np
 
 from ..flow import FlowField, Intrinsics
@@ -17,9 +18,17 @@ class BadFlow(ValueError):
     """The flow field cannot be used this frame; the message is the hold reason."""
 
 
+GRID_WIDTH_PX = 120  # default working width: 480x352 -> 120x88, 240x176 -> 120x88, 160x128 -> 160x128
+
+
 @dataclass(frozen=True)
 class CleanFlow:
-    """A checked flow field: (H,W,2) float32 finite px, (H,W) bool valid, (H,W) float32 unc px or None."""
+    """A checked flow field on the behaviours' working grid (area-averaged from the input resolution).
+
+    flow_px (h,w,2) float32 finite grid px per frame, valid (h,w) bool, unc_px (h,w) float32 grid px or None,
+    intrinsics of the grid; scale_xy = input px per grid px, input_intrinsics/input_hw those of the input flow.
+    Thresholds given in input px become grid px with px(); results go back with to_input_xy()/to_input_bbox().
+    """
 
     flow_px: np.ndarray
     valid: np.ndarray
@@ -27,14 +36,52 @@ class CleanFlow:
     dt_s: float
     timestamp_s: float
     intrinsics: Intrinsics
+    scale_xy: tuple[float, float] = (1.0, 1.0)
+    input_intrinsics: Intrinsics | None = None
+    input_hw: tuple[int, int] | None = None
 
     @property
     def shape(self) -> tuple[int, int]:
         return int(self.flow_px.shape[0]), int(self.flow_px.shape[1])
 
+    @property
+    def scale(self) -> float:
+        """Mean input px per grid px (the x and y factors differ only by rounding)."""
+        return 0.5 * (self.scale_xy[0] + self.scale_xy[1])
 
-def clean_flow(ff: FlowField, max_flow_px: float, min_valid_frac: float) -> CleanFlow:
-    """FlowField -> CleanFlow: NaN/inf -> invalid (zeroed), magnitude clipped to max_flow_px. Raises BadFlow."""
+    def px(self, input_px: float) -> float:
+        """A length or speed in input px (or px/s) -> grid px (or px/s)."""
+        return float(input_px) / self.scale
+
+    def to_input_xy(self, x: float, y: float) -> tuple[float, float]:
+        """Grid pixel-centre coordinates -> input pixel coordinates (a grid px averages sx x sy input px)."""
+        sx, sy = self.scale_xy
+        return (x + 0.5) * sx - 0.5, (y + 0.5) * sy - 0.5
+
+    def to_input_bbox(self, x0: int, y0: int, x1: int, y1: int) -> tuple[int, int, int, int]:
+        """Grid bbox (x0,y0,x1,y1) px, exclusive end -> input bbox px."""
+        sx, sy = self.scale_xy
+        return (int(round(x0 * sx)), int(round(y0 * sy)), int(round(x1 * sx)), int(round(y1 * sy)))
+
+
+def grid_shape(h: int, w: int, grid_width_px: int) -> tuple[int, int]:
+    """Input (H,W) -> working grid (h,w): an integer reduction W // grid_width_px (<= 0: full resolution)."""
+    if grid_width_px <= 0 or w < 2 * grid_width_px:
+        return h, w
+    k = w // grid_width_px
+    return max(MIN_SIDE_PX, h // k), max(MIN_SIDE_PX, w // k)
+
+
+def _area(a: np.ndarray, gh: int, gw: int) -> np.ndarray:
+    """(H,W[,C]) float32 -> (gh,gw[,C]) box average (cv2 INTER_AREA); identity at the same size."""
+    if a.shape[:2] == (gh, gw):
+        return a
+    return cv2.resize(a, (gw, gh), interpolation=cv2.INTER_AREA)
+
+
+def clean_flow(ff: FlowField, max_flow_px: float, min_valid_frac: float,
+               grid_width_px: int = GRID_WIDTH_PX) -> CleanFlow:
+    """FlowField (H,W,2) px -> CleanFlow on the working grid: NaN/inf -> invalid, |flow| clipped. Raises BadFlow."""
     flow = getattr(ff, "flow", None)
     if not isinstance(flow, np.ndarray) or flow.ndim != 3 or flow.shape[2] != 2:
         raise BadFlow(f"flow must be (H,W,2), got {getattr(flow, 'shape', type(flow).__name__)}")
@@ -48,37 +95,52 @@ def clean_flow(ff: FlowField, max_flow_px: float, min_valid_frac: float) -> Clea
     vals = [_finite_float(getattr(intr, k, None)) for k in ("fx", "fy", "cx", "cy")]
     if any(v is None for v in vals) or vals[0] <= 0 or vals[1] <= 0:  # type: ignore[operator]
         raise BadFlow("bad intrinsics")
-    flow = flow.astype(np.float32, copy=True)
-    with np.errstate(over="ignore", invalid="ignore"):
-        all_finite = bool(np.isfinite(flow.sum(dtype=np.float64)))
-    if all_finite:  # fast path: a finite sum means every value is finite
-        valid = np.ones((h, w), bool)
+    in_intr = Intrinsics(*vals)  # type: ignore[arg-type]
+    gh, gw = grid_shape(h, w, grid_width_px)
+    sx, sy = w / gw, h / gh
+    if flow.dtype == np.float32:
+        f32 = flow
     else:
-        valid = np.isfinite(flow).all(axis=-1)
-        frac = float(valid.mean())
+        with np.errstate(over="ignore", invalid="ignore"):
+            f32 = flow.astype(np.float32)
+    grid = _area(f32, gh, gw)
+    if grid is flow:
+        grid = grid.copy()
+    if np.isfinite(grid).all():  # fast path: a finite box average means every input value was finite
+        valid = np.ones((gh, gw), bool)
+    else:
+        ok = np.isfinite(f32).all(axis=-1)
+        frac = float(ok.mean())
         if frac < min_valid_frac:
             raise BadFlow(f"only {frac:.0%} of the flow is finite (need {min_valid_frac:.0%})")
-        flow[~valid] = 0.0
-    mag = np.hypot(flow[..., 0], flow[..., 1])
-    over = mag > max_flow_px
+        f32 = np.where(ok[..., None], f32, np.float32(0.0))
+        cover = _area(ok.astype(np.float32), gh, gw)
+        valid = cover >= 0.5
+        grid = _area(f32, gh, gw) / np.maximum(cover, 1e-6)[..., None]
+        grid[~valid] = 0.0
+    grid *= np.array([1.0 / sx, 1.0 / sy], np.float32)
+    limit = max_flow_px / (0.5 * (sx + sy))
+    mag = np.hypot(grid[..., 0], grid[..., 1])
+    over = mag > limit
     if over.any():
-        flow[over] *= (max_flow_px / mag[over])[:, None]
-    unc = _clean_unc(getattr(ff, "uncertainty", None), (h, w))
+        grid[over] *= (limit / mag[over])[:, None]
+    unc = _clean_unc(getattr(ff, "uncertainty", None), (h, w), (gh, gw), (sx, sy))
     ts = _finite_float(getattr(ff, "timestamp_s", None))
-    return CleanFlow(flow, valid, unc, dt, ts if ts is not None else float("nan"), Intrinsics(*vals))  # type: ignore[arg-type]
+    g_intr = Intrinsics(in_intr.fx / sx, in_intr.fy / sy, (in_intr.cx + 0.5) / sx - 0.5, (in_intr.cy + 0.5) / sy - 0.5)
+    return CleanFlow(grid, valid, unc, dt, ts if ts is not None else float("nan"), g_intr, (sx, sy), in_intr, (h, w))
 
 
-def _clean_unc(unc: object, hw: tuple[int, int]) -> np.ndarray | None:
-    """(H,W,2) or (H,W) uncertainty -> (H,W) float32 magnitude px, non-finite -> +inf; wrong shape -> None."""
-    if not isinstance(unc, np.ndarray):
+def _clean_unc(unc: object, hw: tuple[int, int], ghw: tuple[int, int],
+               scale_xy: tuple[float, float]) -> np.ndarray | None:
+    """(H,W,2) or (H,W) input px uncertainty -> (h,w) float32 grid px magnitude, non-finite -> +inf; bad shape -> None."""
+    if not isinstance(unc, np.ndarray) or unc.shape not in ((*hw, 2), hw):
         return None
-    if unc.shape == (*hw, 2):
-        u = np.hypot(unc[..., 0].astype(np.float32), unc[..., 1].astype(np.float32))
-    elif unc.shape == hw:
-        u = np.abs(unc.astype(np.float32))
-    else:
-        return None
-    u[~np.isfinite(u)] = np.inf
+    with np.errstate(over="ignore", invalid="ignore"):
+        g = _area(unc.astype(np.float32, copy=False), *ghw)
+        k = np.float32(2.0 / (scale_xy[0] + scale_xy[1]))
+        u = np.hypot(g[..., 0], g[..., 1]) * k if g.ndim == 3 else np.abs(g) * k
+    if not np.isfinite(u).all():
+        u[~np.isfinite(u)] = np.inf
     return u
 
 

@@ -53,12 +53,13 @@ class DodgeParams:
                                 choices=tuple(ESCAPE_DIRS))
     max_flow_px: float = param(500.0, "flow magnitudes above this are clipped", "px", 1.0, 1e5)
     min_valid_frac: float = param(0.3, "hold when less of the flow than this is finite", "", 0.0, 1.0)
+    grid_width_px: int = param(120, "flow is box-averaged to about this width first (0 = full resolution)", "px", 0, 4096)
     command_validity_s: float = param(0.2, "validity of each command", "s", 0.02, 3.0)
 
 
 @dataclass(frozen=True)
 class Obstacle:
-    """One frame's obstacle: (H,W) bool mask, bbox px, centroid px, mean residual motion (2,) px/s."""
+    """One frame's obstacle: (h,w) bool grid mask; bbox, centroid px, mean residual motion (2,) px/s: input px."""
 
     mask: np.ndarray
     bbox: tuple[int, int, int, int]
@@ -68,16 +69,19 @@ class Obstacle:
 
 
 def detect_obstacle(cf: CleanFlow, flow_px: np.ndarray, params: DodgeParams) -> Obstacle | None:
-    """(H,W,2) px flow -> the largest connected region moving against the median background, or None."""
+    """(h,w,2) grid px flow -> the largest connected region moving against the median background, or None."""
     ok = cf.valid
     bg = np.array([sub_median(flow_px[..., 0], ok), sub_median(flow_px[..., 1], ok)], np.float32)
-    resid = (flow_px - bg) / cf.dt_s  # px/s
+    resid = (flow_px - bg) / cf.dt_s  # grid px/s
     rmag = np.hypot(resid[..., 0], resid[..., 1])
     mad = sub_median(rmag, ok)
-    thr = np.full(rmag.shape, max(params.residual_min_px_s, params.residual_mad_k * mad), np.float32)
+    thr0 = max(cf.px(params.residual_min_px_s), params.residual_mad_k * mad)
     if params.use_uncertainty and cf.unc_px is not None:
-        thr = np.where(cf.unc_px > params.uncertainty_hi_px, thr * params.uncertainty_relax, thr)
-    mask = (rmag > thr) & ok
+        thr = np.where(cf.unc_px > cf.px(params.uncertainty_hi_px), np.float32(thr0 * params.uncertainty_relax),
+                       np.float32(thr0))
+        mask = (rmag > thr) & ok
+    else:
+        mask = (rmag > thr0) & ok
     if not mask.any():
         return None
     n, labels, stats, cents = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
@@ -91,8 +95,9 @@ def detect_obstacle(cf: CleanFlow, flow_px: np.ndarray, params: DodgeParams) -> 
     region = labels == i
     x, y, bw, bh = (int(v) for v in stats[i, :4])
     motion = resid[region].mean(axis=0)
-    return Obstacle(region, (x, y, x + bw, y + bh), (float(cents[i][0]), float(cents[i][1])),
-                    (float(motion[0]), float(motion[1])), area)
+    sx, sy = cf.scale_xy
+    return Obstacle(region, cf.to_input_bbox(x, y, x + bw, y + bh), cf.to_input_xy(float(cents[i][0]), float(cents[i][1])),
+                    (float(motion[0]) * sx, float(motion[1]) * sy), area)
 
 
 def escape_direction(obs: Obstacle, cx: float, cy: float, params: DodgeParams) -> tuple[float, float]:
@@ -156,7 +161,7 @@ class DodgeBehaviour:
         obs: Obstacle | None = None
         reason = ""
         try:
-            cf = clean_flow(flow, p.max_flow_px, p.min_valid_frac)
+            cf = clean_flow(flow, p.max_flow_px, p.min_valid_frac, p.grid_width_px)
         except BadFlow as exc:
             cf, reason = None, str(exc)
         if cf is not None:
@@ -198,7 +203,8 @@ class DodgeBehaviour:
             self._first_s = now
         if obs is None or sum(self._window) < self.hits_needed:
             return
-        ex, ey = escape_direction(obs, cf.intrinsics.cx, cf.intrinsics.cy, self.params)
+        intr = cf.input_intrinsics or cf.intrinsics
+        ex, ey = escape_direction(obs, intr.cx, intr.cy, self.params)
         a = min(self.params.accel_m_s2, self.governor.params.a_max_m_s2)
         self._accel = (0.0, a * ex, a * ey)  # image right = body +y, image down = body +z
         self.reaction_s = now - (self._first_s if self._first_s is not None else now)

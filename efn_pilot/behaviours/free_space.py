@@ -52,6 +52,7 @@ class FreeSpaceParams:
     min_cell_weight: float = param(0.2, "cells with less valid weight than this count as blocked", "", 0.0, 1.0)
     max_flow_px: float = param(500.0, "flow magnitudes above this are clipped", "px", 1.0, 1e5)
     min_valid_frac: float = param(0.3, "hold when less of the flow than this is finite", "", 0.0, 1.0)
+    grid_width_px: int = param(120, "flow is box-averaged to about this width first (0 = full resolution)", "px", 0, 4096)
     command_validity_s: float = param(0.3, "validity of each command", "s", 0.02, 3.0)
 
 
@@ -67,6 +68,8 @@ class FreeSpaceBehaviour:
         self._vy = SlewFilter(p.smoothing_tau_s, p.lateral_slew_m_s2)
         self._yaw = SlewFilter(p.smoothing_tau_s, p.yaw_slew_rad_s2)
         self._vx = SlewFilter(p.smoothing_tau_s, 2.0 * max(p.cruise_speed_m_s, 0.5))
+        self._radius_key: tuple | None = None
+        self._inv_radius = np.ones((1, 1), np.float32)
         self.debug: dict = {}
 
     def reset(self) -> None:
@@ -75,15 +78,18 @@ class FreeSpaceBehaviour:
         self.governor.reset()
         self.debug = {}
 
-    def nearness_1_s(self, flow_px: np.ndarray, dt_s: float, intr) -> np.ndarray:
-        """(H,W,2) px per frame -> (H,W) float32 nearness 1/s (V/Z for forward translation)."""
+    def nearness_1_s(self, flow_px: np.ndarray, dt_s: float, intr, row0: int = 0) -> np.ndarray:
+        """(h,w,2) px per frame (rows from row0 of the image) -> (h,w) float32 nearness 1/s (V/Z going forward)."""
         h, w = flow_px.shape[:2]
-        x = ((np.arange(w, dtype=np.float32) - intr.cx) / intr.fx)[None, :]
-        y = ((np.arange(h, dtype=np.float32) - intr.cy) / intr.fy)[:, None]
-        r = np.maximum(np.sqrt(x * x + y * y), self.params.eccentricity_min)
+        key = (intr.fx, intr.fy, intr.cx, intr.cy, h, w, row0)
+        if key != self._radius_key:
+            x = ((np.arange(w, dtype=np.float32) - intr.cx) / intr.fx)[None, :]
+            y = ((np.arange(row0, row0 + h, dtype=np.float32) - intr.cy) / intr.fy)[:, None]
+            self._inv_radius = 1.0 / np.maximum(np.sqrt(x * x + y * y), self.params.eccentricity_min)
+            self._radius_key = key
         # flow in px -> normalised image units, per second, over eccentricity
         fn = np.hypot(flow_px[..., 0] / intr.fx, flow_px[..., 1] / intr.fy)
-        return (fn / (r * dt_s)).astype(np.float32)
+        return (fn * (self._inv_radius / dt_s)).astype(np.float32)
 
     def update(self, flow: FlowField, state: VehicleState, now_s: float) -> Command:
         """One frame -> Command; debug is refreshed every call (its "reason" is the command's)."""
@@ -95,7 +101,7 @@ class FreeSpaceBehaviour:
         p = self.params
         state = state_or_default(state)
         try:
-            cf = clean_flow(flow, p.max_flow_px, p.min_valid_frac)
+            cf = clean_flow(flow, p.max_flow_px, p.min_valid_frac, p.grid_width_px)
         except BadFlow as exc:
             self.debug = {"state": "hold", "reason": str(exc)}
             return Command.hold(now_s if math.isfinite(now_s) else 0.0, p.command_validity_s, f"hold: {exc}")
@@ -104,8 +110,9 @@ class FreeSpaceBehaviour:
         h, w = cf.shape
         r0 = int(round(p.band_top_frac * h))
         r1 = max(r0 + 1, int(round(max(p.band_bottom_frac, p.band_top_frac) * h)))
-        near = self.nearness_1_s(flow_t, cf.dt_s, cf.intrinsics)[r0:r1]
-        weights = confidence_weights(cf.unc_px if p.use_uncertainty else None, cf.valid, p.uncertainty_scale_px)[r0:r1]
+        near = self.nearness_1_s(flow_t[r0:r1], cf.dt_s, cf.intrinsics, r0)
+        weights = confidence_weights(cf.unc_px[r0:r1] if p.use_uncertainty and cf.unc_px is not None else None,
+                                     cf.valid[r0:r1], cf.px(p.uncertainty_scale_px))
         cells, cell_w = pool_grid(near, weights, p.grid_rows, p.grid_cols)
         blocked = cell_w < p.min_cell_weight
         col_near = np.where(blocked, np.inf, cells).max(axis=0)  # a column is as near as its nearest cell
@@ -113,7 +120,7 @@ class FreeSpaceBehaviour:
         ref = max(p.nearness_ref_1_s, float(finite_near.max()) if finite_near.size else 0.0)
         col_cost_near = np.where(np.isfinite(col_near), col_near / ref, 2.0)
         cols = col_cost_near.shape[0]
-        col_x = (np.arange(cols) + 0.5) * (w / cols)
+        col_x = (np.arange(cols) + 0.5) * (w / cols) - 0.5  # column centres, grid pixel coordinates
         bearing = np.arctan((col_x - cf.intrinsics.cx) / cf.intrinsics.fx)
         smoothed = np.convolve(np.pad(col_cost_near, 1, mode="edge"), [0.25, 0.5, 0.25], mode="valid")
         cost = smoothed + p.goal_weight * np.abs(bearing - p.goal_bearing_rad)
@@ -145,7 +152,7 @@ class FreeSpaceBehaviour:
             "state": state_name, "nearness_grid": cells, "column_cost": cost, "target_bearing_rad": target,
             "target_col": best, "inv_ttc_1_s": loom, "loom_factor": loom_factor, "speed_cap_m_s": cap,
             "latency_s": self.governor.latency_s, "derotated": derotated,
-            "safe_point_px": (float(col_x[best]), float(0.5 * (r0 + r1))),
+            "safe_point_px": cf.to_input_xy(float(col_x[best]), 0.5 * (r0 + r1) - 0.5),
         }
         limit = max(p.cruise_speed_m_s, p.max_lateral_m_s, p.max_yaw_rate_rad_s)
         return safe_command((vx, vy, 0.0), None, yaw, now_s, p.command_validity_s,

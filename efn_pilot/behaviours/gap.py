@@ -4,7 +4,10 @@ An exploratory lateral manoeuvre makes the wall's flow larger than the farther b
 largest connected region whose flow magnitude is well below the wall's (median), the safe point its deepest
 pixel (distance transform). GapFlyt's law in FRD: vy = K2*(x_safe-cx)/fx, vz = K1*(y_safe-cy)/fy, vx = K3*V;
 when centred, fly forward through it. Between detections the safe point moves with the wall's median flow
-(the gap's contour is painted on the wall). Gives up (hold) when no gap is centred within give_up_s.
+(the gap's contour is painted on the wall). With telemetry, frames are used for detection only while the
+vehicle translates across the view and barely rotates (parallax needs translation; derotation residue at
+the reversals of the manoeuvre would look like a low-flow disc around the centre), and the wall distance
+Z = v_perp * f / |wall flow| sets how far to fly. Gives up (hold) when no gap is centred within give_up_s.
 """
 from __future__ import annotations
 
@@ -59,11 +62,16 @@ class GapParams:
     """Section "gap": GapFlyt-style flight through an unknown gap."""
 
     explore_speed_m_s: float = param(0.4, "lateral speed of the exploratory manoeuvre", "m/s", 0.0, 3.0)
-    explore_period_s: float = param(2.0, "period of the left/right exploratory square wave", "s", 0.2, 20.0)
+    explore_period_s: float = param(2.4, "period of the left/right exploratory square wave", "s", 0.2, 20.0)
     min_explore_s: float = param(0.5, "exploration before detection starts", "s", 0.0, 10.0)
     give_up_s: float = param(20.0, "hold when no gap is centred within this time from the start", "s", 1.0, 600.0)
-    min_parallax_px_s: float = param(20.0, "wall flow below this cannot separate the gap", "px/s", 0.1, 1e4)
-    gap_flow_ratio: float = param(0.6, "gap pixels: flow magnitude below this times the wall's", "", 0.05, 0.95)
+    min_parallax_rad_s: float = param(0.06, "wall flow (angular, |flow|/f) below this cannot separate the gap",
+                                      "rad/s", 0.001, 10.0)
+    min_translation_m_s: float = param(0.12, "with velocity telemetry: detect only while translating at least this "
+                                       "fast across the view", "m/s", 0.0, 5.0)
+    max_detect_rate_rad_s: float = param(0.35, "with attitude telemetry: detect only while body rates are below this "
+                                         "(derotation residue looks like parallax)", "rad/s", 0.01, 20.0)
+    gap_flow_ratio: float = param(0.65, "gap pixels: flow magnitude below this times the wall's", "", 0.05, 0.95)
     blur_px: int = param(5, "box blur of the flow magnitude before thresholding (odd, 1 = none)", "px", 1, 31)
     min_gap_area_frac: float = param(0.01, "smallest gap region, fraction of the image", "", 0.0001, 0.9)
     min_clearance_px: float = param(4.0, "smallest distance from safe point to the gap's edge", "px", 0.0, 500.0)
@@ -78,17 +86,20 @@ class GapParams:
     centre_tol_rad: float = param(0.03, "safe point within this of the image centre counts as centred", "rad", 0.001, 0.5)
     settle_frames: int = param(5, "consecutive centred frames before traversing", "", 1, 100)
     traverse_speed_m_s: float = param(1.0, "forward speed through the gap (capped by the governor)", "m/s", 0.0, 10.0)
-    traverse_s: float = param(3.0, "duration of the forward flight through the gap", "s", 0.1, 60.0)
+    traverse_s: float = param(3.0, "forward flight through the gap when the wall distance is unknown", "s", 0.1, 60.0)
+    traverse_margin_m: float = param(1.0, "flight past the wall distance estimated from parallax and speed", "m", 0.0, 20.0)
+    traverse_max_s: float = param(10.0, "longest forward flight through the gap", "s", 0.1, 120.0)
     use_uncertainty: bool = param(True, "exclude high-uncertainty pixels (flow boundaries) from the gap region")
     uncertainty_max_px: float = param(2.0, "pixels with more uncertainty than this are not gap", "px", 0.01, 100.0)
     max_flow_px: float = param(500.0, "flow magnitudes above this are clipped", "px", 1.0, 1e5)
     min_valid_frac: float = param(0.3, "hold when less of the flow than this is finite", "", 0.0, 1.0)
+    grid_width_px: int = param(120, "flow is box-averaged to about this width first (0 = full resolution)", "px", 0, 4096)
     command_validity_s: float = param(0.3, "validity of each command", "s", 0.02, 3.0)
 
 
 @dataclass(frozen=True)
 class GapDetection:
-    """One frame's gap: (H,W) bool mask, safe point px, clearance px, bbox px, wall flow (2,) px per frame."""
+    """One frame's gap: (h,w) bool grid mask; safe point, clearance, bbox (x0,y0,x1,y1), wall flow/frame: input px."""
 
     mask: np.ndarray
     safe_point_px: tuple[float, float]
@@ -98,7 +109,7 @@ class GapDetection:
 
 
 def wall_flow_px(cf: CleanFlow, flow_px: np.ndarray) -> tuple[float, float, float]:
-    """Median flow vector (px/frame) and median magnitude (px/s) over valid px: the wall dominates the view."""
+    """Median flow vector (grid px/frame) and median magnitude (grid px/s) over valid px: the wall dominates."""
     ok = cf.valid
     if not ok.any():
         return 0.0, 0.0, 0.0
@@ -108,17 +119,17 @@ def wall_flow_px(cf: CleanFlow, flow_px: np.ndarray) -> tuple[float, float, floa
 
 
 def detect_gap(cf: CleanFlow, flow_px: np.ndarray, params: GapParams) -> GapDetection | None:
-    """(H,W,2) translational flow -> the gap region and its safe point, or None (no parallax, no region)."""
+    """(h,w,2) grid translational flow -> the gap region and its safe point, or None (no parallax, no region)."""
     wx, wy, wall_mag_px_s = wall_flow_px(cf, flow_px)
-    if wall_mag_px_s < params.min_parallax_px_s:
+    if wall_mag_px_s < params.min_parallax_rad_s * cf.intrinsics.fx:
         return None
     mag = np.hypot(flow_px[..., 0], flow_px[..., 1]).astype(np.float32)
-    k = int(params.blur_px) | 1
+    k = int(round(params.blur_px / cf.scale)) | 1
     if k > 1:
         mag = cv2.blur(mag, (k, k))
     low = (mag < params.gap_flow_ratio * wall_mag_px_s * cf.dt_s) & cf.valid
     if params.use_uncertainty and cf.unc_px is not None:
-        low &= cf.unc_px <= params.uncertainty_max_px
+        low &= cf.unc_px <= cf.px(params.uncertainty_max_px)
     n, labels, stats, _ = cv2.connectedComponentsWithStats(low.astype(np.uint8), connectivity=4)
     h, w = low.shape
     best, best_area = -1, params.min_gap_area_frac * h * w
@@ -134,7 +145,7 @@ def detect_gap(cf: CleanFlow, flow_px: np.ndarray, params: GapParams) -> GapDete
     dist = cv2.distanceTransform(np.pad(mask, 1).astype(np.uint8), cv2.DIST_L2, 5)[1:-1, 1:-1]
     iy, ix = np.unravel_index(int(np.argmax(dist)), dist.shape)
     clearance = float(dist[iy, ix])
-    if clearance < params.min_clearance_px:
+    if clearance * cf.scale < params.min_clearance_px:
         return None
     # centre of the plateau of maximal clearance (a symmetric hole has a ridge, not one pixel)
     top = dist >= clearance - 0.5
@@ -143,7 +154,8 @@ def detect_gap(cf: CleanFlow, flow_px: np.ndarray, params: GapParams) -> GapDete
     if not mask[int(round(sy)), int(round(sx))]:
         sx, sy = float(ix), float(iy)
     x, y, bw, bh, _ = (int(v) for v in stats[best])
-    return GapDetection(mask, (sx, sy), clearance, (x, y, x + bw, y + bh), (wx, wy))
+    return GapDetection(mask, cf.to_input_xy(sx, sy), clearance * cf.scale, cf.to_input_bbox(x, y, x + bw, y + bh),
+                        (wx * cf.scale_xy[0], wy * cf.scale_xy[1]))
 
 
 class GapBehaviour:
@@ -162,6 +174,8 @@ class GapBehaviour:
         self._entered_s = 0.0
         self._hits = self._misses = self._centred = 0
         self._safe: tuple[float, float] | None = None
+        self._wall_m: float | None = None
+        self._traverse_for_s = self.params.traverse_s
         self.governor.reset()
         self.debug: dict = {"state": self.state.value}
 
@@ -169,6 +183,8 @@ class GapBehaviour:
         if state != self.state:
             self.state, self._entered_s = state, now_s
             self._hits = self._misses = self._centred = 0
+            if state == GapState.TRAVERSE:
+                self._traverse_for_s = self._traverse_duration_s()
 
     def update(self, flow: FlowField, state: VehicleState, now_s: float) -> Command:
         """One frame -> Command; debug is refreshed every call (its "reason" is the command's)."""
@@ -183,25 +199,70 @@ class GapBehaviour:
         if self._start_s is None:
             self._start_s = self._entered_s = now
         try:
-            cf = clean_flow(flow, p.max_flow_px, p.min_valid_frac)
+            cf = clean_flow(flow, p.max_flow_px, p.min_valid_frac, p.grid_width_px)
         except BadFlow as exc:
             self.debug = {"state": self.state.value, "reason": str(exc)}
             return Command.hold(now, p.command_validity_s, f"hold: {exc}")
         self.governor.observe(perception_latency_s(cf, now))
         flow_t, derotated = self.derotator.apply(cf.flow_px, cf.intrinsics, cf.dt_s, state)
-        det = detect_gap(cf, flow_t, p) if self.state in (GapState.DETECT, GapState.ALIGN) else None
-        events = self._events(cf, flow_t, det, now)
+        v_perp = self._cross_speed_m_s(state)
+        usable = self._usable(state, v_perp)
+        det = None
+        if usable and self.state in (GapState.DETECT, GapState.ALIGN):
+            det = detect_gap(cf, flow_t, p)
+        if det is not None and v_perp is not None and v_perp > 0.0:
+            z = v_perp * cf.intrinsics.fx * cf.dt_s / max(math.hypot(*det.wall_flow_px) / cf.scale, 1e-6)
+            self._wall_m = z if self._wall_m is None else 0.7 * self._wall_m + 0.3 * z
+        events = self._events(cf, flow_t, det, usable, now)
         self._enter(next_state(self.state, events), now)
         cmd = self._command(cf, now)
         self.debug = {
             "state": self.state.value, "events": sorted(events), "detected": det is not None,
             "region_mask": det.mask if det is not None else None, "bbox": det.bbox if det is not None else None,
             "safe_point_px": self._safe, "clearance_px": det.clearance_px if det is not None else 0.0,
-            "derotated": derotated, "speed_cap_m_s": self.governor.cap_m_s(), "latency_s": self.governor.latency_s,
+            "derotated": derotated, "usable": usable, "wall_distance_m": self._wall_m,
+            "speed_cap_m_s": self.governor.cap_m_s(), "latency_s": self.governor.latency_s,
         }
         return cmd
 
-    def _events(self, cf: CleanFlow, flow_t: np.ndarray, det: GapDetection | None, now: float) -> set[str]:
+    @staticmethod
+    def _cross_speed_m_s(state: VehicleState) -> float | None:
+        """Speed (m/s) across the forward camera's view (body y and z) from NED velocity telemetry, None if unknown."""
+        if not state.has_position:
+            return None
+        try:
+            vn, ve, vd = (float(v) for v in state.velocity_ned_m_s)
+            yaw = float(state.yaw_rad)
+        except (TypeError, ValueError):
+            return None
+        vy = -math.sin(yaw) * vn + math.cos(yaw) * ve
+        v = math.hypot(vy, vd)
+        return v if math.isfinite(v) else None
+
+    def _usable(self, state: VehicleState, v_perp: float | None) -> bool:
+        """Whether this frame can show the gap: translating across the view, not rotating (when telemetry says so)."""
+        p = self.params
+        if v_perp is not None and v_perp < p.min_translation_m_s:
+            return False
+        if state.has_attitude:
+            try:
+                rate = max(abs(float(r)) for r in state.rates_frd_rad_s)
+            except (TypeError, ValueError):
+                return True
+            if math.isfinite(rate) and rate > p.max_detect_rate_rad_s:
+                return False
+        return True
+
+    def _traverse_duration_s(self) -> float:
+        """Forward flight time (s): estimated wall distance + margin at the traverse speed, else traverse_s."""
+        p = self.params
+        v = min(p.traverse_speed_m_s, self.governor.cap_m_s())
+        if self._wall_m is None or v <= 0.0:
+            return p.traverse_s
+        return min(max((self._wall_m + p.traverse_margin_m) / v, p.traverse_s), p.traverse_max_s)
+
+    def _events(self, cf: CleanFlow, flow_t: np.ndarray, det: GapDetection | None, usable: bool,
+                now: float) -> set[str]:
         """The events that hold this frame (only the current state's rows of the table can fire)."""
         p = self.params
         ev: set[str] = set()
@@ -211,9 +272,11 @@ class GapBehaviour:
         if self.state == GapState.EXPLORE and in_state_s >= p.min_explore_s:
             ev.add("explored")
         if self.state == GapState.DETECT:
-            self._hits = self._hits + 1 if det is not None else 0
             if det is not None:
+                self._hits += 1
                 self._safe = self._blend(det.safe_point_px) if self._hits > 1 else det.safe_point_px
+            elif usable:
+                self._hits = 0
             if self._hits >= p.confirm_frames:
                 ev.add("gap_found")
         if self.state == GapState.ALIGN:
@@ -223,8 +286,8 @@ class GapBehaviour:
             else:
                 wx, wy, wall_px_s = wall_flow_px(cf, flow_t)
                 if self._safe is not None:  # the gap moves with the wall
-                    self._safe = (self._safe[0] + wx, self._safe[1] + wy)
-                if wall_px_s >= p.min_parallax_px_s:
+                    self._safe = (self._safe[0] + wx * cf.scale_xy[0], self._safe[1] + wy * cf.scale_xy[1])
+                if usable and wall_px_s >= p.min_parallax_rad_s * cf.intrinsics.fx:
                     self._misses += 1
             if self._misses >= p.lost_frames:
                 ev.add("gap_lost")
@@ -232,7 +295,7 @@ class GapBehaviour:
             self._centred = self._centred + 1 if max(abs(ex), abs(ey)) <= p.centre_tol_rad else 0
             if self._centred >= p.settle_frames:
                 ev.add("centred")
-        if self.state == GapState.TRAVERSE and in_state_s >= p.traverse_s:
+        if self.state == GapState.TRAVERSE and in_state_s >= self._traverse_for_s:
             ev.add("traversed")
         return ev
 
@@ -246,7 +309,7 @@ class GapBehaviour:
         """Safe point's angular offset (rad) right/down of the image centre."""
         if self._safe is None:
             return 0.0, 0.0
-        intr = cf.intrinsics
+        intr = cf.input_intrinsics or cf.intrinsics
         return (math.atan((self._safe[0] - intr.cx) / intr.fx), math.atan((self._safe[1] - intr.cy) / intr.fy))
 
     def _command(self, cf: CleanFlow, now: float) -> Command:

@@ -154,9 +154,10 @@ def _gap(rng: np.random.Generator, tex: _Textures, seed: int) -> Scene:
     start = np.array([0.0, 0.0, -1.5])
     centre = np.array([wall_x, cy, cz])
     goal = np.array([wall_x + 1.0, cy, cz])
-    straight = float(np.linalg.norm(centre - start) + np.linalg.norm(goal - centre))
+    pass_x = wall_x + 0.3
+    straight = float(np.linalg.norm(centre - start) + (pass_x - wall_x))  # the trial ends at the pass plane
     return Scene("gap", seed, prims, tex.items, start, 0.0, goal, 30.0, "pass_plane", gap_plane=len(prims) - 1,
-                 pass_x_m=wall_x + 0.3, straight_path_m=straight, info={"gap_centre_ned_m": centre.tolist(), "wall_x_m": wall_x})
+                 pass_x_m=pass_x, straight_path_m=straight, info={"gap_centre_ned_m": centre.tolist(), "wall_x_m": wall_x})
 
 
 def _dodge(rng: np.random.Generator, tex: _Textures, seed: int) -> Scene:
