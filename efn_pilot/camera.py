@@ -107,6 +107,7 @@ class CaptureSource:
         self._thread: Optional[threading.Thread] = None
         self.reconnects = 0
         self._expected_frames = 0
+        self.last_wait_s = 0.0  # how long the last read() blocked before its frame was available (clock s)
 
     # -- lifecycle --------------------------------------------------------------------------------------------
     def start(self) -> None:
@@ -134,13 +135,17 @@ class CaptureSource:
     def read(self, timeout_s: float) -> Optional[Frame]:
         """The newest frame not returned before, None if none arrived within timeout_s; SourceEnded at the end."""
         if not self.threaded:
+            self.last_wait_s = 0.0  # decoding is the read's own work, not waiting
             return self._read_sync()
+        t_call = self._clock()
         with self._cond:
-            self._cond.wait_for(lambda: self._has_new() or self._ended or self._error is not None
-                                or self._stop.is_set(), timeout=timeout_s)
+            if not self._has_new():
+                self._cond.wait_for(lambda: self._has_new() or self._ended or self._error is not None
+                                    or self._stop.is_set(), timeout=timeout_s)
             if self._has_new():
                 assert self._latest is not None
                 self._returned_seq = self._latest.seq
+                self.last_wait_s = max(self._latest.timestamp_s - t_call, 0.0)
                 return self._latest
             if self._error is not None:
                 raise SourceError(self._error)

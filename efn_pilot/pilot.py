@@ -25,7 +25,7 @@ from .types import Behaviour, Clock, Command, EfnError, Frame, FrameSource, Perc
 
 log = logging.getLogger("efn_pilot.pilot")
 
-STAGES = ("grab", "chunk", "infer", "stitch", "perceive", "behave", "send", "e2e", "frame_age", "loop")
+STAGES = ("wait", "grab", "chunk", "infer", "stitch", "perceive", "behave", "send", "e2e", "frame_age", "loop")
 STATS_WINDOW = 20_000  # samples kept per stage for percentiles (bounded for soak runs)
 MAX_TRANSITIONS = 1000  # health transitions kept in PilotResult
 
@@ -45,8 +45,13 @@ class PilotResult:
 
     frames: frames read; perceived: frames that produced a finite command; holds: loop iterations that submitted
     a hold; deadline_misses: commands older than failsafe.max_age_ms when ready; faults: perception/behaviour
-    exceptions and non-finite values. stage_ms: stage -> {n, p50, p99, max} ms (perf_counter), where "e2e" is
-    frame available -> setpoint submitted and "frame_age" is capture -> submitted on the injected clock.
+    exceptions and non-finite values. stage_ms: stage -> {n, p50, p99, max} ms. Per-frame work on perf_counter:
+    "grab" (source.read minus "wait", the time blocked until a frame was available), "chunk"/"infer"/"stitch"
+    (the estimator's), "perceive", "behave", "send" (submit + tick), "loop" (the whole iteration). On the
+    injected clock, from the grabber's timestamp (Frame.timestamp_s, when the frame became available):
+    "e2e" = frame available -> the setpoint carrying that frame's command sent (one sample per command that
+    went out; commands superseded before the rate limiter let them out have none), and "frame_age" = frame
+    available -> its command (or hold) submitted.
     """
 
     frames: int = 0
@@ -87,6 +92,7 @@ class Pilot:
         self.started = False
         self.end_reason = ""
         self.start_s = 0.0
+        self._pending: Optional[tuple[Command, float]] = None  # (submitted command, its frame's timestamp_s)
 
     # -- lifecycle --------------------------------------------------------------------------------------------
     def start(self) -> None:
@@ -143,6 +149,7 @@ class Pilot:
         self.health.shutting_down = True
         now = self.clock()
         self._transition(self.health.update(self._link_age_s(now), now), now)
+        self._pending = None
         try:
             self.commander.submit(Command.hold(now, self.cfg.failsafe.hold_validity_s, "hold: shutdown"))
             self.commander.tick()
@@ -180,7 +187,8 @@ class Pilot:
             self.end_reason = f"source failed: {exc}"
             return False
         t_grabbed = time.perf_counter()
-        ms: dict[str, float] = {"grab": (t_grabbed - t_loop) * 1e3}
+        wait_ms = float(getattr(self.source, "last_wait_s", 0.0)) * 1e3 if frame is not None else 0.0
+        ms: dict[str, float] = {"wait": wait_ms, "grab": max((t_grabbed - t_loop) * 1e3 - wait_ms, 0.0)}
         cmd: Optional[Command] = None
         flow = None
         debug: dict[str, Any] = {}
@@ -199,8 +207,7 @@ class Pilot:
         sent = self._dispatch(report, cmd, frame, now)
         ms["send"] = (time.perf_counter() - t_send) * 1e3
         if frame is not None:
-            ms["e2e"] = (time.perf_counter() - t_grabbed) * 1e3
-            ms["frame_age"] = (self.clock() - frame.timestamp_s) * 1e3  # capture -> sent, incl. camera queueing
+            ms["frame_age"] = (now - frame.timestamp_s) * 1e3  # frame available -> command submitted
             ms["loop"] = (time.perf_counter() - t_loop) * 1e3
             for k, v in ms.items():
                 self.samples[k].append(v)
@@ -278,10 +285,13 @@ class Pilot:
             if cmd is not None:
                 self.commander.submit(cmd)
                 sent = cmd
+                if frame is not None:
+                    self._pending = (cmd, frame.timestamp_s)
         else:
             sent = Command.hold(now, self.cfg.failsafe.hold_validity_s, f"hold: {report.reason_text}")
             self.commander.submit(sent)
             self.result.holds += 1
+            self._pending = None  # superseded: the behaviour's command never goes out
             if report.state is Health.CRITICAL and not self.braked and self.commander.link_ok():
                 log.error("unhealthy for more than %.1f s (%s): BRAKE", self.cfg.mavlink.brake_after_s,
                           report.reason_text)
@@ -290,8 +300,16 @@ class Pilot:
                 self.result.brakes += 1
         if report.state is not Health.CRITICAL:
             self.braked = False
-        self.commander.tick()
+        self._tick()
         return sent
+
+    def _tick(self) -> None:
+        """commander.tick(); when it sent the pending behaviour command: one "e2e" sample (injected clock)."""
+        before = int(getattr(self.commander, "sent_setpoints", 0))
+        self.commander.tick()
+        if self._pending is not None and int(getattr(self.commander, "sent_setpoints", 0)) > before:
+            self.samples["e2e"].append((self.clock() - self._pending[1]) * 1e3)  # frame available -> sent
+            self._pending = None
 
     def _transition(self, report: HealthReport, now: float) -> None:
         """Log, STATUSTEXT and heartbeat MAV_STATE once per health state change."""

@@ -2,6 +2,8 @@
 
 Runs the real daemon loop (perception, behaviour, Commander) against any MAVLink endpoint; at the end prints the
 counters, RSS at start and end, deadline misses and per-stage p50/p99; --loop replays forever for soak runs.
+RSS is also sampled every --rss-every-s seconds: the growth is measured from the first sample after the warm-up
+(--rss-warmup-s: model loaded, buffers and allocator pools filled) to the end, which is what "flat" means.
 """
 from __future__ import annotations
 
@@ -12,6 +14,7 @@ import os
 import resource
 import sys
 import threading
+import time
 from pathlib import Path
 from typing import Any
 
@@ -47,15 +50,52 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--report", metavar="OUT.json", help="write counters and latencies as JSON")
     ap.add_argument("--params", action="append", default=[], metavar="FILE")
     ap.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE")
+    ap.add_argument("--rss-every-s", type=float, default=10.0, metavar="S", help="RSS sampling period")
+    ap.add_argument("--rss-warmup-s", type=float, default=30.0, metavar="S",
+                    help="RSS growth is measured from the first sample at or after this time")
     return ap
 
 
-def format_stats(result: PilotResult, rss_start: float, rss_end: float) -> str:
+class RssSampler:
+    """Background RSS samples [(t_s since start, MiB)] every period_s (a measurement: wall clock is fine)."""
+
+    def __init__(self, period_s: float) -> None:
+        self.period_s = max(float(period_s), 0.1)
+        self.samples: list[tuple[float, float]] = []
+        self._stop = threading.Event()
+        self._t0 = time.monotonic()
+        self._thread = threading.Thread(target=self._run, name="rss-sampler", daemon=True)
+
+    def __enter__(self) -> "RssSampler":
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        self._thread.join(timeout=2.0)
+        self.samples.append((round(time.monotonic() - self._t0, 2), round(rss_mib(), 2)))
+
+    def _run(self) -> None:
+        while not self._stop.wait(self.period_s):
+            self.samples.append((round(time.monotonic() - self._t0, 2), round(rss_mib(), 2)))
+
+    def growth(self, warmup_s: float) -> tuple[float, float]:
+        """(RSS after warm-up MiB, growth to the last sample %); NaN when the run was shorter than the warm-up."""
+        warm = next((mib for t, mib in self.samples if t >= warmup_s), None)
+        if warm is None:
+            return math.nan, math.nan
+        return warm, (self.samples[-1][1] - warm) / warm * 100.0
+
+
+def format_stats(result: PilotResult, rss_start: float, rss_end: float, rss_warm: float = math.nan,
+                 growth_pct: float = math.nan) -> str:
     """Human summary of a replay: counters, RSS, per-stage p50/p99 ms."""
     lines = [f"frames {result.frames}  perceived {result.perceived}  dropped {result.dropped}  holds {result.holds}"
-             f"  deadline misses {result.deadline_misses}  faults {result.faults}  setpoints sent "
-             f"{result.sent_setpoints}  ({result.end_reason}, {result.duration_s:.1f} s)",
-             f"RSS start {rss_start:.1f} MiB  end {rss_end:.1f} MiB"]
+             f"  deadline misses {result.deadline_misses}  expired setpoints {result.expired_drops}  faults "
+             f"{result.faults}  setpoints sent {result.sent_setpoints}  ({result.end_reason}, "
+             f"{result.duration_s:.1f} s)",
+             f"RSS start {rss_start:.1f} MiB  after warm-up {rss_warm:.1f} MiB  end {rss_end:.1f} MiB  "
+             f"growth {growth_pct:+.2f} %"]
     for stage, s in result.stage_ms.items():
         lines.append(f"  {stage:<9} p50 {s['p50']:8.2f} ms  p99 {s['p99']:8.2f} ms  (n {s['n']})")
     return "\n".join(lines)
@@ -91,17 +131,19 @@ def main(argv: list[str] | None = None) -> int:
     rss_start = rss_mib()
     box: dict[str, PilotResult] = {}
     stop = threading.Event()
-    with SignalStop(stop):
+    with SignalStop(stop), RssSampler(args.rss_every_s) as rss:
         code = run_daemon(cfg, stop, max_seconds=args.max_seconds, max_frames=args.max_frames,
                           report=lambda r: box.setdefault("result", r))
     if "result" not in box:
         return code
     rss_end = rss_mib()
+    rss_warm, growth_pct = rss.growth(args.rss_warmup_s)
     result = box["result"]
-    print(format_stats(result, rss_start, rss_end))
+    print(format_stats(result, rss_start, rss_end, rss_warm, growth_pct))
     if args.report:
         data = {"video": args.video, "mode": args.mode, "rss_start_mib": rss_start, "rss_end_mib": rss_end,
-                **result.to_dict()}
+                "rss_warm_mib": rss_warm, "rss_growth_pct": growth_pct, "rss_warmup_s": args.rss_warmup_s,
+                "rss_samples": rss.samples, "overrides": overrides, **result.to_dict()}
         Path(args.report).parent.mkdir(parents=True, exist_ok=True)
         Path(args.report).write_text(json.dumps(_json_safe(data), indent=2) + "\n")
     return code

@@ -297,3 +297,21 @@ def test_build_pilot_runs_a_real_onnx_model_chunked(vehicle, tmp_path: Path) -> 
     for stage in ("chunk", "infer", "stitch"):  # taken from the estimator's last_timings_ms
         assert result.stage_ms[stage]["n"] == result.perceived
     assert vehicle.setpoints_received > 0
+
+
+@needs_video
+def test_e2e_counts_only_commands_that_went_out(vehicle, tmp_path: Path) -> None:
+    """Setpoints limited to 10 Hz with frames at 30 Hz: "e2e" (frame available -> its setpoint sent) has one
+    sample per behaviour command that was sent, fewer than the frames perceived; superseded ones have none."""
+    pilot, _ = make_pilot(vehicle, tmp_path, extra=("mavlink.setpoint_rate_hz=10",))
+    pilot.start()
+    assert run_until(pilot, lambda: pilot.health.report.state is Health.ACTIVE)
+    sent0, perceived0, n0 = pilot.commander.sent_setpoints, pilot.result.perceived, len(pilot.samples["e2e"])
+    assert run_until(pilot, lambda: pilot.result.perceived >= perceived0 + 30)
+    sent = pilot.commander.sent_setpoints - sent0
+    e2e = list(pilot.samples["e2e"])[n0:]
+    pilot.shutdown()
+    assert 0 < len(e2e) <= sent < 30 * 0.6  # about a third of the commands went out
+    assert all(v >= 0.0 for v in e2e)
+    r = pilot.result
+    assert r.stage_ms["e2e"]["n"] < r.perceived and r.stage_ms["wait"]["n"] == r.frames
