@@ -59,6 +59,8 @@ free_space:
   band_top_frac: 0.15  # -, 0-0.9: top of the image band used (fraction of height; skips the ceiling)
   band_bottom_frac: 0.8  # -, 0.1-1: bottom of the band (fraction of height; skips the floor)
   eccentricity_min: 0.15  # -, 0.01-2: floor of the normalised radius in the nearness normalisation
+  foe_from_velocity: true  # -, true/false: with velocity telemetry: normalise by the distance from the focus of expansion at the direction of travel (else the image centre)
+  max_foe_offset: 1.0  # -, 0-5: the focus of expansion is clamped to this normalised offset (1 = 45 deg)
   nearness_ref_1_s: 0.5  # 1/s, 0.01-100: nearness at which a column costs 1 (costs scale with max(this, max column))
   steer: lateral  # -, one of lateral|yaw|both: how to steer: lateral velocity, yaw rate or both
   lateral_gain_m_s_rad: 2.0  # m/s/rad, 0-20: lateral speed per rad of target bearing

@@ -35,6 +35,10 @@ class FreeSpaceParams:
     band_top_frac: float = param(0.15, "top of the image band used (fraction of height; skips the ceiling)", "", 0.0, 0.9)
     band_bottom_frac: float = param(0.8, "bottom of the band (fraction of height; skips the floor)", "", 0.1, 1.0)
     eccentricity_min: float = param(0.15, "floor of the normalised radius in the nearness normalisation", "", 0.01, 2.0)
+    foe_from_velocity: bool = param(True, "with velocity telemetry: normalise by the distance from the focus of "
+                                    "expansion at the direction of travel (else the image centre)")
+    max_foe_offset: float = param(1.0, "the focus of expansion is clamped to this normalised offset (1 = 45 deg)",
+                                  "", 0.0, 5.0)
     nearness_ref_1_s: float = param(0.5, "nearness at which a column costs 1 (costs scale with max(this, max column))", "1/s", 0.01, 100.0)
     steer: str = param("lateral", "how to steer: lateral velocity, yaw rate or both", choices=("lateral", "yaw", "both"))
     lateral_gain_m_s_rad: float = param(2.0, "lateral speed per rad of target bearing", "m/s/rad", 0.0, 20.0)
@@ -78,18 +82,40 @@ class FreeSpaceBehaviour:
         self.governor.reset()
         self.debug = {}
 
-    def nearness_1_s(self, flow_px: np.ndarray, dt_s: float, intr, row0: int = 0) -> np.ndarray:
-        """(h,w,2) px per frame (rows from row0 of the image) -> (h,w) float32 nearness 1/s (V/Z going forward)."""
+    def nearness_1_s(self, flow_px: np.ndarray, dt_s: float, intr, row0: int = 0,
+                     foe: tuple[float, float] = (0.0, 0.0)) -> np.ndarray:
+        """(h,w,2) px per frame (rows from row0 of the image), FOE (normalised x, y) -> (h,w) float32 nearness 1/s.
+
+        Translation T over depth Z moves a point by (Tz/Z)*(p - foe) (normalised), so |flow|/|p - foe| = Tz/Z.
+        """
         h, w = flow_px.shape[:2]
-        key = (intr.fx, intr.fy, intr.cx, intr.cy, h, w, row0)
+        key = (intr.fx, intr.fy, intr.cx, intr.cy, h, w, row0, foe)
         if key != self._radius_key:
-            x = ((np.arange(w, dtype=np.float32) - intr.cx) / intr.fx)[None, :]
-            y = ((np.arange(row0, row0 + h, dtype=np.float32) - intr.cy) / intr.fy)[:, None]
+            x = ((np.arange(w, dtype=np.float32) - intr.cx) / intr.fx - np.float32(foe[0]))[None, :]
+            y = ((np.arange(row0, row0 + h, dtype=np.float32) - intr.cy) / intr.fy - np.float32(foe[1]))[:, None]
             self._inv_radius = 1.0 / np.maximum(np.sqrt(x * x + y * y), self.params.eccentricity_min)
             self._radius_key = key
         # flow in px -> normalised image units, per second, over eccentricity
         fn = np.hypot(flow_px[..., 0] / intr.fx, flow_px[..., 1] / intr.fy)
         return (fn * (self._inv_radius / dt_s)).astype(np.float32)
+
+    def foe(self, state: VehicleState) -> tuple[float, float]:
+        """Focus of expansion (normalised image x right, y down) from velocity telemetry; (0, 0) without it."""
+        p = self.params
+        if not p.foe_from_velocity or not state.has_position:
+            return 0.0, 0.0
+        try:
+            vn, ve, vd = (float(v) for v in state.velocity_ned_m_s)
+            yaw = float(state.yaw_rad)
+        except (TypeError, ValueError):
+            return 0.0, 0.0
+        vx = math.cos(yaw) * vn + math.sin(yaw) * ve
+        vy = -math.sin(yaw) * vn + math.cos(yaw) * ve
+        if not all(math.isfinite(v) for v in (vx, vy, vd)) or vx < 0.1:
+            return 0.0, 0.0
+        lim = p.max_foe_offset
+        # quantised to 0.02 so the cached radius map is reused while the direction of travel holds
+        return (round(min(max(vy / vx, -lim), lim) * 50) / 50, round(min(max(vd / vx, -lim), lim) * 50) / 50)
 
     def update(self, flow: FlowField, state: VehicleState, now_s: float) -> Command:
         """One frame -> Command; debug is refreshed every call (its "reason" is the command's)."""
@@ -110,7 +136,8 @@ class FreeSpaceBehaviour:
         h, w = cf.shape
         r0 = int(round(p.band_top_frac * h))
         r1 = max(r0 + 1, int(round(max(p.band_bottom_frac, p.band_top_frac) * h)))
-        near = self.nearness_1_s(flow_t[r0:r1], cf.dt_s, cf.intrinsics, r0)
+        foe = self.foe(state)
+        near = self.nearness_1_s(flow_t[r0:r1], cf.dt_s, cf.intrinsics, r0, foe)
         weights = confidence_weights(cf.unc_px[r0:r1] if p.use_uncertainty and cf.unc_px is not None else None,
                                      cf.valid[r0:r1], cf.px(p.uncertainty_scale_px))
         cells, cell_w = pool_grid(near, weights, p.grid_rows, p.grid_cols)
@@ -151,7 +178,7 @@ class FreeSpaceBehaviour:
         self.debug = {
             "state": state_name, "nearness_grid": cells, "column_cost": cost, "target_bearing_rad": target,
             "target_col": best, "inv_ttc_1_s": loom, "loom_factor": loom_factor, "speed_cap_m_s": cap,
-            "latency_s": self.governor.latency_s, "derotated": derotated,
+            "latency_s": self.governor.latency_s, "derotated": derotated, "foe": foe,
             "safe_point_px": cf.to_input_xy(float(col_x[best]), 0.5 * (r0 + r1) - 0.5),
         }
         limit = max(p.cruise_speed_m_s, p.max_lateral_m_s, p.max_yaw_rate_rad_s)
