@@ -65,11 +65,28 @@ def load_pair(video: Path | None, hw: tuple[int, int] = WORK_HW) -> tuple[np.nda
 
 @dataclass(frozen=True)
 class Engine:
-    """One network engine to benchmark: label, kind ('onnx' | 'tflite') and model file."""
+    """One network engine to benchmark: label, kind ('onnx' | 'tflite'), model file, backend keyword options
+    (OnnxBackend opt_level/allow_spinning, TfliteBackend xnnpack) and which LAYOUTS to run (None = all)."""
 
     label: str
     kind: str
     model: Path
+    options: tuple[tuple[str, object], ...] = ()
+    layouts: tuple[str, ...] | None = None
+
+
+def variant_engines(onnx_int8: Path, tflite: Path, onnx_s8: Path | None) -> list[Engine]:
+    """--variants: 2x2-only cases that answer which onnxruntime session options / activation type and whether
+    XNNPACK are faster (each changes one thing against onnx-int8 / tflite-int8)."""
+    two = ("2x2",)
+    out = [Engine("ort-opt-basic", "onnx", onnx_int8, (("opt_level", "basic"),), two),
+           Engine("ort-opt-extended", "onnx", onnx_int8, (("opt_level", "extended"),), two),
+           Engine("ort-spin-off", "onnx", onnx_int8, (("allow_spinning", False),), two),
+           Engine("ort-spin-on", "onnx", onnx_int8, (("allow_spinning", True),), two),
+           Engine("tflite-no-xnnpack", "tflite", tflite, (("xnnpack", False),), two)]
+    if onnx_s8 is not None:
+        out.insert(0, Engine("onnx-int8-s8s8", "onnx", onnx_s8, (), two))
+    return out
 
 
 def _percentiles(values_ms: list[float]) -> dict[str, float]:
@@ -93,9 +110,10 @@ def time_estimator(est: FlowEstimator, img1: np.ndarray, img2: np.ndarray, frame
 
 
 def _backend(engine: Engine, threads: int) -> Backend:
+    opts = dict(engine.options)
     if engine.kind == "tflite":
-        return TfliteBackend(engine.model, threads, name=engine.label)
-    return OnnxBackend(engine.model, threads, name=engine.label)
+        return TfliteBackend(engine.model, threads, name=engine.label, **opts)  # type: ignore[arg-type]
+    return OnnxBackend(engine.model, threads, name=engine.label, **opts)  # type: ignore[arg-type]
 
 
 def run_bench(engines: list[Engine], frames: int, warmup: int, threads: int, video: Path | None) -> dict:
@@ -108,19 +126,24 @@ def run_bench(engines: list[Engine], frames: int, warmup: int, threads: int, vid
             skipped.append({"engine": engine.label, "reason": "ai-edge-litert not installed"})
             continue
         if not engine.model.is_file():
-            skipped.append({"engine": engine.label, "reason": f"{engine.model} not found"})
+            skipped.append({"engine": engine.label, "reason": f"{engine.model.name} not found"})
             continue
         found_any = True
         backend = _backend(engine, threads)
         for layout_name, layout in LAYOUTS:
+            if engine.layouts is not None and layout_name not in engine.layouts:
+                continue
             try:
                 est = FlowEstimator(backend, layout, WORK_HW)
             except ModelError as exc:
                 skipped.append({"engine": engine.label, "layout": layout_name, "reason": str(exc)})
                 continue
             batch = est.chunker_for(*WORK_HW).batch_shape
-            row = {"engine": engine.label, "model": str(engine.model), "layout": layout_name,
-                   "batch_shape": list(batch)}
+            row = {"engine": engine.label, "model": engine.model.name, "layout": layout_name,
+                   "batch_shape": list(batch), "options": {k: v for k, v in engine.options},
+                   "in_place_path": est._fast_path(est.chunker_for(*WORK_HW))}
+            if isinstance(backend, TfliteBackend):
+                row["options"].update(threads=backend.threads, xnnpack=backend.xnnpack)
             row.update(time_estimator(est, img1, img2, frames, warmup))
             results.append(row)
     if not found_any:
@@ -170,6 +193,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--threads", type=int, default=2, help="backend intra-op threads")
     p.add_argument("--video", type=Path, default=DEFAULT_VIDEO, help="video whose first two frames are used")
     p.add_argument("--report", type=Path, default=None, help="write the report JSON here")
+    p.add_argument("--variants", action="store_true",
+                   help="also 2x2 runs of onnxruntime session options, the S8S8 model and LiteRT without XNNPACK")
+    p.add_argument("--model-onnx-s8", type=Path, default=None,
+                   help="int8 ONNX exported with --activations int8 (S8S8), compared under --variants")
+    p.add_argument("--note", default="", help="free text stored in the report (e.g. the machine's load)")
+    p.add_argument("--only", default="", help="comma list of engine labels to run (default: all)")
     return p
 
 
@@ -181,7 +210,15 @@ def main(argv: list[str]) -> int:
     engines = [Engine("onnx-fp32", "onnx", resolve_model_path(args.model_onnx_fp32)),
                Engine("onnx-int8", "onnx", resolve_model_path(args.model_onnx)),
                Engine("tflite-int8", "tflite", resolve_model_path(args.model_tflite))]
+    if args.variants:
+        engines += variant_engines(engines[1].model, engines[2].model,
+                                   resolve_model_path(args.model_onnx_s8) if args.model_onnx_s8 else None)
+    if args.only:
+        keep = {x.strip() for x in args.only.split(",") if x.strip()}
+        engines = [e for e in engines if e.label in keep]
     report = run_bench(engines, args.frames, args.warmup, args.threads, args.video)
+    if args.note:
+        report["note"] = args.note
     print(format_table(report))
     if args.report:
         try:

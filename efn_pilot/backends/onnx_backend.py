@@ -12,8 +12,9 @@ from typing import Any, Callable
 import cv2
 import numpy as np
 
-from ..types import BackendError, ModelError
+from ..types import BackendError, ConfigError, ModelError
 
+OPT_LEVELS = {"basic": "ORT_ENABLE_BASIC", "extended": "ORT_ENABLE_EXTENDED", "all": "ORT_ENABLE_ALL"}
 UNC_EPS = 1e-3  # softplus(S + 1e-3): the loss's uncertainty parameterisation (reference.md sec. 2)
 
 
@@ -56,18 +57,25 @@ def _dim(d: Any) -> int:
 class OnnxBackend:
     """Flow network on onnxruntime's CPU provider: graph optimisation on, sequential, `threads` intra-op."""
 
-    def __init__(self, model_path: str | Path, threads: int = 2, name: str | None = None) -> None:
+    def __init__(self, model_path: str | Path, threads: int = 2, name: str | None = None,
+                 opt_level: str = "all", allow_spinning: bool | None = None) -> None:
+        """opt_level in OPT_LEVELS (graph optimisation); allow_spinning: intra-op threads busy-wait between
+        runs (None = onnxruntime's default, which spins)."""
         import onnxruntime as ort
 
         path = Path(model_path)
         if not path.is_file():
             raise ModelError(f"{path}: ONNX model file not found")
+        if opt_level not in OPT_LEVELS:
+            raise ConfigError(f"onnx opt_level {opt_level!r}: allowed {list(OPT_LEVELS)}")
         opts = ort.SessionOptions()
-        opts.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
+        opts.graph_optimization_level = getattr(ort.GraphOptimizationLevel, OPT_LEVELS[opt_level])
         opts.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
         opts.intra_op_num_threads = max(1, int(threads))
         opts.inter_op_num_threads = 1
         opts.log_severity_level = 3
+        if allow_spinning is not None:
+            opts.add_session_config_entry("session.intra_op.allow_spinning", "1" if allow_spinning else "0")
         try:
             self._session = ort.InferenceSession(str(path), sess_options=opts, providers=["CPUExecutionProvider"])
         except Exception as exc:  # onnxruntime raises its own Fail/InvalidGraph/... types

@@ -58,7 +58,8 @@ class TfliteBackend:
     """Full-integer TFLite flow model on LiteRT; `delegate` = shared library of a delegate (EdgeTPU)."""
 
     def __init__(self, model_path: str | Path, threads: int = 2, delegate: str | None = None,
-                 name: str | None = None) -> None:
+                 name: str | None = None, xnnpack: bool = True) -> None:
+        """xnnpack=False runs LiteRT's reference builtin kernels (no default delegate): a baseline only."""
         litert = import_litert()
         delegates = []
         if delegate:
@@ -73,8 +74,11 @@ class TfliteBackend:
         if not path.is_file():
             raise ModelError(f"{path}: TFLite model file not found")
         try:
+            resolver = (litert.OpResolverType.AUTO if xnnpack
+                        else litert.OpResolverType.BUILTIN_WITHOUT_DEFAULT_DELEGATES)
             self._interp = litert.Interpreter(model_path=str(path), num_threads=max(1, int(threads)),
-                                              experimental_delegates=delegates or None)
+                                              experimental_delegates=delegates or None,
+                                              experimental_op_resolver_type=resolver)
             self._interp.allocate_tensors()
         except Exception as exc:  # LiteRT raises ValueError/RuntimeError with the flatbuffer verifier's text
             msg = str(exc).strip().splitlines()[0][:200] if str(exc).strip() else type(exc).__name__
@@ -96,6 +100,8 @@ class TfliteBackend:
             self._out_scale, self._out_zp = self._out_scale.reshape(shape), self._out_zp.reshape(shape)
         self.path = path
         self.delegate = delegate
+        self.threads = max(1, int(threads))
+        self.xnnpack = bool(xnnpack) and not delegate  # AUTO applies LiteRT's default XNNPACK delegate
         self.name = name or (f"edgetpu:{path.stem}" if delegate else f"tflite:{path.stem}")
         self.input_shape = ishape
         self.input_channels_first = False  # infer_stitched hands fill the (B,H,W,6) u8 input tensor itself
