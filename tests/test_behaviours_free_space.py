@@ -113,3 +113,20 @@ def test_make_behaviour_wires_sections():
     assert b.governor.params.speed_cap_m_s == 0.2 and not b.derotator.params.enabled
     cmd = _run(b, motion_flow(np.full((H, W), 20.0), (1.0, 0.0, 0.0)), frames=40)
     assert 0.0 < cmd.velocity_frd_m_s[0] <= 0.2 + 1e-9
+
+
+def test_focus_of_expansion_follows_the_direction_of_travel():
+    """Sliding left while flying forward over a uniform 4 m plane: with the FOE at the direction of travel every
+    column reads the true Tz/Z; with the FOE at the centre the left (travel side) looks falsely free."""
+    flow = motion_flow(np.full((H, W), 4.0), (1.0, -0.6, 0.0))
+    state = VehicleState(velocity_ned_m_s=(1.0, -0.6, 0.0), has_position=True)
+    true_1_s = 1.0 / (4.0 - 1.0 * DT)  # Tz/Z at the second frame's depth
+    on, off = FreeSpaceBehaviour(), FreeSpaceBehaviour(FreeSpaceParams(foe_from_velocity=False))
+    on.update(field(flow), state, 0.0)
+    off.update(field(flow), state, 0.0)
+    assert on.debug["foe"] == pytest.approx((-0.6, 0.0))
+    # columns (a column is as near as its nearest cell; cells at the FOE itself read low: eccentricity floor)
+    np.testing.assert_allclose(on.debug["nearness_grid"].max(axis=0), true_1_s, rtol=0.05)
+    cols_off = off.debug["nearness_grid"].max(axis=0)
+    assert cols_off[0] < 0.6 * true_1_s < 1.5 * true_1_s < cols_off.max()
+    assert off.foe(state) == (0.0, 0.0) and on.foe(VehicleState()) == (0.0, 0.0)  # no telemetry: image centre

@@ -1,6 +1,8 @@
 """gap: safe point of a wall with a hole, alignment signs, and every row of the transition table."""
 from __future__ import annotations
 
+import dataclasses
+
 import cv2
 import numpy as np
 import pytest
@@ -193,3 +195,39 @@ def test_bad_frame_holds_without_changing_state():
     b.update(field(plain_wall_flow()), VehicleState(), 0.0)
     cmd = b.update(field(np.full((H, W, 2), np.nan, np.float32)), VehicleState(), 0.1)
     assert cmd.is_hold and "finite" in cmd.reason and b.state == GapState.EXPLORE
+
+
+MOVING = VehicleState(velocity_ned_m_s=(0.0, 0.8, 0.0), has_position=True, has_attitude=True)  # = LATERAL
+
+
+def _detect_with(state: VehicleState, params: GapParams | None = None) -> GapBehaviour:
+    b = GapBehaviour(params or GapParams())
+    t = 0.0
+    while b.state == GapState.EXPLORE:
+        b.update(field(plain_wall_flow(), t_s=t), state, t)
+        t += DT
+    b.update(field(hole_flow((150.0, 70.0)), t_s=t), state, t)
+    return b
+
+
+def test_telemetry_gates_detection_to_translating_non_rotating_frames():
+    """Parallax needs translation, and derotation residue while rotating looks like parallax: skip those frames."""
+    assert _detect_with(MOVING).debug["detected"]
+    assert not _detect_with(dataclasses.replace(MOVING, rates_frd_rad_s=(0.8, 0.0, 0.0))).debug["detected"]
+    assert not _detect_with(dataclasses.replace(MOVING, velocity_ned_m_s=(0.0, 0.05, 0.0))).debug["detected"]
+    assert _detect_with(VehicleState()).debug["detected"]  # no telemetry: the flow alone decides
+
+
+def test_wall_distance_from_parallax_sets_the_traverse_duration():
+    p = GapParams(traverse_margin_m=3.0)
+    b = _detect_with(MOVING, p)
+    assert b.debug["wall_distance_m"] == pytest.approx(2.0, rel=0.1)  # wall_with_hole's wall is 2 m away
+    t, flow = 10.0, hole_flow(CENTRE)
+    while b.state != GapState.TRAVERSE:
+        b.update(field(flow, t_s=t), MOVING, t)
+        t += DT
+    t0 = t
+    while b.state == GapState.TRAVERSE:
+        b.update(field(flow, t_s=t), MOVING, t)
+        t += DT
+    assert b.state == GapState.DONE and t - t0 >= (2.0 + 3.0) / p.traverse_speed_m_s * 0.9 - 2 * DT

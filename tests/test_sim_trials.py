@@ -43,6 +43,16 @@ def test_smoke_two_trials_write_a_report_with_the_paper_metrics(scenario: str, t
     assert "SR " in out and "PLI" in out
 
 
+def test_gap_with_exact_flow_flies_through_the_detected_gap(tmp_path: Path) -> None:
+    """GapFlyt closed loop: the region found is the gap (IoU with the true gap), and the vehicle passes the wall."""
+    report = tmp_path / "gap.json"
+    assert main(["--scenario", "gap", "--trials", "1", "--seed", "1", "--backend", "gt", "--width", "160",
+                 "--height", "128", "--report", str(report)]) == 0
+    t = json.loads(report.read_text())["trials"][0]
+    assert t["success"] and not t["collided"] and not t["timed_out"]
+    assert t["detection"]["predictions"] > 5 and t["detection"]["dr"] > 0.8
+
+
 def test_detection_metric_uses_iou_of_mask_or_bbox() -> None:
     true = np.zeros((40, 60), bool)
     true[10:20, 10:30] = True
