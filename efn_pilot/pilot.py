@@ -12,7 +12,6 @@ import logging
 import math
 import threading
 import time
-from collections import deque
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
@@ -30,9 +29,35 @@ STATS_WINDOW = 20_000  # samples kept per stage for percentiles (bounded for soa
 MAX_TRANSITIONS = 1000  # health transitions kept in PilotResult
 
 
+class SampleRing:
+    """The last `maxlen` latency samples (ms) of one stage in a preallocated float64 ring: constant memory from
+    the first frame (a deque of Python floats grows ~32 B per sample until full, which reads as a leak)."""
+
+    def __init__(self, maxlen: int) -> None:
+        self._buf = np.full(int(maxlen), np.nan, np.float64)  # written now: its pages count in RSS from the start
+        self._n = 0  # samples ever appended
+
+    def append(self, value: float) -> None:
+        self._buf[self._n % self._buf.size] = value
+        self._n += 1
+
+    def __len__(self) -> int:
+        return min(self._n, self._buf.size)
+
+    def values(self) -> np.ndarray:
+        """Samples kept, oldest first (a copy)."""
+        if self._n <= self._buf.size:
+            return self._buf[:self._n].copy()
+        i = self._n % self._buf.size
+        return np.concatenate([self._buf[i:], self._buf[:i]])
+
+    def __iter__(self) -> Any:
+        return iter(self.values().tolist())
+
+
 def percentile_summary(values: Any) -> dict[str, float]:
     """Latency samples (ms) -> {"n", "p50", "p99", "max"}; NaN percentiles when empty."""
-    arr = np.asarray(list(values), np.float64)
+    arr = values.values() if isinstance(values, SampleRing) else np.asarray(list(values), np.float64)
     if arr.size == 0:
         return {"n": 0, "p50": math.nan, "p99": math.nan, "max": math.nan}
     return {"n": int(arr.size), "p50": float(np.percentile(arr, 50)), "p99": float(np.percentile(arr, 99)),
@@ -83,7 +108,7 @@ class Pilot:
         self.commander, self.clock, self.flight_log, self.viz, self.notifier = commander, clock, flight_log, viz, notifier
         self.health = HealthMonitor(Thresholds.of(cfg.failsafe, cfg.mavlink), clock, cfg.failsafe.fault_clear_frames)
         self.result = PilotResult()
-        self.samples: dict[str, deque] = {s: deque(maxlen=STATS_WINDOW) for s in STAGES}
+        self.samples: dict[str, SampleRing] = {s: SampleRing(STATS_WINDOW) for s in STAGES}
         self.prev: Optional[Frame] = None
         self.last_report: HealthReport = self.health.report
         self.last_fault_text = ""

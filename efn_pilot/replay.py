@@ -73,14 +73,14 @@ class RssSampler:
     def __exit__(self, *exc: object) -> None:
         self._stop.set()
         self._thread.join(timeout=2.0)
-        self.samples.append((round(time.monotonic() - self._t0, 2), round(rss_mib(), 2)))
 
     def _run(self) -> None:
         while not self._stop.wait(self.period_s):
             self.samples.append((round(time.monotonic() - self._t0, 2), round(rss_mib(), 2)))
 
     def growth(self, warmup_s: float) -> tuple[float, float]:
-        """(RSS after warm-up MiB, growth to the last sample %); NaN when the run was shorter than the warm-up."""
+        """(RSS after warm-up MiB, growth to the last sample taken while the loop ran %); NaN when the run was
+        shorter than the warm-up. The RSS after shutdown (model and buffers released) is not part of it."""
         warm = next((mib for t, mib in self.samples if t >= warmup_s), None)
         if warm is None:
             return math.nan, math.nan

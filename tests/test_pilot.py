@@ -315,3 +315,15 @@ def test_e2e_counts_only_commands_that_went_out(vehicle, tmp_path: Path) -> None
     assert all(v >= 0.0 for v in e2e)
     r = pilot.result
     assert r.stage_ms["e2e"]["n"] < r.perceived and r.stage_ms["wait"]["n"] == r.frames
+
+
+def test_sample_ring_keeps_the_newest_in_order_and_summarises() -> None:
+    from efn_pilot.pilot import SampleRing, percentile_summary
+
+    ring = SampleRing(4)
+    assert len(ring) == 0 and percentile_summary(ring)["n"] == 0
+    for v in range(1, 7):
+        ring.append(float(v))
+    assert len(ring) == 4 and list(ring) == [3.0, 4.0, 5.0, 6.0]
+    s = percentile_summary(ring)
+    assert s["n"] == 4 and s["max"] == 6.0 and s["p50"] == 4.5
