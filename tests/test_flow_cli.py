@@ -153,3 +153,31 @@ def test_bench_skips_missing_models_and_fails_without_any(tmp_path, capsys):
     rc = main(["bench", "--model-onnx", str(tmp_path / "x.onnx"), "--model-onnx-fp32", str(tmp_path / "y.onnx"),
                "--model-tflite", str(tmp_path / "z.tflite"), "--frames", "1"])
     assert rc != 0 and "bench found no flow model" in _one_error_line(capsys)
+
+
+def test_bench_variants_and_only(tmp_path, capsys):
+    """--variants adds 2x2 rows for each onnxruntime option / the S8S8 model / LiteRT without XNNPACK, each
+    recording its options; --only keeps the named engines."""
+    int8 = pointwise_model(tmp_path / "i8.onnx")
+    s8 = pointwise_model(tmp_path / "s8.onnx", seed=3)
+    tfl = tmp_path / "net.tflite"
+    if litert_available():
+        tflite_pointwise_model(tfl, shape=(4, 176, 240))
+    report = tmp_path / "v.json"
+    rc = main(["bench", "--model-onnx", str(int8), "--model-onnx-fp32", str(tmp_path / "none.onnx"),
+               "--model-tflite", str(tfl), "--model-onnx-s8", str(s8), "--variants", "--frames", "1",
+               "--warmup", "0", "--threads", "1", "--note", "test run",
+               "--only", "onnx-int8,onnx-int8-s8s8,ort-spin-off,ort-opt-basic,tflite-int8,tflite-no-xnnpack",
+               "--report", str(report)])
+    assert rc == 0
+    data = json.loads(report.read_text())
+    rows = {(r["engine"], r["layout"]): r for r in data["results"]}
+    assert data["note"] == "test run" and ("onnx-int8", "full") in rows
+    assert rows[("ort-spin-off", "2x2")]["options"] == {"allow_spinning": False}
+    assert rows[("ort-opt-basic", "2x2")]["options"] == {"opt_level": "basic"}
+    assert ("onnx-int8-s8s8", "2x2") in rows and ("ort-spin-off", "full") not in rows
+    assert not any(r["engine"] in ("onnx-fp32", "ort-spin-on") for r in data["results"])
+    if litert_available():
+        assert rows[("tflite-no-xnnpack", "2x2")]["options"] == {"xnnpack": False, "threads": 1}
+        assert rows[("tflite-int8", "2x2")]["options"]["xnnpack"] is True
+        assert rows[("tflite-int8", "2x2")]["in_place_path"] is True
