@@ -81,7 +81,7 @@ free_space:
   grid_width_px: 120  # px, 0-4096: flow is box-averaged to about this width first (0 = full resolution)
   command_validity_s: 0.3  # s, 0.02-3: validity of each command
 gap:
-  explore_speed_m_s: 0.4  # m/s, 0-3: lateral speed of the exploratory manoeuvre
+  explore_speed_m_s: 0.6  # m/s, 0-3: lateral speed of the exploratory manoeuvre
   explore_period_s: 2.4  # s, 0.2-20: period of the left/right exploratory square wave
   min_explore_s: 0.5  # s, 0-10: exploration before detection starts
   give_up_s: 20.0  # s, 1-600: hold when no gap is centred within this time from the start
@@ -89,6 +89,7 @@ gap:
   min_translation_m_s: 0.12  # m/s, 0-5: with velocity telemetry: detect only while translating at least this fast across the view
   max_detect_rate_rad_s: 0.35  # rad/s, 0.01-20: with attitude telemetry: detect only while body rates are below this (derotation residue looks like parallax)
   gap_flow_ratio: 0.65  # -, 0.05-0.95: gap pixels: flow magnitude below this times the wall's
+  ratio_alpha: 0.35  # -, 0.01-1: weight of each usable frame in the running average of the flow-ratio map (1 = this frame only; averaging beats flow noise on sub-pixel parallax)
   blur_px: 5  # px, 1-31: box blur of the flow magnitude before thresholding (odd, 1 = none)
   min_gap_area_frac: 0.01  # -, 0.0001-0.9: smallest gap region, fraction of the image
   min_clearance_px: 4.0  # px, 0-500: smallest distance from safe point to the gap's edge

@@ -136,7 +136,8 @@ def _align_gap_lost(d):
     _to_align(d, hole_flow((190.0, 130.0)))
     d.feed(plain_wall_flow(), GapParams().lost_frames - 1)
     assert d.b.state == GapState.ALIGN
-    d.feed(plain_wall_flow())
+    # the running average of the ratio map forgets the hole within a few frames, then lost_frames misses lose it
+    d.until(plain_wall_flow(), GapState.DETECT, max_frames=GapParams().lost_frames)
 
 
 def _align_centred(d):

@@ -61,7 +61,7 @@ def next_state(state: GapState, events: set[str]) -> GapState:
 class GapParams:
     """Section "gap": GapFlyt-style flight through an unknown gap."""
 
-    explore_speed_m_s: float = param(0.4, "lateral speed of the exploratory manoeuvre", "m/s", 0.0, 3.0)
+    explore_speed_m_s: float = param(0.6, "lateral speed of the exploratory manoeuvre", "m/s", 0.0, 3.0)
     explore_period_s: float = param(2.4, "period of the left/right exploratory square wave", "s", 0.2, 20.0)
     min_explore_s: float = param(0.5, "exploration before detection starts", "s", 0.0, 10.0)
     give_up_s: float = param(20.0, "hold when no gap is centred within this time from the start", "s", 1.0, 600.0)
@@ -72,6 +72,8 @@ class GapParams:
     max_detect_rate_rad_s: float = param(0.35, "with attitude telemetry: detect only while body rates are below this "
                                          "(derotation residue looks like parallax)", "rad/s", 0.01, 20.0)
     gap_flow_ratio: float = param(0.65, "gap pixels: flow magnitude below this times the wall's", "", 0.05, 0.95)
+    ratio_alpha: float = param(0.35, "weight of each usable frame in the running average of the flow-ratio map "
+                               "(1 = this frame only; averaging beats flow noise on sub-pixel parallax)", "", 0.01, 1.0)
     blur_px: int = param(5, "box blur of the flow magnitude before thresholding (odd, 1 = none)", "px", 1, 31)
     min_gap_area_frac: float = param(0.01, "smallest gap region, fraction of the image", "", 0.0001, 0.9)
     min_clearance_px: float = param(4.0, "smallest distance from safe point to the gap's edge", "px", 0.0, 500.0)
@@ -118,16 +120,29 @@ def wall_flow_px(cf: CleanFlow, flow_px: np.ndarray) -> tuple[float, float, floa
             sub_median(mag, ok[::2, ::2], 1) / cf.dt_s)
 
 
-def detect_gap(cf: CleanFlow, flow_px: np.ndarray, params: GapParams) -> GapDetection | None:
-    """(h,w,2) grid translational flow -> the gap region and its safe point, or None (no parallax, no region)."""
-    wx, wy, wall_mag_px_s = wall_flow_px(cf, flow_px)
-    if wall_mag_px_s < params.min_parallax_rad_s * cf.intrinsics.fx:
+def flow_ratio_map(cf: CleanFlow, flow_px: np.ndarray, params: GapParams) -> tuple[np.ndarray, tuple] | None:
+    """(h,w,2) grid translational flow -> ((h,w) float32 |flow| / wall's median |flow|, wall stats) or None (no parallax)."""
+    wall = wall_flow_px(cf, flow_px)
+    if wall[2] < params.min_parallax_rad_s * cf.intrinsics.fx:
         return None
     mag = np.hypot(flow_px[..., 0], flow_px[..., 1]).astype(np.float32)
     k = int(round(params.blur_px / cf.scale)) | 1
     if k > 1:
         mag = cv2.blur(mag, (k, k))
-    low = (mag < params.gap_flow_ratio * wall_mag_px_s * cf.dt_s) & cf.valid
+    return mag * np.float32(1.0 / (wall[2] * cf.dt_s)), wall
+
+
+def detect_gap(cf: CleanFlow, flow_px: np.ndarray, params: GapParams,
+               ratio: np.ndarray | None = None) -> GapDetection | None:
+    """(h,w,2) grid translational flow -> the gap region and its safe point, or None (no parallax, no region).
+
+    ratio: a (h,w) flow-ratio map to use instead of this frame's (e.g. the behaviour's temporal average).
+    """
+    found = flow_ratio_map(cf, flow_px, params)
+    if found is None:
+        return None
+    wx, wy, _ = found[1]
+    low = ((found[0] if ratio is None else ratio) < params.gap_flow_ratio) & cf.valid
     if params.use_uncertainty and cf.unc_px is not None:
         low &= cf.unc_px <= cf.px(params.uncertainty_max_px)
     n, labels, stats, _ = cv2.connectedComponentsWithStats(low.astype(np.uint8), connectivity=4)
@@ -175,6 +190,7 @@ class GapBehaviour:
         self._hits = self._misses = self._centred = 0
         self._safe: tuple[float, float] | None = None
         self._wall_m: float | None = None
+        self._ratio: np.ndarray | None = None  # (h,w) running average of the flow-ratio map
         self._traverse_for_s = self.params.traverse_s
         self.governor.reset()
         self.debug: dict = {"state": self.state.value}
@@ -209,7 +225,14 @@ class GapBehaviour:
         usable = self._usable(state, v_perp)
         det = None
         if usable and self.state in (GapState.DETECT, GapState.ALIGN):
-            det = detect_gap(cf, flow_t, p)
+            found = flow_ratio_map(cf, flow_t, p)
+            if found is not None:
+                r = found[0]
+                if self._ratio is None or self._ratio.shape != r.shape or p.ratio_alpha >= 1.0:
+                    self._ratio = r
+                else:
+                    self._ratio += np.float32(p.ratio_alpha) * (r - self._ratio)
+                det = detect_gap(cf, flow_t, p, self._ratio)
         if det is not None and v_perp is not None and v_perp > 0.0:
             z = v_perp * cf.intrinsics.fx * cf.dt_s / max(math.hypot(*det.wall_flow_px) / cf.scale, 1e-6)
             self._wall_m = z if self._wall_m is None else 0.7 * self._wall_m + 0.3 * z
