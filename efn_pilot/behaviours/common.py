@@ -186,7 +186,7 @@ def median_divergence(flow_px: np.ndarray, valid: np.ndarray, stride: int = 2) -
     ok[:-1, :] &= valid[::stride, ::stride][1:, :]
     ok[:, 1:] &= valid[::stride, ::stride][:, :-1]
     ok[:, :-1] &= valid[::stride, ::stride][:, 1:]
-    return float(np.median(div[ok])) if ok.any() else 0.0
+    return fast_median(div[ok]) if ok.any() else 0.0
 
 
 def sub_median(values: np.ndarray, mask: np.ndarray, stride: int = 2) -> float:
@@ -194,7 +194,19 @@ def sub_median(values: np.ndarray, mask: np.ndarray, stride: int = 2) -> float:
     v, m = values[::stride, ::stride], mask[::stride, ::stride]
     if not m.any():
         v, m = values, mask
-    return float(np.median(v[m])) if m.any() else 0.0
+    return fast_median(v[m]) if m.any() else 0.0
+
+
+def fast_median(a: np.ndarray) -> float:
+    """Median of a 1-D array by one partition (np.median's overhead dominates on the working grid's sizes)."""
+    n = a.size
+    if n == 0:
+        return 0.0
+    k = n // 2
+    if n % 2:
+        return float(np.partition(a, k)[k])
+    part = np.partition(a, (k - 1, k))
+    return 0.5 * (float(part[k - 1]) + float(part[k]))
 
 
 def perception_latency_s(cf: CleanFlow, now_s: float) -> float:

@@ -147,15 +147,16 @@ def detect_gap(cf: CleanFlow, flow_px: np.ndarray, params: GapParams,
         low &= cf.unc_px <= cf.px(params.uncertainty_max_px)
     n, labels, stats, _ = cv2.connectedComponentsWithStats(low.astype(np.uint8), connectivity=4)
     h, w = low.shape
-    best, best_area = -1, params.min_gap_area_frac * h * w
-    for i in range(1, n):
-        x, y, bw, bh, area = (int(v) for v in stats[i])
-        touches = x == 0 or y == 0 or x + bw >= w or y + bh >= h
-        if (touches and not params.allow_border_gap) or area < best_area:
-            continue
-        best, best_area = i, area
-    if best < 0:
+    if n <= 1:
         return None
+    st = stats[1:]
+    ok = st[:, cv2.CC_STAT_AREA] >= params.min_gap_area_frac * h * w
+    if not params.allow_border_gap:
+        x, y = st[:, cv2.CC_STAT_LEFT], st[:, cv2.CC_STAT_TOP]
+        ok &= (x > 0) & (y > 0) & (x + st[:, cv2.CC_STAT_WIDTH] < w) & (y + st[:, cv2.CC_STAT_HEIGHT] < h)
+    if not ok.any():
+        return None
+    best = 1 + int(np.argmax(np.where(ok, st[:, cv2.CC_STAT_AREA], -1)))
     mask = labels == best
     dist = cv2.distanceTransform(np.pad(mask, 1).astype(np.uint8), cv2.DIST_L2, 5)[1:-1, 1:-1]
     iy, ix = np.unravel_index(int(np.argmax(dist)), dist.shape)
