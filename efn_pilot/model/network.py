@@ -3,7 +3,9 @@
 Deviations from the released TensorFlow layout (all recorded in models/edgeflownet.yaml):
 - every stride-2 transposed conv is a conv -> PixelShuffle(2) (ONNX DepthToSpace CRD), because onnxruntime
   has no int8 ConvTranspose; a 3x3 conv to 4*Cout covers a 3x3 or 5x5 stride-2 transposed conv exactly.
-  The 7x7 transposed conv (T2 -> T1) becomes a 3x3 conv (the receptive field of a 5x5 transposed conv).
+  The two finest upsamplings (T4 -> T2, the paper's 5x5 transposed conv, and T2 -> T1, its 7x7 one) are 1x1 convs ->
+  PixelShuffle, i.e. 2x2 stride-2 transposed convs: the 3x3 versions cost 1.4 of 7.7 GMAC per 480x352 frame and
+  kept LiteRT int8 under 60 FPS at 2x2 chunks (49 FPS measured); the 3x3 heads after them restore spatial mixing.
 - the three 7x7 heads are 3x3: 4-output-channel 7x7 heads took ~70% of int8 time (reference section 4).
 - no BatchNorm: BN ran in inference mode in the release, i.e. a fixed affine already folded into conv bias.
 - input scaling (1/255) and the head output scale are constant multiplies folded into the first conv and the
@@ -77,9 +79,9 @@ class EdgeFlowNet(nn.Module):
         self.dres3 = ResidualBlock(4 * c)
         self.up2 = UpConv(4 * c, 2 * c)  # /4, 64: trunk T4
         self.head1 = _conv(2 * c, 4, 3)
-        self.up1 = UpConv(2 * c, c)  # /2, 32: T2
+        self.up1 = UpConv(2 * c, c, k=1)  # /2, 32: T2
         self.head2 = _conv(c, 4, 3)
-        self.up0 = UpConv(c, c // 2)  # /1, 16: T1
+        self.up0 = UpConv(c, c // 2, k=1)  # /1, 16: T1
         self.head3 = _conv(c // 2, 4, 3)
         self._init_weights()
 
@@ -100,7 +102,8 @@ class EdgeFlowNet(nn.Module):
 
     def forward(self, x: torch.Tensor) -> list[torch.Tensor]:
         s = self.spec
-        x = x * s.input_scale
+        if s.input_scale != 1.0:  # Python-level: an exported net with folded scales traces no multiply
+            x = x * s.input_scale
         x = F.relu(self.enc1(x))
         x = F.relu(self.enc2(x))
         x = self.res2(x)
@@ -108,12 +111,16 @@ class EdgeFlowNet(nn.Module):
         x = self.res4(F.relu(self.enc4(x)))
         x = self.dres3(self.up3(x))
         t4 = self.up2(x)
-        out1 = self.head1(t4) * s.flow_scale
+        out1 = self._head(self.head1, t4)
         t2 = self.up1(t4)
-        out2 = _up2(out1) + self.head2(t2) * s.flow_scale
+        out2 = _up2(out1) + self._head(self.head2, t2)
         t1 = self.up0(t2)
-        out3 = _up2(out2) + self.head3(t1) * s.flow_scale
+        out3 = _up2(out2) + self._head(self.head3, t1)
         return [out1, out2, out3]
+
+    def _head(self, head: nn.Conv2d, t: torch.Tensor) -> torch.Tensor:
+        y = head(t)
+        return y * self.spec.flow_scale if self.spec.flow_scale != 1.0 else y
 
 
 def _up2(x: torch.Tensor) -> torch.Tensor:
@@ -141,19 +148,7 @@ class ExportWrapper(nn.Module):
         self.net.spec = NetworkSpec(width=s.width, flow_scale=1.0, input_scale=1.0)
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
-        n = self.net
-        x = F.relu(n.enc1(x))
-        x = F.relu(n.enc2(x))
-        x = n.res2(x)
-        x = n.res3(F.relu(n.enc3(x)))
-        x = n.res4(F.relu(n.enc4(x)))
-        x = n.dres3(n.up3(x))
-        t4 = n.up2(x)
-        out1 = n.head1(t4)
-        t2 = n.up1(t4)
-        out2 = _up2(out1) + n.head2(t2)
-        t1 = n.up0(t2)
-        return _up2(out2) + n.head3(t1)
+        return self.net(x)[-1]
 
 
 def count_parameters(net: nn.Module) -> int:

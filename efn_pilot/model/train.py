@@ -119,6 +119,17 @@ def load_network(path: str | Path) -> tuple[EdgeFlowNet, dict]:
     return net, blob
 
 
+def load_matching(net: torch.nn.Module, state: dict) -> list[str]:
+    """Load every tensor whose name and shape match; returns the names left at their fresh init.
+
+    Why: a layout change (e.g. a cheaper upsampling conv) should not throw away the trained encoder.
+    """
+    own = net.state_dict()
+    keep = {k: v.float() for k, v in state.items() if k in own and own[k].shape == v.shape}
+    net.load_state_dict(keep, strict=False)
+    return sorted(k for k in own if k not in keep)
+
+
 def _progress(step: int, samples: int, total: int, rate: float, parts: dict, train_epe: float) -> str:
     frac = samples / max(total, 1)
     bar = "#" * int(30 * frac) + "-" * (30 - int(30 * frac))
@@ -142,11 +153,12 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
     src = local if (resume and local.exists()) else (shipped if resume and shipped.exists() else None)
     if src is not None:
         blob = torch.load(src, map_location=device, weights_only=False)
-        net.load_state_dict({k: v.float() for k, v in blob["model"].items()})
-        if "optimizer" in blob:
+        reinit = load_matching(net, blob["model"])
+        if "optimizer" in blob and not reinit:
             opt.load_state_dict(blob["optimizer"])
         step, samples = int(blob["step"]), int(blob["samples"])
-        print(f"resumed from {src} at step {step}, {samples} samples", flush=True)
+        print(f"resumed from {src} at step {step}, {samples} samples"
+              + (f"; layout changed, re-initialised: {', '.join(reinit)}" if reinit else ""), flush=True)
     print(f"EdgeFlowNet {count_parameters(net):,} params on {device}", flush=True)
     stages = [Stage(**s) for s in cfg.stages] or [Stage(10**12, 256, 320, 40.0, 15.0)]
     data = GeneratedBatches(stages, cfg.batch_size, cfg.seed, start_samples=samples)
