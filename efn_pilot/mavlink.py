@@ -44,6 +44,8 @@ class MavlinkParams:
                      "/dev/DEVICE,BAUD (udpin binds and answers peers it heard; udpout sends)")
     setpoint_rate_hz: float = param(20.0, "setpoint stream rate (ArduPilot needs >= 10 Hz for GUID_TIMEOUT)", "Hz",
                                     2.0, 100.0)
+    fresh_max_rate_hz: float = param(60.0, "a new command goes out at once (no wait for the stream slot), at most "
+                                     "this often; 0 = only at setpoint_rate_hz", "Hz", 0.0, 200.0)
     heartbeat_hz: float = param(1.0, "companion HEARTBEAT rate", "Hz", 0.2, 10.0)
     telemetry_rate_hz: float = param(20.0, "rate requested for ATTITUDE and LOCAL_POSITION_NED", "Hz", 1.0, 100.0)
     source_system: int = param(1, "our MAVLink system id (the vehicle's, for a companion computer)", "", 1, 255)
@@ -95,6 +97,8 @@ class Commander:
         self._health = 0  # MAV_STATE_UNINIT until set_health
         self._next_hb_s = -1.0e18
         self._next_sp_s = -1.0e18
+        self._last_sp_sent_s = -1.0e18
+        self._fresh = False  # a submitted command not yet sent: it may skip the stream slot (lower e2e latency)
         self._cmd: Optional[Command] = None
         self._cmd_expired_counted = False
         self.sent_setpoints = 0
@@ -192,6 +196,7 @@ class Commander:
         if self._cmd is not None and not self._cmd_expired_counted and self._cmd.valid_until_s <= now:
             self.expired_drops += 1
         self._cmd = cmd
+        self._fresh = True
         self._cmd_expired_counted = False
         if cmd.valid_until_s <= now:
             self.expired_drops += 1
@@ -217,7 +222,9 @@ class Commander:
             self._request_streams()
             self._intervals_sent_s = now
             self._intervals_needed = False
-        if self._cmd is None or now < self._next_sp_s:
+        fresh_due = (self._fresh and p.fresh_max_rate_hz > 0
+                     and now - self._last_sp_sent_s >= 1.0 / p.fresh_max_rate_hz)
+        if self._cmd is None or (now < self._next_sp_s and not fresh_due):
             return
         if self._cmd.valid_until_s <= now:
             if not self._cmd_expired_counted:
@@ -227,8 +234,9 @@ class Commander:
         if not self._may_send_setpoints():
             return
         self._send_setpoint(self._cmd)
-        period = 1.0 / p.setpoint_rate_hz
-        self._next_sp_s = self._next_sp_s + period if now - self._next_sp_s < period else now + period
+        self._fresh = False
+        self._last_sp_sent_s = now
+        self._next_sp_s = now + 1.0 / p.setpoint_rate_hz  # keep-alive repeats count from the last send
 
     def statustext(self, text: str, severity: int = 6) -> None:
         """STATUSTEXT to the GCS (severity: 0 EMERGENCY .. 6 INFO .. 7 DEBUG); long text goes out in 50-char chunks."""

@@ -25,6 +25,7 @@ perception:
 mavlink:
   url: udpout:127.0.0.1:14550  # -, string: udpin:HOST:PORT | udpout:HOST:PORT | tcp:HOST:PORT | /dev/DEVICE,BAUD (udpin binds and answers peers it heard; udpout sends)
   setpoint_rate_hz: 20.0  # Hz, 2-100: setpoint stream rate (ArduPilot needs >= 10 Hz for GUID_TIMEOUT)
+  fresh_max_rate_hz: 60.0  # Hz, 0-200: a new command goes out at once (no wait for the stream slot), at most this often; 0 = only at setpoint_rate_hz
   heartbeat_hz: 1.0  # Hz, 0.2-10: companion HEARTBEAT rate
   telemetry_rate_hz: 20.0  # Hz, 1-100: rate requested for ATTITUDE and LOCAL_POSITION_NED
   source_system: 1  # -, 1-255: our MAVLink system id (the vehicle's, for a companion computer)

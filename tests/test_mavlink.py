@@ -113,13 +113,32 @@ def test_nothing_sent_unless_armed_and_guided_then_streams(lockstep) -> None:
     assert loop.sim.mode == GUIDED and loop.c.state().guided and not loop.c.state().armed
     assert loop.sim.setpoints_received == 0  # GUIDED but disarmed: still nothing
     loop.sim.armed = True
-    loop.run(3.0, velocity)
+    loop.c.submit(velocity(loop.clock(), validity_s=10.0))  # one command: the keep-alive stream repeats it
+    loop.run(3.0)
     times = [sp.time_s for sp in loop.sim.accepted]
     assert len(times) >= 10
     rate_hz = (len(times) - 1) / (times[-1] - times[0])  # over simulated time
     assert 10.0 <= rate_hz <= 20.0 + 0.5
     assert loop.c.state().armed and loop.c.state().has_position and loop.c.state().has_attitude
     assert loop.sim.intervals_s == {30: pytest.approx(0.05), 32: pytest.approx(0.05)}
+
+
+def test_fresh_commands_go_out_at_once_up_to_their_rate_cap(lockstep) -> None:
+    loop = lockstep(start_armed_guided=True, start_alt_m=1.5)
+    assert loop.wait_until(lambda: loop.c.state().guided and loop.c.state().armed)
+    loop.run(0.2)
+    sent0 = loop.c.sent_setpoints
+    for _ in range(30):  # a new command every 40 ms (25 fps camera): each goes out on the tick that follows it
+        loop.clock.advance(0.04)
+        loop.c.submit(velocity(loop.clock()))
+        before = loop.c.sent_setpoints
+        loop.c.tick()
+        assert loop.c.sent_setpoints == before + 1
+    assert loop.c.sent_setpoints - sent0 == 30
+    loop.run(1.0, velocity)  # a new command every 10 ms: capped at fresh_max_rate_hz (60 Hz)
+    times = [sp.time_s for sp in loop.sim.accepted if sp.time_s > loop.clock() - 0.9]
+    rate_hz = (len(times) - 1) / (times[-1] - times[0])
+    assert 40.0 <= rate_hz <= 60.0 + 0.5
 
 
 def test_expired_command_is_never_resent(lockstep) -> None:

@@ -301,9 +301,9 @@ def test_build_pilot_runs_a_real_onnx_model_chunked(vehicle, tmp_path: Path) -> 
 
 @needs_video
 def test_e2e_counts_only_commands_that_went_out(vehicle, tmp_path: Path) -> None:
-    """Setpoints limited to 10 Hz with frames at 30 Hz: "e2e" (frame available -> its setpoint sent) has one
+    """Setpoints limited to 10 Hz (no early send of fresh commands) with frames at 30 Hz: "e2e" (frame available -> its setpoint sent) has one
     sample per behaviour command that was sent, fewer than the frames perceived; superseded ones have none."""
-    pilot, _ = make_pilot(vehicle, tmp_path, extra=("mavlink.setpoint_rate_hz=10",))
+    pilot, _ = make_pilot(vehicle, tmp_path, extra=("mavlink.setpoint_rate_hz=10", "mavlink.fresh_max_rate_hz=0"))
     pilot.start()
     assert run_until(pilot, lambda: pilot.health.report.state is Health.ACTIVE)
     sent0, perceived0, n0 = pilot.commander.sent_setpoints, pilot.result.perceived, len(pilot.samples["e2e"])
