@@ -89,7 +89,8 @@ gap:
   min_parallax_rad_s: 0.06  # rad/s, 0.001-10: wall flow (angular, |flow|/f) below this cannot separate the gap
   min_translation_m_s: 0.12  # m/s, 0-5: with velocity telemetry: detect only while translating at least this fast across the view
   max_detect_rate_rad_s: 0.35  # rad/s, 0.01-20: with attitude telemetry: detect only while body rates are below this (derotation residue looks like parallax)
-  gap_flow_ratio: 0.65  # -, 0.05-0.95: gap pixels: flow magnitude below this times the wall's
+  gap_flow_ratio: 0.65  # -, 0.05-0.95: gap core: flow magnitude below this times the wall's
+  gap_extent_ratio: 0.8  # -, 0.05-0.99: gap extent (hysteresis): connected pixels below this ratio around a core (flow estimators blur the gap's edge)
   ratio_alpha: 0.35  # -, 0.01-1: weight of each usable frame in the running average of the flow-ratio map (1 = this frame only; averaging beats flow noise on sub-pixel parallax)
   blur_px: 5  # px, 1-31: box blur of the flow magnitude before thresholding (odd, 1 = none)
   min_gap_area_frac: 0.01  # -, 0.0001-0.9: smallest gap region, fraction of the image

@@ -232,3 +232,24 @@ def test_wall_distance_from_parallax_sets_the_traverse_duration():
         b.update(field(flow, t_s=t), MOVING, t)
         t += DT
     assert b.state == GapState.DONE and t - t0 >= (2.0 + 3.0) / p.traverse_speed_m_s * 0.9 - 2 * DT
+
+
+def test_blurred_gap_edge_is_recovered_by_the_extent_threshold():
+    """Estimators smear the far flow into the gap: only its core stays below gap_flow_ratio. Hysteresis grows the
+    region out to gap_extent_ratio around such a core, so the gap keeps its size; a weak dip with no core is no gap."""
+    centre = (150.0, 70.0)
+    depth, hole = wall_with_hole(centre, 30.0, back_m=3.4)  # flow ratio 0.59 inside: close to the core threshold
+    flow = cv2.GaussianBlur(motion_flow(depth, LATERAL), (0, 0), 8.0)
+    cf = clean_flow(field(flow), 500.0, 0.3)
+
+    def hole_iou(det) -> float:
+        mask = cv2.resize(det.mask.astype(np.uint8), (W, H), interpolation=cv2.INTER_NEAREST) > 0
+        return (mask & hole).sum() / (mask | hole).sum()
+
+    core_only = detect_gap(cf, cf.flow_px, GapParams(gap_extent_ratio=0.05))
+    det = detect_gap(cf, cf.flow_px, GapParams())
+    assert det is not None and np.hypot(det.safe_point_px[0] - centre[0], det.safe_point_px[1] - centre[1]) < 2.0
+    assert hole_iou(det) > 0.9 and (core_only is None or hole_iou(core_only) < 0.6)
+    weak = plain_wall_flow() * np.where(hole, 0.75, 1.0)[..., None].astype(np.float32)  # dip to 0.75: no core
+    cfw = clean_flow(field(weak), 500.0, 0.3)
+    assert detect_gap(cfw, cfw.flow_px, GapParams()) is None

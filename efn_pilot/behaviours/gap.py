@@ -71,7 +71,9 @@ class GapParams:
                                        "fast across the view", "m/s", 0.0, 5.0)
     max_detect_rate_rad_s: float = param(0.35, "with attitude telemetry: detect only while body rates are below this "
                                          "(derotation residue looks like parallax)", "rad/s", 0.01, 20.0)
-    gap_flow_ratio: float = param(0.65, "gap pixels: flow magnitude below this times the wall's", "", 0.05, 0.95)
+    gap_flow_ratio: float = param(0.65, "gap core: flow magnitude below this times the wall's", "", 0.05, 0.95)
+    gap_extent_ratio: float = param(0.8, "gap extent (hysteresis): connected pixels below this ratio around a core "
+                                    "(flow estimators blur the gap's edge)", "", 0.05, 0.99)
     ratio_alpha: float = param(0.35, "weight of each usable frame in the running average of the flow-ratio map "
                                "(1 = this frame only; averaging beats flow noise on sub-pixel parallax)", "", 0.01, 1.0)
     blur_px: int = param(5, "box blur of the flow magnitude before thresholding (odd, 1 = none)", "px", 1, 31)
@@ -142,15 +144,19 @@ def detect_gap(cf: CleanFlow, flow_px: np.ndarray, params: GapParams,
     if found is None:
         return None
     wx, wy, _ = found[1]
-    low = ((found[0] if ratio is None else ratio) < params.gap_flow_ratio) & cf.valid
+    r = found[0] if ratio is None else ratio
+    ok_px = cf.valid
     if params.use_uncertainty and cf.unc_px is not None:
-        low &= cf.unc_px <= cf.px(params.uncertainty_max_px)
+        ok_px = ok_px & (cf.unc_px <= cf.px(params.uncertainty_max_px))
+    low = (r < max(params.gap_extent_ratio, params.gap_flow_ratio)) & ok_px
     n, labels, stats, _ = cv2.connectedComponentsWithStats(low.astype(np.uint8), connectivity=4)
     h, w = low.shape
     if n <= 1:
         return None
+    has_core = np.zeros(n, bool)
+    has_core[labels[(r < params.gap_flow_ratio) & low]] = True
     st = stats[1:]
-    ok = st[:, cv2.CC_STAT_AREA] >= params.min_gap_area_frac * h * w
+    ok = (st[:, cv2.CC_STAT_AREA] >= params.min_gap_area_frac * h * w) & has_core[1:]
     if not params.allow_border_gap:
         x, y = st[:, cv2.CC_STAT_LEFT], st[:, cv2.CC_STAT_TOP]
         ok &= (x > 0) & (y > 0) & (x + st[:, cv2.CC_STAT_WIDTH] < w) & (y + st[:, cv2.CC_STAT_HEIGHT] < h)
