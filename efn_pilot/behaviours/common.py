@@ -177,16 +177,13 @@ def pool_grid(values: np.ndarray, weights: np.ndarray, rows: int, cols: int) -> 
 
 def median_divergence(flow_px: np.ndarray, valid: np.ndarray, stride: int = 2) -> float:
     """(H,W,2) px -> median du/dx + dv/dy (per frame; 2/TTC in frames for a frontal wall) on a stride grid."""
-    f, ok = flow_px[::stride, ::stride], valid[::stride, ::stride].copy()
+    f, ok = flow_px[::stride, ::stride], valid[::stride, ::stride]
     if min(ok.shape) < 3:
         return 0.0
-    div = np.gradient(f[..., 0], float(stride), axis=1) + np.gradient(f[..., 1], float(stride), axis=0)
-    ok[0, :] = ok[-1, :] = ok[:, 0] = ok[:, -1] = False
-    ok[1:, :] &= valid[::stride, ::stride][:-1, :]
-    ok[:-1, :] &= valid[::stride, ::stride][1:, :]
-    ok[:, 1:] &= valid[::stride, ::stride][:, :-1]
-    ok[:, :-1] &= valid[::stride, ::stride][:, 1:]
-    return fast_median(div[ok]) if ok.any() else 0.0
+    # central differences at interior points whose four neighbours are valid (np.gradient's interior, no copies)
+    div = (f[1:-1, 2:, 0] - f[1:-1, :-2, 0] + f[2:, 1:-1, 1] - f[:-2, 1:-1, 1]) * np.float32(0.5 / stride)
+    m = ok[1:-1, 1:-1] & ok[1:-1, 2:] & ok[1:-1, :-2] & ok[2:, 1:-1] & ok[:-2, 1:-1]
+    return fast_median(div[m]) if m.any() else 0.0
 
 
 def sub_median(values: np.ndarray, mask: np.ndarray, stride: int = 2) -> float:
