@@ -135,16 +135,19 @@ def flow_ratio_map(cf: CleanFlow, flow_px: np.ndarray, params: GapParams) -> tup
 
 
 def detect_gap(cf: CleanFlow, flow_px: np.ndarray, params: GapParams,
-               ratio: np.ndarray | None = None) -> GapDetection | None:
+               ratio: np.ndarray | None = None, wall: tuple | None = None) -> GapDetection | None:
     """(h,w,2) grid translational flow -> the gap region and its safe point, or None (no parallax, no region).
 
-    ratio: a (h,w) flow-ratio map to use instead of this frame's (e.g. the behaviour's temporal average).
+    ratio, wall: a (h,w) flow-ratio map to use instead of this frame's (e.g. the behaviour's temporal average)
+    and this frame's wall stats from flow_ratio_map (both given: nothing is recomputed).
     """
-    found = flow_ratio_map(cf, flow_px, params)
-    if found is None:
-        return None
-    wx, wy, _ = found[1]
-    r = found[0] if ratio is None else ratio
+    if ratio is None or wall is None:
+        found = flow_ratio_map(cf, flow_px, params)
+        if found is None:
+            return None
+        ratio, wall = (found[0] if ratio is None else ratio), found[1]
+    wx, wy, _ = wall
+    r = ratio
     ok_px = cf.valid
     if params.use_uncertainty and cf.unc_px is not None:
         ok_px = ok_px & (cf.unc_px <= cf.px(params.uncertainty_max_px))
@@ -239,7 +242,7 @@ class GapBehaviour:
                     self._ratio = r
                 else:
                     self._ratio += np.float32(p.ratio_alpha) * (r - self._ratio)
-                det = detect_gap(cf, flow_t, p, self._ratio)
+                det = detect_gap(cf, flow_t, p, self._ratio, found[1])
         if det is not None and v_perp is not None and v_perp > 0.0:
             z = v_perp * cf.intrinsics.fx * cf.dt_s / max(math.hypot(*det.wall_flow_px) / cf.scale, 1e-6)
             self._wall_m = z if self._wall_m is None else 0.7 * self._wall_m + 0.3 * z
