@@ -186,7 +186,7 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
         if not math.isfinite(parts["loss"]):
             raise RuntimeError(f"loss became {parts['loss']} at step {step}; restart from the last checkpoint")
         if step % cfg.log_every == 0:
-            train_epe = float(torch.linalg.vector_norm(outs[-1][:, :2].float() - gt, dim=1).mean())
+            train_epe = float(torch.linalg.vector_norm(outs[-1][:, :2].detach().float() - gt, dim=1).mean())
             rate = (samples - s0) / max(time.time() - t0, 1e-6)
             print(_progress(step, samples, cfg.total_samples, rate, parts, train_epe), flush=True)
             metrics = {"step": step, "samples": samples, "lr": lr, "train_epe": train_epe, "rate": rate, **parts}
