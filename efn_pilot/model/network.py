@@ -7,6 +7,11 @@ Deviations from the released TensorFlow layout (all recorded in models/edgeflown
   PixelShuffle, i.e. 2x2 stride-2 transposed convs: the 3x3 versions cost 1.4 of 7.7 GMAC per 480x352 frame and
   kept LiteRT int8 under 60 FPS at 2x2 chunks (49 FPS measured); the 3x3 heads after them restore spatial mixing.
 - the three 7x7 heads are 3x3: 4-output-channel 7x7 heads took ~70% of int8 time (reference section 4).
+- the finest scale is a sub-pixel head: T2 (1/2 res) -> 3x3 conv to 16 ch, plus a fixed 3x3 conv that is the
+  bilinear x2 upsampling of scale 2 written per output phase, -> DepthToSpace(2). It replaces the T2 -> T1
+  upsampling, the full-resolution head and the full-resolution bilinear resize + add, which cost ~5 of 16 ms
+  in LiteRT int8 (results/bench/README.md section 4). Scale 3 is still up(scale 2) + increment (eq. 3); the
+  fixed upsampling pads with zeros, so it differs from a clamped bilinear resize on the 1-px image border only.
 - no BatchNorm: BN ran in inference mode in the release, i.e. a fixed affine already folded into conv bias.
 - input scaling (1/255) and the head output scale are constant multiplies folded into the first conv and the
   heads at export, so the exported graph takes raw 0-255 BGR like the release.
@@ -81,15 +86,15 @@ class EdgeFlowNet(nn.Module):
         self.head1 = _conv(2 * c, 4, 3)
         self.up1 = UpConv(2 * c, c, k=1)  # /2, 32: T2
         self.head2 = _conv(c, 4, 3)
-        self.up0 = UpConv(c, c // 2, k=1)  # /1, 16: T1
-        self.head3 = _conv(c // 2, 4, 3)
+        self.head3 = _conv(c, 16, 3)  # /2 -> 4 ch at /1 through DepthToSpace: the scale-3 increment
+        self.head3_up = _bilinear_subpixel_conv(4)  # fixed: bilinear x2 of scale 2 as 16 phase channels at /2
         self._init_weights()
 
     def _init_weights(self) -> None:
         """He init for every conv: PyTorch's default init shrinks the signal ~2x per layer in this BN-free trunk
         (measured: std 0.29 after conv1, 0.015 at the bottleneck), which kept the first run at zero flow."""
         for m in self.modules():
-            if isinstance(m, nn.Conv2d):
+            if isinstance(m, nn.Conv2d) and m.weight.requires_grad:
                 nn.init.kaiming_normal_(m.weight, mode="fan_in", nonlinearity="relu")
                 nn.init.zeros_(m.bias)
         for block in (self.res2, self.res3, self.res4, self.dres3):
@@ -114,13 +119,32 @@ class EdgeFlowNet(nn.Module):
         out1 = self._head(self.head1, t4)
         t2 = self.up1(t4)
         out2 = _up2(out1) + self._head(self.head2, t2)
-        t1 = self.up0(t2)
-        out3 = _up2(out2) + self._head(self.head3, t1)
+        out3 = F.pixel_shuffle(self.head3_up(out2) + self._head(self.head3, t2), 2)
         return [out1, out2, out3]
 
     def _head(self, head: nn.Conv2d, t: torch.Tensor) -> torch.Tensor:
         y = head(t)
         return y * self.spec.flow_scale if self.spec.flow_scale != 1.0 else y
+
+
+def _bilinear_subpixel_conv(ch: int) -> nn.Conv2d:
+    """Frozen 3x3 conv ch -> 4*ch whose PixelShuffle(2) is the bilinear x2 upsampling (half-pixel centres).
+
+    Output phase (ry, rx) of channel c (PixelShuffle order c*4 + 2*ry + rx) mixes rows i-1, i (ry=0) or i, i+1
+    (ry=1) with weights 0.25/0.75, and the same for columns.
+    """
+    conv = nn.Conv2d(ch, 4 * ch, 3, padding=1)
+    taps = (torch.tensor([0.25, 0.75, 0.0]), torch.tensor([0.0, 0.75, 0.25]))
+    with torch.no_grad():
+        conv.weight.zero_()
+        conv.bias.zero_()
+        for c in range(ch):
+            for ry in range(2):
+                for rx in range(2):
+                    conv.weight[c * 4 + 2 * ry + rx, c] = torch.outer(taps[ry], taps[rx])
+    conv.weight.requires_grad_(False)
+    conv.bias.requires_grad_(False)
+    return conv
 
 
 def _up2(x: torch.Tensor) -> torch.Tensor:

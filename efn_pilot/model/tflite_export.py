@@ -19,7 +19,7 @@ from ..types import ModelError
 
 SHAPE_NHWC = (4, 176, 240, 6)
 _STRIDE2 = ("enc1", "enc2", "enc3", "enc4")
-_UPCONVS = ("up3.conv", "up2.conv", "up1.conv", "up0.conv")
+_UPCONVS = ("up3.conv", "up2.conv", "up1.conv", "head3", "head3_up")  # convs feeding a DepthToSpace
 
 
 def _tf():
@@ -79,8 +79,8 @@ def build_keras(w: dict[str, np.ndarray], shape_nhwc: tuple[int, int, int, int] 
     t2 = up(t4, "up1")
     bil = lambda: L.UpSampling2D(2, interpolation="bilinear")  # noqa: E731
     out2 = L.Add()([bil()(out1), conv(t2, "head2")])
-    t1 = up(t2, "up0")
-    out = L.Add(name="flow_unc")([bil()(out2), conv(t1, "head3")])
+    fine = L.Add()([conv(out2, "head3_up"), conv(t2, "head3")])  # sub-pixel scale 3 at 1/2 res
+    out = L.Lambda(lambda t: tf.nn.depth_to_space(t, 2), name="flow_unc")(fine)
     model = keras.Model(inp, out)
     for layer, name in convs:
         layer.set_weights(list(_kernel(w, name)))
