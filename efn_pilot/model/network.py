@@ -3,9 +3,9 @@
 Deviations from the released TensorFlow layout (all recorded in models/edgeflownet.yaml):
 - every stride-2 transposed conv is a conv -> PixelShuffle(2) (ONNX DepthToSpace CRD), because onnxruntime
   has no int8 ConvTranspose; a 3x3 conv to 4*Cout covers a 3x3 or 5x5 stride-2 transposed conv exactly.
-  The two finest upsamplings (T4 -> T2, the paper's 5x5 transposed conv, and T2 -> T1, its 7x7 one) are 1x1 convs ->
-  PixelShuffle, i.e. 2x2 stride-2 transposed convs: the 3x3 versions cost 1.4 of 7.7 GMAC per 480x352 frame and
-  kept LiteRT int8 under 60 FPS at 2x2 chunks (49 FPS measured); the 3x3 heads after them restore spatial mixing.
+  The T4 -> T2 upsampling (the paper's 5x5 transposed conv) is a 1x1 conv -> PixelShuffle, i.e. a 2x2 stride-2
+  transposed conv (the 3x3 version cost 0.7 GMAC per 480x352 frame; the 3x3 head after it restores spatial mixing).
+  The paper's T2 -> T1 upsampling (7x7 transposed conv) is gone: see the sub-pixel finest scale below.
 - the three 7x7 heads are 3x3: 4-output-channel 7x7 heads took ~70% of int8 time (reference section 4).
 - the finest scale is a sub-pixel head: T2 (1/2 res) -> 3x3 conv to 16 ch, plus a fixed 3x3 conv that is the
   bilinear x2 upsampling of scale 2 written per output phase, -> DepthToSpace(2). It replaces the T2 -> T1
