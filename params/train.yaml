@@ -19,6 +19,8 @@ dev_pairs: ../shared/data/flow-dev/pairs.csv   # dev benchmark for progress only
 dev_datasets: [FlyingChairs, Middlebury]
 width: 32               # channels after conv1 (the shipped layout is 32)
 flow_scale: 4.0         # px per unit head output (folded into the heads at export)
+parallax_cache: runs/parallax-cache  # folder of rendered 3D parallax pairs (efn-pilot train --build-parallax-cache N makes it; ignored by git)
+parallax_fraction: 0.15  # share of training samples drawn from that cache (0-1); 0 = generator only
 # Curriculum: small crops and small motions first (reference section 9), then full motions.
 # until_samples (int), height/width px (multiples of 16), max_*_shift_px = translation caps in px.
 stages:

@@ -1,6 +1,8 @@
-"""Training batches streamed from the procedural generator in a worker process, with a size/motion curriculum."""
+"""Training batches streamed from the procedural generator in a worker process, with a size/motion curriculum,
+optionally mixed with rendered 3D parallax pairs from a pre-built cache."""
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass, replace
 
 import cv2
@@ -9,6 +11,7 @@ import torch
 from torch.utils.data import IterableDataset
 
 from .generator import GeneratorParams, generate_pair
+from .parallax_cache import ParallaxCache, cache_sizes, load_cache, sample_parallax
 from .textures import TextureBank
 
 
@@ -41,16 +44,53 @@ def random_flip(rng: np.random.Generator, img1: np.ndarray, img2: np.ndarray, fl
 
 
 class GeneratedBatches(IterableDataset):
-    """Endless (B,6,H,W) float 0-255 / (B,2,H,W) px batches; deterministic given seed and start_samples."""
+    """Endless (x, gt, valid) batches: x (B,6,H,W) float 0-255, gt (B,2,H,W) px, valid (B,1,H,W) float32 0/1.
+
+    Each sample is a generated FlyingChairs-style pair, or, with probability parallax_fraction, a rendered 3D
+    parallax pair from the cache in parallax_cache_dir (see parallax_cache.py); valid is all ones for generated
+    pairs and the occlusion/out-of-view mask for rendered ones. Deterministic given seed, start_samples and the
+    cache contents; with parallax off (fraction 0 or no cache) the stream is the same as before the mix existed.
+    """
 
     def __init__(self, stages: list[Stage], batch_size: int, seed: int, start_samples: int = 0,
-                 base: GeneratorParams = GeneratorParams(), texture_count: int = 96) -> None:
+                 base: GeneratorParams = GeneratorParams(), texture_count: int = 96,
+                 parallax_cache_dir: str = "", parallax_fraction: float = 0.0) -> None:
+        if not 0.0 <= parallax_fraction <= 1.0:
+            raise ValueError(f"parallax_fraction must be in [0, 1], got {parallax_fraction}")
         self.stages = stages
         self.batch_size = batch_size
         self.seed = seed
         self.start_samples = start_samples
         self.base = base
         self.texture_count = texture_count
+        self.parallax_cache_dir = parallax_cache_dir
+        self.parallax_fraction = parallax_fraction
+
+    def _load_parallax(self, announce: bool) -> ParallaxCache | None:
+        """The cache to draw from, loaded once per worker; None (after one warning line) when there is none.
+
+        Of the sizes present, the smallest one that covers the largest stage is taken (stages smaller than it
+        get a centre crop); failing that, the largest one, which then serves only the stages it covers.
+        """
+        if self.parallax_fraction <= 0.0:
+            return None
+        sizes = cache_sizes(self.parallax_cache_dir) if self.parallax_cache_dir else []
+        if not sizes:
+            if announce:
+                print(f"warning: parallax_fraction {self.parallax_fraction} but no parallax cache in "
+                      f"'{self.parallax_cache_dir}'; training on generated pairs only "
+                      f"(build it: efn-pilot train --config params/train.yaml --build-parallax-cache N)",
+                      file=sys.stderr, flush=True)
+            return None
+        need_h, need_w = max(st.height for st in self.stages), max(st.width for st in self.stages)
+        covering = [hw for hw in sizes if hw[0] >= need_h and hw[1] >= need_w]
+        h, w = covering[0] if covering else sizes[-1]
+        cache = load_cache(self.parallax_cache_dir, h, w, verbose=announce)
+        if cache is not None and announce:
+            print(f"parallax mix: {len(cache)} pairs of {h}x{w} px from {self.parallax_cache_dir} "
+                  f"({len(cache.files)} shards, {cache.nbytes / 2**30:.1f} GiB), fraction {self.parallax_fraction}",
+                  file=sys.stderr, flush=True)
+        return cache
 
     def __iter__(self):
         cv2.setNumThreads(1)
@@ -59,16 +99,30 @@ class GeneratedBatches(IterableDataset):
         wid = info.id if info is not None else 0
         rng = np.random.default_rng([self.seed, self.start_samples, wid])
         bank = TextureBank(rng, count=self.texture_count)
+        cache = self._load_parallax(announce=wid == 0)
+        told: set[tuple[int, int]] = set()
         seen = self.start_samples
         while True:
             st = stage_for(self.stages, seen)
             params = replace(self.base, max_fg_shift_px=st.max_fg_shift_px, max_bg_shift_px=st.max_bg_shift_px)
-            ims, flows = [], []
+            mix = cache is not None and cache.height >= st.height and cache.width >= st.width
+            if cache is not None and not mix and (st.height, st.width) not in told and wid == 0:
+                told.add((st.height, st.width))
+                print(f"parallax mix: cache is {cache.height}x{cache.width} px, smaller than the "
+                      f"{st.height}x{st.width} px stage; generated pairs only in this stage", file=sys.stderr, flush=True)
+            ims, flows, valids = [], [], []
             for _ in range(self.batch_size):
-                pair = generate_pair(rng, bank, st.height, st.width, params)
-                a, b, f = random_flip(rng, pair.img1, pair.img2, pair.flow)
+                if mix and rng.random() < self.parallax_fraction:
+                    pair = sample_parallax(rng, cache, st.height, st.width)
+                    a, b, f, v = pair.img1, pair.img2, pair.flow, pair.valid.astype(np.float32)
+                else:
+                    pair = generate_pair(rng, bank, st.height, st.width, params)
+                    a, b, f = random_flip(rng, pair.img1, pair.img2, pair.flow)
+                    v = np.ones(f.shape[:2], np.float32)
                 ims.append(np.concatenate([a, b], axis=2).transpose(2, 0, 1))
                 flows.append(f.transpose(2, 0, 1))
+                valids.append(v[None])
             seen += self.batch_size
             yield (torch.from_numpy(np.ascontiguousarray(np.stack(ims))).float(),
-                   torch.from_numpy(np.ascontiguousarray(np.stack(flows))))
+                   torch.from_numpy(np.ascontiguousarray(np.stack(flows))),
+                   torch.from_numpy(np.ascontiguousarray(np.stack(valids))))

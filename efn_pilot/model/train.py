@@ -17,8 +17,9 @@ import torch.nn.functional as F
 import yaml
 
 from ..flow import read_flo
-from .loss import multiscale_loss
+from .loss import epe, multiscale_loss
 from .network import EdgeFlowNet, NetworkSpec, count_parameters
+from .parallax_cache import build_cache
 from .stream import GeneratedBatches, Stage
 
 
@@ -46,6 +47,27 @@ class TrainConfig:
     dev_datasets: list[str] = field(default_factory=lambda: ["FlyingChairs", "Middlebury"])
     width: int = 32
     flow_scale: float = 4.0
+    parallax_cache: str = "runs/parallax-cache"
+    parallax_fraction: float = 0.0
+
+    def __post_init__(self) -> None:
+        self.validate()
+
+    def validate(self) -> None:
+        """Range checks of the keys added with the parallax mix; a ValueError names the key and its range.
+
+        Called on construction and again after --set, since setattr bypasses __post_init__.
+        """
+        f = self.parallax_fraction
+        if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 <= float(f) <= 1.0:
+            raise ValueError(f"parallax_fraction: {f!r} is not a share in [0, 1] (0 = generated pairs only)")
+        self.parallax_fraction = float(f)
+        if not isinstance(self.parallax_cache, str):
+            raise ValueError(f"parallax_cache: {self.parallax_cache!r} is not a folder path (string)")
+
+    def stage_list(self) -> list[Stage]:
+        """The curriculum as Stage values; one full-size stage when the config has none."""
+        return [Stage(**s) for s in self.stages] or [Stage(10**12, 256, 320, 40.0, 15.0)]
 
 
 def load_train_config(path: str | Path) -> TrainConfig:
@@ -55,7 +77,10 @@ def load_train_config(path: str | Path) -> TrainConfig:
     unknown = sorted(set(raw) - known)
     if unknown:
         raise ValueError(f"{path}: unknown key(s) {', '.join(unknown)}; allowed: {', '.join(sorted(known))}")
-    return TrainConfig(**raw)
+    try:
+        return TrainConfig(**raw)
+    except ValueError as exc:
+        raise ValueError(f"{path}: {exc}") from None
 
 
 def pad16(x: torch.Tensor) -> tuple[torch.Tensor, tuple[int, int]]:
@@ -160,23 +185,25 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
         print(f"resumed from {src} at step {step}, {samples} samples"
               + (f"; layout changed, re-initialised: {', '.join(reinit)}" if reinit else ""), flush=True)
     print(f"EdgeFlowNet {count_parameters(net):,} params on {device}", flush=True)
-    stages = [Stage(**s) for s in cfg.stages] or [Stage(10**12, 256, 320, 40.0, 15.0)]
-    data = GeneratedBatches(stages, cfg.batch_size, cfg.seed, start_samples=samples)
+    cfg.validate()
+    data = GeneratedBatches(cfg.stage_list(), cfg.batch_size, cfg.seed, start_samples=samples,
+                            parallax_cache_dir=cfg.parallax_cache, parallax_fraction=cfg.parallax_fraction)
     loader = torch.utils.data.DataLoader(data, batch_size=None, num_workers=cfg.workers,
                                          prefetch_factor=4 if cfg.workers else None, persistent_workers=False)
     log = open(run / "log.jsonl", "a")
     t0, s0, deadline = time.time(), samples, (time.time() + 60 * max_minutes) if max_minutes else None
     metrics: dict = {}
     net.train()
-    for x, gt in loader:
+    for x, gt, valid in loader:
         x = x.to(device, non_blocking=True).contiguous(memory_format=torch.channels_last)
         gt = gt.to(device, non_blocking=True)
+        valid = valid.to(device, non_blocking=True)
         lr = cfg.lr * min(1.0, (step + 1) / max(cfg.lr_warmup_steps, 1))
         for g in opt.param_groups:
             g["lr"] = lr
         with torch.autocast(device_type=device, dtype=torch.bfloat16, enabled=cfg.bf16):
             outs = net(x)
-        loss, parts = multiscale_loss(outs, gt)
+        loss, parts = multiscale_loss(outs, gt, valid)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(net.parameters(), cfg.grad_clip)
@@ -186,7 +213,7 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
         if not math.isfinite(parts["loss"]):
             raise RuntimeError(f"loss became {parts['loss']} at step {step}; restart from the last checkpoint")
         if step % cfg.log_every == 0:
-            train_epe = float(torch.linalg.vector_norm(outs[-1][:, :2].detach().float() - gt, dim=1).mean())
+            train_epe = epe(outs[-1][:, :2].detach(), gt, valid)  # px, valid pixels only
             rate = (samples - s0) / max(time.time() - t0, 1e-6)
             print(_progress(step, samples, cfg.total_samples, rate, parts, train_epe), flush=True)
             metrics = {"step": step, "samples": samples, "lr": lr, "train_epe": train_epe, "rate": rate, **parts}
@@ -216,15 +243,42 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--resume", action="store_true", help="resume from the checkpoint (default)")
     ap.add_argument("--max-minutes", type=float, default=None)
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    ap.add_argument("--build-parallax-cache", type=int, default=None, metavar="N",
+                    help="render N 3D parallax pairs at the last stage's size into parallax_cache, then exit")
     a = ap.parse_args(argv)
-    cfg = load_train_config(a.config)
-    for kv in a.set:
-        k, _, v = kv.partition("=")
-        if k not in TrainConfig.__dataclass_fields__:
-            print(f"error: --set {k}: unknown train key", file=sys.stderr)
-            return 2
-        setattr(cfg, k, yaml.safe_load(v))
+    try:
+        cfg = load_train_config(a.config)
+        for kv in a.set:
+            k, _, v = kv.partition("=")
+            if k not in TrainConfig.__dataclass_fields__:
+                print(f"error: --set {k}: unknown train key", file=sys.stderr)
+                return 2
+            setattr(cfg, k, yaml.safe_load(v))
+        cfg.validate()
+    except ValueError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    if a.build_parallax_cache is not None:
+        return build_parallax_cache(cfg, a.build_parallax_cache)
     train(cfg, resume=not a.no_resume, max_minutes=a.max_minutes)
+    return 0
+
+
+def build_parallax_cache(cfg: TrainConfig, count: int) -> int:
+    """`--build-parallax-cache N`: N pairs at the last curriculum stage's size (the one most samples see).
+
+    Earlier, smaller stages are served by centre crops of it. Resumable: rerunning skips finished shards.
+    """
+    if count < 1:
+        print(f"error: --build-parallax-cache {count}: need at least 1 pair", file=sys.stderr)
+        return 2
+    last = cfg.stage_list()[-1]
+    print(f"building {count} parallax pairs of {last.height}x{last.width} px (seed {cfg.seed}) "
+          f"into {cfg.parallax_cache}", file=sys.stderr, flush=True)
+    t0 = time.time()
+    paths = build_cache(cfg.parallax_cache, count, last.height, last.width, cfg.seed)
+    print(f"parallax cache ready: {len(paths)} shards in {cfg.parallax_cache} ({(time.time() - t0) / 60:.1f} min)",
+          file=sys.stderr, flush=True)
     return 0
 
 
