@@ -25,5 +25,8 @@ parallax_fraction: 0.15  # share of training samples drawn from that cache (0-1)
 # until_samples (int), height/width px (multiples of 16), max_*_shift_px = translation caps in px.
 stages:
   - {until_samples: 40000, height: 192, width: 256, max_fg_shift_px: 12.0, max_bg_shift_px: 5.0}
-  - {until_samples: 150000, height: 256, width: 320, max_fg_shift_px: 25.0, max_bg_shift_px: 10.0}
-  - {until_samples: 1000000000, height: 256, width: 320, max_fg_shift_px: 40.0, max_bg_shift_px: 15.0}
+  - {until_samples: 96000, height: 256, width: 320, max_fg_shift_px: 25.0, max_bg_shift_px: 10.0}
+  # from 96k samples: large background motion. Dev FlyingChairs error was dominated by the two pairs whose whole
+  # background moves 25-30 px on average (EPE 11-18 there vs 2-6 elsewhere); the 10-15 px caps never showed that.
+  - {until_samples: 140000, height: 256, width: 320, max_fg_shift_px: 40.0, max_bg_shift_px: 25.0}
+  - {until_samples: 1000000000, height: 256, width: 320, max_fg_shift_px: 50.0, max_bg_shift_px: 40.0}
