@@ -1,4 +1,4 @@
-"""`efn-pilot bench`: FPS and per-stage latency (chunk, infer, stitch, total) of each available engine x layout.
+"""`efn-pilot bench`: FPS and per-stage latency (chunk, infer, stitch, total, behave, non_infer) per engine x layout.
 
 At 480x352 on one real frame pair (bikes.mp4 frames from the shared data when present, else a generated pair):
 onnx fp32 / onnx int8 / tflite int8, each on the full frame (1x352x480) and on 2x2 chunks (4x176x240), beside
@@ -20,12 +20,15 @@ import numpy as np
 from .backends import DEFAULT_ONNX, DEFAULT_ONNX_FP32, DEFAULT_TFLITE, DisBackend, OnnxBackend, TfliteBackend
 from .backends import litert_available, resolve_model_path
 from .chunker import ChunkLayout
+from .behaviours import make_behaviour
 from .estimator import FlowEstimator
-from .types import Backend, ConfigError, EfnError, ModelError
+from .flow import FlowField, Intrinsics, grid_shape
+from .types import Backend, Behaviour, ConfigError, EfnError, ModelError, VehicleState
 
 WORK_HW = (352, 480)
 LAYOUTS = (("full", ChunkLayout(1, 1, 0)), ("2x2", ChunkLayout(2, 2, 0)))
-STAGES = ("chunk", "infer", "stitch", "total")
+STAGES = ("chunk", "infer", "stitch", "total", "behave", "non_infer")
+DEFAULT_GRID_WIDTH_PX = 120  # the daemon's perception.flow_grid_width_px: flow is decoded onto the behaviours' grid
 DEFAULT_VIDEO = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "video" / "bikes.mp4"
 
 
@@ -94,17 +97,38 @@ def _percentiles(values_ms: list[float]) -> dict[str, float]:
     return {"p50": round(float(np.percentile(v, 50)), 3), "p99": round(float(np.percentile(v, 99)), 3)}
 
 
-def time_estimator(est: FlowEstimator, img1: np.ndarray, img2: np.ndarray, frames: int, warmup: int) -> dict:
-    """Run est on the pair warmup + frames times -> fps and p50/p99 ms per stage."""
-    for _ in range(warmup):
-        est.estimate(img1, img2)
-    per_stage: dict[str, list[float]] = {s: [] for s in STAGES}
-    for _ in range(frames):
+def time_estimator(est: FlowEstimator, img1: np.ndarray, img2: np.ndarray, frames: int, warmup: int,
+                   out_hw: tuple[int, int] | None = None, behaviour: Behaviour | None = None) -> dict:
+    """Run est on the pair warmup + frames times -> fps and p50/p99 ms per stage.
+
+    out_hw: decode onto that grid, as the daemon does (None = full resolution). behaviour: also time its update
+    on each frame's flow ("behave"). non_infer = total - infer + behave: all the per-frame work but inference,
+    the daemon bar's quantity. fps counts perception only (total)."""
+    intr = Intrinsics.from_hfov(img1.shape[1], img1.shape[0], 90.0)
+    image_hw = img1.shape[:2]
+
+    def once(i: int) -> tuple[float, float]:
         t0 = time.perf_counter()
-        est.estimate(img1, img2)
-        per_stage["total"].append((time.perf_counter() - t0) * 1e3)
+        flow, unc = est.estimate(img1, img2, out_hw=out_hw)
+        total = (time.perf_counter() - t0) * 1e3
+        behave = 0.0
+        if behaviour is not None:
+            ff = FlowField(flow, unc, 0.04 * i, 0.04, intr, image_hw=image_hw if flow.shape[:2] != image_hw else None)
+            t1 = time.perf_counter()
+            behaviour.update(ff, VehicleState(), 0.04 * i)
+            behave = (time.perf_counter() - t1) * 1e3
+        return total, behave
+
+    for i in range(warmup):
+        once(i)
+    per_stage: dict[str, list[float]] = {s: [] for s in STAGES}
+    for i in range(frames):
+        total, behave = once(warmup + i)
+        per_stage["total"].append(total)
+        per_stage["behave"].append(behave)
         for s in ("chunk", "infer", "stitch"):
             per_stage[s].append(est.last_timings_ms[s])
+        per_stage["non_infer"].append(total - est.last_timings_ms["infer"] + behave)
     mean_total_ms = float(np.mean(per_stage["total"]))
     return {"fps": round(1e3 / mean_total_ms, 2), "latency_ms": {s: _percentiles(v) for s, v in per_stage.items()}}
 
@@ -116,9 +140,18 @@ def _backend(engine: Engine, threads: int) -> Backend:
     return OnnxBackend(engine.model, threads, name=engine.label, **opts)  # type: ignore[arg-type]
 
 
-def run_bench(engines: list[Engine], frames: int, warmup: int, threads: int, video: Path | None) -> dict:
-    """Benchmark every engine x layout plus DIS presets -> report dict (results, skipped, pair, settings)."""
+def run_bench(engines: list[Engine], frames: int, warmup: int, threads: int, video: Path | None,
+              grid_width_px: int = DEFAULT_GRID_WIDTH_PX, mode: str = "free_space") -> dict:
+    """Benchmark every engine x layout plus DIS presets -> report dict (results, skipped, pair, settings).
+
+    grid_width_px > 0 decodes the flow onto the behaviours' grid (the daemon's hot path); mode names the
+    behaviour timed on every frame ("none" = no behaviour)."""
     img1, img2, pair_desc = load_pair(video)
+    grid = grid_shape(*WORK_HW, grid_width_px) if grid_width_px > 0 else None
+    out_hw = grid if grid != WORK_HW else None
+
+    def behaviour() -> Behaviour | None:
+        return None if mode == "none" else make_behaviour(mode)
     results, skipped = [], []
     found_any = False
     for engine in engines:
@@ -144,7 +177,7 @@ def run_bench(engines: list[Engine], frames: int, warmup: int, threads: int, vid
                    "in_place_path": est._fast_path(est.chunker_for(*WORK_HW))}
             if isinstance(backend, TfliteBackend):
                 row["options"].update(threads=backend.threads, xnnpack=backend.xnnpack)
-            row.update(time_estimator(est, img1, img2, frames, warmup))
+            row.update(time_estimator(est, img1, img2, frames, warmup, out_hw, behaviour()))
             results.append(row)
     if not found_any:
         raise ModelError("bench found no flow model: " + "; ".join(s["reason"] for s in skipped)
@@ -152,20 +185,23 @@ def run_bench(engines: list[Engine], frames: int, warmup: int, threads: int, vid
     for preset in ("ultrafast", "fast", "medium"):
         est = FlowEstimator(DisBackend(preset), ChunkLayout(1, 1, 0), WORK_HW)
         row = {"engine": f"dis-{preset}", "model": "opencv (grey)", "layout": "full", "batch_shape": [1, *WORK_HW, 6]}
-        row.update(time_estimator(est, img1, img2, frames, warmup))
+        row.update(time_estimator(est, img1, img2, frames, warmup, out_hw, behaviour()))
         results.append(row)
     ref_fps = next(r["fps"] for r in results if r["engine"] == "dis-medium")
     for r in results:
         r["speed_vs_dis_medium"] = round(r["fps"] / ref_fps, 3)
-    return {"work_hw": list(WORK_HW), "pair": pair_desc, "threads": threads, "frames": frames, "warmup": warmup,
+    return {"work_hw": list(WORK_HW), "flow_out_hw": list(out_hw or WORK_HW), "behaviour": mode,
+            "pair": pair_desc, "threads": threads, "frames": frames, "warmup": warmup,
             "opencv": cv2.__version__, "results": results, "skipped": skipped}
 
 
 def format_table(report: dict) -> str:
     """Report dict -> fixed-width text table (ms as p50/p99)."""
     head = f"{'engine':<16} {'layout':<6} {'batch':<12} {'fps':>8} " + " ".join(f"{s + ' p50/p99':>17}" for s in STAGES)
-    lines = [f"bench at {report['work_hw'][1]}x{report['work_hw'][0]}, {report['threads']} threads, "
-             f"{report['frames']} frames ({report['warmup']} warm-up), pair: {report['pair']}", head + "  x DIS-med"]
+    out = report.get("flow_out_hw", report["work_hw"])
+    lines = [f"bench at {report['work_hw'][1]}x{report['work_hw'][0]}, flow out {out[1]}x{out[0]}, behaviour "
+             f"{report.get('behaviour', 'none')}, {report['threads']} threads, {report['frames']} frames "
+             f"({report['warmup']} warm-up), pair: {report['pair']}", head + "  x DIS-med"]
     for r in report["results"]:
         cells = " ".join(f"{r['latency_ms'][s]['p50']:>8.2f}/{r['latency_ms'][s]['p99']:<8.2f}" for s in STAGES)
         batch = "x".join(str(d) for d in r["batch_shape"][:3])
@@ -197,6 +233,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="also 2x2 runs of onnxruntime session options, the S8S8 model and LiteRT without XNNPACK")
     p.add_argument("--model-onnx-s8", type=Path, default=None,
                    help="int8 ONNX exported with --activations int8 (S8S8), compared under --variants")
+    p.add_argument("--grid-width", type=int, default=DEFAULT_GRID_WIDTH_PX,
+                   help="decode the flow onto the behaviours' grid of about this width, px, as the daemon does "
+                        "(perception.flow_grid_width_px); 0 = full 480x352 flow")
+    p.add_argument("--mode", default="free_space", choices=("free_space", "gap", "dodge", "none"),
+                   help="behaviour timed on every frame's flow (the behave and non_infer columns)")
     p.add_argument("--note", default="", help="free text stored in the report (e.g. the machine's load)")
     p.add_argument("--only", default="", help="comma list of engine labels to run (default: all)")
     return p
@@ -216,7 +257,9 @@ def main(argv: list[str]) -> int:
     if args.only:
         keep = {x.strip() for x in args.only.split(",") if x.strip()}
         engines = [e for e in engines if e.label in keep]
-    report = run_bench(engines, args.frames, args.warmup, args.threads, args.video)
+    if args.grid_width < 0:
+        raise ConfigError(f"bench: --grid-width {args.grid_width} must be >= 0 (0 = full resolution)")
+    report = run_bench(engines, args.frames, args.warmup, args.threads, args.video, args.grid_width, args.mode)
     if args.note:
         report["note"] = args.note
     print(format_table(report))

@@ -17,7 +17,7 @@ import numpy as np
 from .backends import BACKEND_KINDS, DEFAULT_ONNX, DisBackend, make_backend
 from .backends.dis_backend import DIS_PRESETS
 from .chunker import NETWORK_MULTIPLE_PX, Chunker, ChunkLayout
-from .flow import FlowField, Intrinsics
+from .flow import FlowField, Intrinsics, grid_shape
 from .params_schema import param
 from .types import Backend, ConfigError, Frame, ModelError, SourceError
 
@@ -43,6 +43,9 @@ class PerceptionParams:
                             unit="px", lo=0, hi=4096)
     work_height: int = param(352, "frames are resized to this height before inference; 0 = input height",
                              unit="px", lo=0, hi=4096)
+    flow_grid_width_px: int = param(120, "flow handed to the behaviours is box-averaged to about this width "
+                                    "(an integer reduction, see grid_shape; the behaviours' grid_width_px should "
+                                    "match); 0 = full input resolution", unit="px", lo=0, hi=4096)
     dis_preset: str = param("medium", "OpenCV DIS preset when backend is dis (or auto falls back to it)",
                             choices=tuple(DIS_PRESETS))
 
@@ -120,9 +123,13 @@ class FlowEstimator:
         cv2.resize(img, (ww, wh), dst=dst, interpolation=interp)
         return dst
 
-    def estimate(self, img1_u8: np.ndarray, img2_u8: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def estimate(self, img1_u8: np.ndarray, img2_u8: np.ndarray,
+                 out_hw: tuple[int, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
         """(H,W,3) u8 x2 -> (flow (H,W,2) float32 px, unc (H,W,2) float32 px); timings in last_timings_ms.
 
+        out_hw (h, w): return the flow box-averaged onto an h x w grid instead (values still px of the
+        (H,W) input), decoded at that size where the backend can (LiteRT pools the raw int8 output), so no
+        full-resolution float flow is made only to be averaged by the behaviours.
         The work-size copy of img2 is kept for the next call: when that call's img1 is the same array object
         (the daemon passes the previous frame again), it is not resized twice. Input frames must not be
         modified in place between calls. The returned arrays are new every call.
@@ -150,11 +157,17 @@ class FlowEstimator:
                 t_fill[0] = self._timer() - tf
 
             t1 = self._timer()
-            flow, unc = self.backend.infer_stitched(chunker.batch_shape, fill, chunker.stitch_into,  # type: ignore[attr-defined]
-                                                    (chunker.height, chunker.width), scale_xy)
-            if resized:
-                flow = cv2.resize(flow, (w, h), interpolation=cv2.INTER_LINEAR)
-                unc = cv2.resize(unc, (w, h), interpolation=cv2.INTER_LINEAR)
+            work_hw = (chunker.height, chunker.width)
+            pool = out_hw is not None and tuple(out_hw) != work_hw and getattr(self.backend, "can_pool", False)
+            if pool:
+                flow, unc = self.backend.infer_stitched(chunker.batch_shape, fill, chunker.stitch_into,  # type: ignore[attr-defined]
+                                                        work_hw, scale_xy, pool_hw=tuple(out_hw))
+            else:
+                flow, unc = self.backend.infer_stitched(chunker.batch_shape, fill, chunker.stitch_into,  # type: ignore[attr-defined]
+                                                        work_hw, scale_xy)
+                target = tuple(out_hw) if out_hw is not None else (h, w)
+                if flow.shape[:2] != target:
+                    flow, unc = _resize_pair(flow, unc, target, area=out_hw is not None)
             t3 = self._timer()
             infer_ms = float(getattr(self.backend, "last_invoke_ms", 0.0))
             chunk_ms = (t1 - t0 + t_fill[0]) * 1e3
@@ -166,21 +179,31 @@ class FlowEstimator:
         flow_b, unc_b = self.backend.infer(batch)
         t2 = self._timer()
         flow, unc = chunker.stitch(flow_b, unc_b)
+        target = tuple(out_hw) if out_hw is not None else (h, w)
+        if flow.shape[:2] != target:
+            flow, unc = _resize_pair(flow, unc, target, area=out_hw is not None)
         if resized:
             scale = np.array(scale_xy, np.float32)
-            flow = cv2.resize(flow, (w, h), interpolation=cv2.INTER_LINEAR) * scale
-            unc = cv2.resize(unc, (w, h), interpolation=cv2.INTER_LINEAR) * scale
+            flow, unc = flow * scale, unc * scale
         t3 = self._timer()
         self.last_timings_ms = {"chunk": (t1 - t0) * 1e3, "infer": (t2 - t1) * 1e3, "stitch": (t3 - t2) * 1e3}
         return flow, unc
+
+
+def _resize_pair(flow: np.ndarray, unc: np.ndarray, hw: tuple[int, int], area: bool) -> tuple[np.ndarray, np.ndarray]:
+    """Resample flow and unc (values unchanged) to hw: box average onto a coarser grid, else bilinear."""
+    interp = cv2.INTER_AREA if area and hw[0] <= flow.shape[0] and hw[1] <= flow.shape[1] else cv2.INTER_LINEAR
+    size = (int(hw[1]), int(hw[0]))
+    return cv2.resize(flow, size, interpolation=interp), cv2.resize(unc, size, interpolation=interp)
 
 
 class NetworkPerception:
     """Perception over a FlowEstimator: two Frames -> FlowField (flow from prev to cur, unc, intrinsics)."""
 
     def __init__(self, estimator: FlowEstimator, intrinsics: Optional[Intrinsics] = None,
-                 name: str | None = None) -> None:
+                 name: str | None = None, grid_width_px: int = 0) -> None:
         self.estimator = estimator
+        self.grid_width_px = int(grid_width_px)  # > 0: hand the behaviours flow pooled to their working grid
         self.intrinsics = intrinsics
         self.name = name or f"{estimator.backend.name} {estimator.layout}"
         self._warned_intrinsics = False
@@ -199,12 +222,18 @@ class NetworkPerception:
         return Intrinsics.from_hfov(w, h, DEFAULT_HFOV_DEG)
 
     def perceive(self, prev: Frame, cur: Frame) -> FlowField:
-        """prev, cur (H,W,3) u8 -> FlowField (H,W,2) px; dt_s = cur.timestamp_s - prev.timestamp_s."""
-        flow, unc = self.estimator.estimate(prev.image, cur.image)
+        """prev, cur (H,W,3) u8 -> FlowField of px of the (H,W) image; dt_s = cur.timestamp_s - prev.timestamp_s.
+
+        With grid_width_px > 0 the arrays sample the image on the behaviours' working grid (grid_shape), else
+        they are (H,W)."""
+        h, w = cur.image.shape[:2]
+        grid = grid_shape(h, w, self.grid_width_px) if self.grid_width_px > 0 else (h, w)
+        pooled = grid != (h, w)
+        flow, unc = self.estimator.estimate(prev.image, cur.image, out_hw=grid if pooled else None)
         meta = {"timings_ms": dict(self.estimator.last_timings_ms), "backend": self.estimator.backend.name,
                 "layout": str(self.estimator.layout)}
         return FlowField(flow, unc, cur.timestamp_s, cur.timestamp_s - prev.timestamp_s,
-                         self._intrinsics_for(cur), meta)
+                         self._intrinsics_for(cur), meta, image_hw=(h, w) if pooled else None)
 
 
 def make_perception(params: PerceptionParams, intrinsics: Intrinsics | None = None,
@@ -222,4 +251,5 @@ def make_perception(params: PerceptionParams, intrinsics: Intrinsics | None = No
         if params.backend == "auto" and params.dis_preset != backend.preset:
             backend = DisBackend(params.dis_preset)
         layout = ChunkLayout(1, 1, 0)
-    return NetworkPerception(FlowEstimator(backend, layout, work_hw, timer), intrinsics)
+    return NetworkPerception(FlowEstimator(backend, layout, work_hw, timer), intrinsics,
+                             grid_width_px=params.flow_grid_width_px)

@@ -29,10 +29,28 @@ class Intrinsics:
         return Intrinsics(f, f, (width - 1) / 2, (height - 1) / 2)
 
 
+MIN_SIDE_PX = 8  # smallest flow grid side the behaviours accept
+
+
+def grid_shape(h: int, w: int, grid_width_px: int) -> tuple[int, int]:
+    """Image (H,W) px -> working grid (h,w): an integer reduction W // grid_width_px (<= 0: full resolution).
+
+    The perception pools its flow to this grid and the behaviours work on it, so both use this one rule.
+    """
+    if grid_width_px <= 0 or w < 2 * grid_width_px:
+        return h, w
+    k = w // grid_width_px
+    return max(MIN_SIDE_PX, h // k), max(MIN_SIDE_PX, w // k)
+
+
 @dataclass
 class FlowField:
-    """Dense flow (H,W,2) float32 px from frame t-1 to frame t, uncertainty (H,W,2) (larger = less sure).
+    """Dense flow (h,w,2) float32 px from frame t-1 to frame t, uncertainty (h,w,2) px (larger = less sure).
 
+    Values are always px of the camera image of size image_hw (H,W). The arrays may sample that image on a
+    coarser grid (h,w) < (H,W): the daemon's perception box-averages its flow to the behaviours' working grid,
+    because decoding full-resolution flow only for the behaviours to average it again cost more than 1 ms per
+    frame. image_hw None means the arrays are at the image resolution. intrinsics are those of the image.
     timestamp_s is the monotonic capture time of the later frame; dt_s the time between the two frames.
     """
 
@@ -42,10 +60,17 @@ class FlowField:
     dt_s: float
     intrinsics: Intrinsics
     meta: dict = field(default_factory=dict)
+    image_hw: tuple[int, int] | None = None
 
     @property
     def shape(self) -> tuple[int, int]:
+        """(h, w) of the flow array (grid samples)."""
         return int(self.flow.shape[0]), int(self.flow.shape[1])
+
+    @property
+    def pixel_hw(self) -> tuple[int, int]:
+        """(H, W) px of the image whose px the values are in."""
+        return (int(self.image_hw[0]), int(self.image_hw[1])) if self.image_hw else self.shape
 
 
 def read_flo(path: str | Path) -> np.ndarray:

@@ -21,8 +21,12 @@ ARROW_PX_PER_UNIT = 40.0  # arrow length per m/s (or m/s^2)
 
 
 def compose(frame_bgr: np.ndarray, flow_px: np.ndarray, cmd: Optional[Command] = None,
-            debug: Mapping[str, Any] | None = None, label: str = "") -> np.ndarray:
-    """(H,W,3) u8 + (h,w,2) px flow -> (H,2W,3) u8 BGR picture with overlays."""
+            debug: Mapping[str, Any] | None = None, label: str = "",
+            flow_image_hw: tuple[int, int] | None = None) -> np.ndarray:
+    """(H,W,3) u8 + (h,w,2) px flow -> (H,2W,3) u8 BGR picture with overlays.
+
+    flow_image_hw: (H', W') of the image whose px the debug points/boxes are in (FlowField.pixel_hw; the flow
+    array may be a coarser grid of it); None = the flow array's own size."""
     h, w = frame_bgr.shape[:2]
     colour = flow_to_colour(flow_px)
     if colour.shape[:2] != (h, w):
@@ -30,7 +34,7 @@ def compose(frame_bgr: np.ndarray, flow_px: np.ndarray, cmd: Optional[Command] =
     left = frame_bgr.copy()
     debug = debug or {}
     for panel in (left, colour):
-        _draw_debug(panel, debug, flow_px.shape[:2])
+        _draw_debug(panel, debug, flow_image_hw or flow_px.shape[:2])
     if cmd is not None:
         _draw_command(left, cmd)
     if label:
@@ -84,7 +88,7 @@ class Viz:
               label: str = "") -> None:
         if self._failed:
             return
-        pic = compose(frame.image, flow.flow, cmd, debug, label)
+        pic = compose(frame.image, flow.flow, cmd, debug, label, flow_image_hw=flow.pixel_hw)
         size = (pic.shape[1], pic.shape[0])
         if self._writer is None:
             self.path.parent.mkdir(parents=True, exist_ok=True)

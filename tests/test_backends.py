@@ -248,3 +248,66 @@ def test_estimator_in_place_path_matches_generic_tflite(tmp_path, in_dtype):
         np.testing.assert_allclose(flow, rflow, rtol=1e-5, atol=1e-5)
         np.testing.assert_allclose(unc, runc, rtol=1e-5, atol=1e-5)
     assert np.ptp(flow) > 0  # not a constant output that would match anything
+
+
+# ------------------------------------------------------------------ pooled output (the behaviours' grid)
+
+def _area_of(flow: np.ndarray, hw: tuple[int, int]) -> np.ndarray:
+    import cv2
+    return cv2.resize(flow, (hw[1], hw[0]), interpolation=cv2.INTER_AREA)
+
+
+def test_pooled_estimate_is_the_box_average_onnx(tmp_path):
+    """estimate(out_hw) == box average of the full work-size flow, for the fast and the generic path."""
+    path = pointwise_model(tmp_path / "m.onnx", seed=9)
+    rng = np.random.default_rng(3)
+    a, b = (rng.integers(0, 256, (64, 96, 3), dtype=np.uint8) for _ in range(2))
+    est = FlowEstimator(OnnxBackend(path, 1), ChunkLayout(2, 2, 0))
+    full_flow, full_unc = est.estimate(a, b)
+    for e in (est, _slow_twin(est)):
+        flow, unc = e.estimate(a, b, out_hw=(16, 24))
+        assert flow.shape == unc.shape == (16, 24, 2)
+        np.testing.assert_allclose(flow, _area_of(full_flow, (16, 24)), rtol=1e-5, atol=1e-4)
+        np.testing.assert_allclose(unc, _area_of(full_unc, (16, 24)), rtol=1e-5, atol=1e-4)
+
+
+@needs_litert
+def test_pooled_estimate_tflite_pools_the_int8_bytes(tmp_path):
+    """LiteRT pooled decode: the output bytes are box-averaged, then decoded. Flow == box average of the full
+    decode within half an int8 step; uncertainty == softplus of the box-averaged S, within a step."""
+    step = 0.25
+    path, _, _ = tflite_pointwise_model(tmp_path / "m.tflite", seed=6, shape=(4, 32, 48), out_scale=step)
+    est = FlowEstimator(TfliteBackend(path, 1), ChunkLayout(2, 2, 0), work_hw=(64, 96))
+    rng = np.random.default_rng(14)
+    a, b = (rng.integers(0, 256, (64, 96, 3), dtype=np.uint8) for _ in range(2))
+    full_flow, full_unc = est.estimate(a, b)
+    flow, unc = est.estimate(a, b, out_hw=(16, 24))
+    ref = _area_of(full_flow, (16, 24))
+    assert flow.shape == unc.shape == (16, 24, 2) and np.ptp(ref) > 4 * step  # a field that can tell them apart
+    assert np.abs(flow - ref).max() <= 0.5 * step + 1e-5
+    s_full = np.log(np.expm1(full_unc.astype(np.float64))) - 1e-3  # invert softplus(S + 1e-3)
+    unc_ref = np.logaddexp(0.0, _area_of(s_full.astype(np.float32), (16, 24)) + 1e-3)
+    assert (unc > 0).all() and np.abs(unc - unc_ref).max() <= 0.5 * step + 1e-4  # softplus is 1-Lipschitz
+    work_scaled = FlowEstimator(TfliteBackend(path, 1), ChunkLayout(2, 2, 0), work_hw=(64, 96))
+    big = [np.ascontiguousarray(np.repeat(np.repeat(x, 2, 0), 3, 1)) for x in (a, b)]  # 128x288 -> work 64x96
+    flow_s, _ = work_scaled.estimate(*big, out_hw=(16, 24))
+    np.testing.assert_allclose(flow_s, flow * np.float32([3.0, 2.0]), rtol=1e-5, atol=1e-5)  # image px
+
+
+def test_perception_pools_to_the_behaviour_grid(tmp_path):
+    """grid_width_px: the FlowField samples the image on grid_shape, values stay image px (image_hw set)."""
+    from efn_pilot.behaviours.common import clean_flow
+    path = pointwise_model(tmp_path / "m.onnx", seed=2)
+    intr = Intrinsics(200.0, 200.0, 159.5, 119.5)
+    a, b = synthetic_pair(240, 320, shift_px=(2.0, 1.0), seed=3)
+    full = NetworkPerception(FlowEstimator(OnnxBackend(path, 1), ChunkLayout(1, 1, 0)), intr)
+    pooled = NetworkPerception(FlowEstimator(OnnxBackend(path, 1), ChunkLayout(1, 1, 0)), intr, grid_width_px=80)
+    f_full = full.perceive(Frame(a, 0.0, 1), Frame(b, 0.05, 2))
+    f_pool = pooled.perceive(Frame(a, 0.0, 1), Frame(b, 0.05, 2))
+    assert f_full.image_hw is None and f_full.shape == (240, 320)
+    assert f_pool.image_hw == (240, 320) and f_pool.shape == (60, 80) and f_pool.pixel_hw == (240, 320)
+    c_full, c_pool = clean_flow(f_full, 100.0, 0.5, 80), clean_flow(f_pool, 100.0, 0.5, 80)
+    assert c_full.shape == c_pool.shape == (60, 80) and c_pool.scale_xy == c_full.scale_xy == (4.0, 4.0)
+    np.testing.assert_allclose(c_pool.flow_px, c_full.flow_px, atol=1e-4)
+    np.testing.assert_allclose(c_pool.unc_px, c_full.unc_px, rtol=1e-4, atol=1e-4)
+    assert c_pool.intrinsics == c_full.intrinsics

@@ -135,8 +135,11 @@ def test_bench_reports_every_engine_layout_and_dis(tmp_path, capsys):
     assert rows[("onnx-int8", "2x2")]["batch_shape"] == [4, 176, 240, 6]
     assert rows[("dis-medium", "full")]["speed_vs_dis_medium"] == 1.0
     for r in data["results"]:
-        assert r["fps"] > 0 and set(r["latency_ms"]) == {"chunk", "infer", "stitch", "total"}
-        assert all(0 <= v["p50"] <= v["p99"] for v in r["latency_ms"].values())
+        lat = r["latency_ms"]
+        assert r["fps"] > 0 and set(lat) == {"chunk", "infer", "stitch", "total", "behave", "non_infer"}
+        assert all(0 <= v["p50"] <= v["p99"] for v in lat.values())
+        assert lat["behave"]["p50"] > 0  # the default free_space behaviour ran on every frame
+    assert data["flow_out_hw"] == [88, 120] and data["behaviour"] == "free_space"  # the daemon's grid
     table = capsys.readouterr().out
     assert "onnx-int8" in table and "dis-medium" in table and "x DIS-med" in table
 
@@ -153,6 +156,21 @@ def test_bench_skips_missing_models_and_fails_without_any(tmp_path, capsys):
     rc = main(["bench", "--model-onnx", str(tmp_path / "x.onnx"), "--model-onnx-fp32", str(tmp_path / "y.onnx"),
                "--model-tflite", str(tmp_path / "z.tflite"), "--frames", "1"])
     assert rc != 0 and "bench found no flow model" in _one_error_line(capsys)
+    rc = main(["bench", "--model-onnx", str(int8), "--grid-width", "-1", "--frames", "1"])
+    assert rc != 0 and "--grid-width -1 must be >= 0" in _one_error_line(capsys)
+
+
+def test_bench_full_resolution_without_behaviour(tmp_path):
+    int8 = pointwise_model(tmp_path / "only.onnx")
+    report = tmp_path / "r.json"
+    rc = main(["bench", "--model-onnx", str(int8), "--model-onnx-fp32", str(tmp_path / "no.onnx"),
+               "--model-tflite", str(tmp_path / "no.tflite"), "--frames", "2", "--warmup", "0",
+               "--grid-width", "0", "--mode", "none", "--report", str(report)])
+    data = json.loads(report.read_text())
+    assert rc == 0 and data["flow_out_hw"] == [352, 480] and data["behaviour"] == "none"
+    for r in data["results"]:
+        lat = r["latency_ms"]
+        assert lat["behave"]["p99"] == 0.0 and lat["non_infer"]["p50"] <= lat["total"]["p99"]
 
 
 def test_bench_variants_and_only(tmp_path, capsys):

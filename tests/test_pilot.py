@@ -327,3 +327,15 @@ def test_sample_ring_keeps_the_newest_in_order_and_summarises() -> None:
     assert len(ring) == 4 and list(ring) == [3.0, 4.0, 5.0, 6.0]
     s = percentile_summary(ring)
     assert s["n"] == 4 and s["max"] == 6.0 and s["p50"] == 4.5
+
+
+def test_viz_boxes_land_in_image_px_for_a_pooled_flow():
+    """A pooled FlowField (grid 22x30 of an 88x120 image): debug boxes are image px, drawn where they belong."""
+    from efn_pilot.viz import compose
+    frame = np.zeros((88, 120, 3), np.uint8)
+    flow = np.zeros((22, 30, 2), np.float32)
+    pic = compose(frame, flow, None, {"bbox": (60, 40, 100, 80)}, flow_image_hw=(88, 120))
+    red = (pic[:, :120, 2] > 200) & (pic[:, :120, 1] < 50)
+    ys, xs = np.nonzero(red)
+    assert xs.min() >= 58 and xs.max() <= 102 and ys.min() >= 38 and ys.max() <= 82
+    assert pic.shape == (88, 240, 3)

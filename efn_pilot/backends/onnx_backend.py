@@ -100,6 +100,7 @@ class OnnxBackend:
         self._in_name, self._out_name = inputs[0].name, outputs[0].name
         self.input_channels_first = True  # infer_stitched hands fill a (B,6,H,W) float32 buffer
         self.last_invoke_ms = 0.0
+        self.can_pool = True  # infer_stitched(pool_hw=...) returns the behaviours' grid
         self._x: np.ndarray | None = None  # reused input batch of infer_stitched
         self._planes: np.ndarray | None = None  # reused (4,H,W) stitched output planes
 
@@ -121,9 +122,11 @@ class OnnxBackend:
         return split_outputs_nchw(out)
 
     def infer_stitched(self, batch_shape: tuple[int, int, int, int], fill: Fill, stitch: Stitch,
-                       out_hw: tuple[int, int], scale_xy: tuple[float, float] = (1.0, 1.0)) -> tuple[np.ndarray, np.ndarray]:
+                       out_hw: tuple[int, int], scale_xy: tuple[float, float] = (1.0, 1.0),
+                       pool_hw: tuple[int, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Hot path: fill writes the (B,6,h,w) float32 input in place, stitch cuts the (B,4,h,w) output into
-        (4,H,W) planes -> (flow (H,W,2) px, unc (H,W,2) px) float32, both multiplied by scale_xy (x, y).
+        (4,H,W) planes -> (flow (H,W,2) px, unc (H,W,2) px) float32, both multiplied by scale_xy (x, y);
+        with pool_hw (gh, gw) both are box-averaged onto that grid (the scale is applied on the grid).
         Buffers are reused across frames; the returned arrays are new. last_invoke_ms = session.run alone."""
         b, h, w, _ = batch_shape
         if self._x is None or self._x.shape != (b, 6, h, w):
@@ -144,6 +147,12 @@ class OnnxBackend:
         stitch(out[:, :4], planes, channels_first=True)
         softplus_fast(planes[2:4], UNC_EPS)
         sx, sy = np.float32(scale_xy[0]), np.float32(scale_xy[1])
+        if pool_hw is not None:
+            size = (int(pool_hw[1]), int(pool_hw[0]))
+            flow = cv2.resize(cv2.merge([planes[0], planes[1]]), size, interpolation=cv2.INTER_AREA)
+            unc = cv2.resize(cv2.merge([planes[2], planes[3]]), size, interpolation=cv2.INTER_AREA)
+            scale = np.array([sx, sy], np.float32)
+            return flow * scale, unc * scale
         if sx != 1.0 or sy != 1.0:
             planes[0::2] *= sx
             planes[1::2] *= sy

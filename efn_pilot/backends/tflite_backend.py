@@ -106,9 +106,11 @@ class TfliteBackend:
         self.input_shape = ishape
         self.input_channels_first = False  # infer_stitched hands fill the (B,H,W,6) u8 input tensor itself
         self.last_invoke_ms = 0.0
+        self.can_pool = True  # infer_stitched(pool_hw=...) decodes only the behaviours' grid
         self._luts: dict[tuple[float, float], tuple[np.ndarray, np.ndarray]] = {}
         self._raw_bufs: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
         self._stage: np.ndarray | None = None
+        self._pool_buf: np.ndarray | None = None  # stitched (H,W,4) output bytes of the pooled decode
         out_dtype = np.dtype(self._out["dtype"])
         self._lut_decode = (out_dtype.itemsize == 1 and np.issubdtype(out_dtype, np.integer)
                             and (self._out_scale.size == 1 or axis == 3))
@@ -196,9 +198,13 @@ class TfliteBackend:
         self._interp.set_tensor(self._in["index"], self._quantise(self._stage))
 
     def infer_stitched(self, batch_shape: tuple[int, int, int, int], fill: Fill, stitch: Stitch,
-                       out_hw: tuple[int, int], scale_xy: tuple[float, float] = (1.0, 1.0)) -> tuple[np.ndarray, np.ndarray]:
+                       out_hw: tuple[int, int], scale_xy: tuple[float, float] = (1.0, 1.0),
+                       pool_hw: tuple[int, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Hot path: fill writes the (B,h,w,6) u8 batch into the input tensor, the raw int8 output is stitched
         as bytes and decoded by table lookup -> (flow (H,W,2) px, unc (H,W,2) px) float32 times scale_xy (x, y).
+        pool_hw (gh, gw): box-average the stitched raw bytes onto that grid first and decode only the grid
+        (dequantisation is affine, so pooling the flow bytes is exact up to rounding to the int8 step; the
+        uncertainty's softplus is applied after pooling, a smooth approximation of pooling after it).
         The batch must be the model's. last_invoke_ms = invoke alone; the returned arrays are new."""
         if tuple(batch_shape) != self.input_shape:
             raise BackendError(f"{self.name}: fixed-shape model takes {self.input_shape} batches, got {batch_shape}")
@@ -209,13 +215,20 @@ class TfliteBackend:
         except Exception as exc:
             raise BackendError(f"{self.name}: invoke failed: {str(exc).splitlines()[0][:200]}") from None
         self.last_invoke_ms = (time.perf_counter() - t0) * 1e3
-        raw = self._interp.get_tensor(self._out["index"])  # a copy: (B,h,w,4) 1-byte integers
         sx, sy = float(scale_xy[0]), float(scale_xy[1])
+        if pool_hw is not None and self._lut_decode:
+            return self._decode_pooled(stitch, out_hw, pool_hw, (sx, sy))
+        raw = self._interp.get_tensor(self._out["index"])  # a copy: (B,h,w,4) 1-byte integers
         if not self._lut_decode:
             real = self._dequantise(raw)
             flow = stitch(np.ascontiguousarray(real[..., :2]), np.empty((*out_hw, 2), np.float32))
             unc = stitch(softplus(real[..., 2:4] + np.float32(UNC_EPS)), np.empty((*out_hw, 2), np.float32))
+            if pool_hw is not None:
+                size = (int(pool_hw[1]), int(pool_hw[0]))
+                flow = cv2.resize(flow, size, interpolation=cv2.INTER_AREA)
+                unc = cv2.resize(unc, size, interpolation=cv2.INTER_AREA)
             return flow * np.float32([sx, sy]), unc * np.float32([sx, sy])
+
         bufs = self._raw_bufs.get(out_hw)
         if bufs is None:
             bufs = (np.empty(out_hw, np.uint16), np.empty(out_hw, np.uint16))
@@ -226,3 +239,30 @@ class TfliteBackend:
         as_hw2 = (*out_hw, 2)
         return (cv2.LUT(flow_q.view(np.uint8).reshape(as_hw2), lut_flow),
                 cv2.LUT(unc_q.view(np.uint8).reshape(as_hw2), lut_unc))
+
+    def _decode_pooled(self, stitch: Stitch, out_hw: tuple[int, int], pool_hw: tuple[int, int],
+                       scale_xy: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+        """Output tensor (B,h,w,4) 1-byte -> stitched (H,W,4) bytes -> box average of the bytes onto pool_hw ->
+        table decode of the grid only.
+
+        Why bytes: after an invoke every full-resolution pass is slow (cold caches; a table decode measured 0.2 ms
+        there vs 0.06 ms alone), and decoding 480x352 floats only for them to be averaged cost over 1 ms.
+        Dequantisation is affine, so the averaged flow bytes decode to the averaged flow, up to rounding the
+        average to a whole int8 step (<= half a step, the output scale's; 0.15 px for the shipped model). The
+        uncertainty is softplus(mean S) instead of mean softplus(S): on the shipped model over bikes.mp4 the two
+        differ by 0.2% at p99 (0.7% max), because S stays where softplus is nearly linear (S -0.6..3.7 px)."""
+        buf = self._pool_buf
+        if buf is None or buf.shape[:2] != tuple(out_hw):
+            buf = self._pool_buf = np.empty((*out_hw, 4), np.uint8)
+        view = self._interp.tensor(self._out["index"])()  # the output tensor itself: no copy (gone before the next invoke)
+        stitch(view.view(np.uint8), buf)
+        del view
+        signed = np.dtype(self._out["dtype"]) == np.int8
+        if signed:  # int8 -> offset binary, so that averaging the bytes averages the values
+            np.bitwise_xor(buf, np.uint8(0x80), out=buf)
+        pooled = cv2.resize(buf, (int(pool_hw[1]), int(pool_hw[0])), interpolation=cv2.INTER_AREA)
+        if signed:
+            np.bitwise_xor(pooled, np.uint8(0x80), out=pooled)
+        lut_flow, lut_unc = self._decode_luts(scale_xy)
+        return (cv2.LUT(np.ascontiguousarray(pooled[..., :2]), lut_flow),
+                cv2.LUT(np.ascontiguousarray(pooled[..., 2:4]), lut_unc))

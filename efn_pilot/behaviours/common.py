@@ -8,10 +8,9 @@ from typing import Sequence
 import cv2
 import numpy as np
 
-from ..flow import FlowField, Intrinsics
+from ..flow import MIN_SIDE_PX, FlowField, Intrinsics, grid_shape
 from ..types import Command, VehicleState
 
-MIN_SIDE_PX = 8
 
 
 class BadFlow(ValueError):
@@ -64,14 +63,6 @@ class CleanFlow:
         return (int(round(x0 * sx)), int(round(y0 * sy)), int(round(x1 * sx)), int(round(y1 * sy)))
 
 
-def grid_shape(h: int, w: int, grid_width_px: int) -> tuple[int, int]:
-    """Input (H,W) -> working grid (h,w): an integer reduction W // grid_width_px (<= 0: full resolution)."""
-    if grid_width_px <= 0 or w < 2 * grid_width_px:
-        return h, w
-    k = w // grid_width_px
-    return max(MIN_SIDE_PX, h // k), max(MIN_SIDE_PX, w // k)
-
-
 def _area(a: np.ndarray, gh: int, gw: int) -> np.ndarray:
     """(H,W[,C]) float32 -> (gh,gw[,C]) box average (cv2 INTER_AREA); identity at the same size."""
     if a.shape[:2] == (gh, gw):
@@ -85,9 +76,10 @@ def clean_flow(ff: FlowField, max_flow_px: float, min_valid_frac: float,
     flow = getattr(ff, "flow", None)
     if not isinstance(flow, np.ndarray) or flow.ndim != 3 or flow.shape[2] != 2:
         raise BadFlow(f"flow must be (H,W,2), got {getattr(flow, 'shape', type(flow).__name__)}")
-    h, w = flow.shape[:2]
-    if h < MIN_SIDE_PX or w < MIN_SIDE_PX:
-        raise BadFlow(f"flow too small ({h}x{w} px)")
+    fh, fw = flow.shape[:2]
+    if fh < MIN_SIDE_PX or fw < MIN_SIDE_PX:
+        raise BadFlow(f"flow too small ({fh}x{fw} px)")
+    h, w = _image_hw(ff, (fh, fw))
     dt = _finite_float(getattr(ff, "dt_s", None))
     if dt is None or dt <= 0:
         raise BadFlow(f"bad dt_s {getattr(ff, 'dt_s', None)!r}")
@@ -124,10 +116,24 @@ def clean_flow(ff: FlowField, max_flow_px: float, min_valid_frac: float,
     over = mag > limit
     if over.any():
         grid[over] *= (limit / mag[over])[:, None]
-    unc = _clean_unc(getattr(ff, "uncertainty", None), (h, w), (gh, gw), (sx, sy))
+    unc = _clean_unc(getattr(ff, "uncertainty", None), (fh, fw), (gh, gw), (sx, sy))
     ts = _finite_float(getattr(ff, "timestamp_s", None))
     g_intr = Intrinsics(in_intr.fx / sx, in_intr.fy / sy, (in_intr.cx + 0.5) / sx - 0.5, (in_intr.cy + 0.5) / sy - 0.5)
     return CleanFlow(grid, valid, unc, dt, ts if ts is not None else float("nan"), g_intr, (sx, sy), in_intr, (h, w))
+
+
+def _image_hw(ff: FlowField, flow_hw: tuple[int, int]) -> tuple[int, int]:
+    """(H, W) px of the image the flow values refer to: ff.image_hw when set (a pooled field), else flow_hw."""
+    hw = getattr(ff, "image_hw", None)
+    if hw is None:
+        return flow_hw
+    try:
+        h, w = int(hw[0]), int(hw[1])
+    except (TypeError, ValueError, IndexError):
+        raise BadFlow(f"bad image_hw {hw!r}") from None
+    if h < flow_hw[0] or w < flow_hw[1]:
+        raise BadFlow(f"image_hw {h}x{w} is smaller than the flow grid {flow_hw[0]}x{flow_hw[1]}")
+    return h, w
 
 
 def _clean_unc(unc: object, hw: tuple[int, int], ghw: tuple[int, int],
