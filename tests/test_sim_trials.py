@@ -13,7 +13,7 @@ import pytest
 from efn_pilot.sim.autopilot import SimArduCopter, free_udp_port
 from efn_pilot.sim.camera_only import CameraOnlySource
 from efn_pilot.sim.dynamics import QuadDynamics
-from efn_pilot.sim.trials import DetectionStats, iou, main, predicted_mask, summarise
+from efn_pilot.sim.trials import DetectionStats, grid_epe_px, iou, main, predicted_mask, summarise
 from efn_pilot.types import ConfigError
 
 SMOKE = ["--trials", "2", "--seed", "0", "--backend", "gt", "--width", "160", "--height", "128", "--time-limit", "3"]
@@ -34,6 +34,7 @@ def test_smoke_two_trials_write_a_report_with_the_paper_metrics(scenario: str, t
         assert t["frames"] > 30 and t["perception_ms"]["n"] == t["frames"] - 1
         assert t["success"] or t["collided"] or t["timed_out"]
         assert t["min_clearance_m"] is not None and math.isfinite(t["min_clearance_m"])
+        assert t["flow_epe_px"]["n"] > 0 and t["flow_epe_px"]["mean"] < 1e-3  # gt flow scored against itself
     if scenario == "static":
         assert all(t["path_length_m"] > 0.3 for t in data["trials"])  # it flew forward on its own commands
     if scenario == "dodge":
@@ -110,3 +111,17 @@ def test_camera_only_renders_from_a_real_autopilot_pose_over_mavlink() -> None:
 def test_camera_only_needs_a_mavlink_url() -> None:
     with pytest.raises(ConfigError, match="--mavlink"):
         main(["--scenario", "static", "--camera-only"])
+
+
+def test_grid_epe_pools_the_exact_flow_onto_the_estimate_grid() -> None:
+    gt = np.zeros((40, 60, 2), np.float32)
+    gt[..., 0] = 2.0
+    valid = np.ones((40, 60), bool)
+    valid[:4, :6] = False  # grid cell (0, 0) covers these 4x6 px: not fully valid, skipped
+    est = np.zeros((10, 10, 2), np.float32)
+    est[..., 0] = 2.0
+    est[0, 0] = (100.0, 0.0)  # the skipped cell: would dominate the mean if counted
+    est[5, 5] = (2.0, 3.0)
+    assert grid_epe_px(est, gt, valid) == pytest.approx(3.0 / 99)
+    assert grid_epe_px(est, gt, np.zeros_like(valid)) is None
+    assert grid_epe_px(gt, gt, None) == 0.0

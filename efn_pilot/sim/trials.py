@@ -39,6 +39,7 @@ class TimedPerception:
         self.latencies_ms: list[float] = []
         self.last_true_mask: Optional[np.ndarray] = None
         self.calls = 0
+        self.epe_px: list[float] = []  # per frame: flow error against the simulator's exact flow (see grid_epe_px)
 
     @property
     def estimator(self) -> Any:
@@ -54,7 +55,31 @@ class TimedPerception:
         self.latencies_ms.append((self.timer() - t0) * 1e3)
         self.last_true_mask = prev.meta.get("true_mask")  # forward flow lives on the earlier frame's pixels
         self.calls += 1
+        gt = cur.meta.get("gt_flow")
+        if gt is not None and getattr(out, "flow", None) is not None:
+            e = grid_epe_px(out.flow, gt, cur.meta.get("gt_valid"))
+            if e is not None:
+                self.epe_px.append(e)
         return out
+
+
+def grid_epe_px(flow_px: np.ndarray, gt_px: np.ndarray, gt_valid: Optional[np.ndarray]) -> Optional[float]:
+    """Mean end-point error (image px) of a flow array on its own grid against the exact (H,W,2) flow.
+
+    The exact flow is box-averaged onto the estimate's grid (the daemon's perception hands the behaviours a
+    pooled field), counting only grid cells whose pixels are all valid; None when no cell is.
+    Why here: it says how much of a trial's outcome is the flow's error, in the domain the vehicle flies in."""
+    gh, gw = flow_px.shape[:2]
+    gt = np.nan_to_num(np.asarray(gt_px, np.float32))
+    ok = np.ones(gt.shape[:2], np.float32) if gt_valid is None else np.asarray(gt_valid, np.float32)
+    if gt.shape[:2] != (gh, gw):
+        gt = cv2.resize(gt, (gw, gh), interpolation=cv2.INTER_AREA)
+        ok = cv2.resize(ok, (gw, gh), interpolation=cv2.INTER_AREA)
+    cells = ok > 0.999
+    if not cells.any():
+        return None
+    err = np.linalg.norm(np.asarray(flow_px, np.float32) - gt, axis=-1)[cells]
+    return float(err.mean()) if np.isfinite(err).all() else None
 
 
 def predicted_mask(debug: dict, shape: tuple[int, int]) -> Optional[np.ndarray]:
@@ -168,6 +193,8 @@ def run_trial(cfg: Any, scenario: str, seed: int, perception: Perception, video:
         "detection": {"visible_frames": det.visible, "predictions": det.predicted, "hits": det.hits,
                       "dr": det.hits / det.predicted if det.predicted else None,
                       "mean_iou": float(np.mean(det.ious)) if det.ious else None},
+        "flow_epe_px": {"n": len(timed.epe_px), "p50": _pctl(timed.epe_px, 50),
+                        "mean": float(np.mean(timed.epe_px)) if timed.epe_px else None},
         "perception_ms": {"n": len(timed.latencies_ms), "p50": _pctl(timed.latencies_ms, 50),
                           "p99": _pctl(timed.latencies_ms, 99), "mean": float(np.mean(timed.latencies_ms)) if timed.latencies_ms else None},
         "sent_setpoints": res.sent_setpoints, "holds": res.holds, "faults": res.faults,
@@ -184,6 +211,7 @@ def summarise(records: list[dict[str, Any]]) -> dict[str, Any]:
     hits = sum(r["detection"]["hits"] for r in records)
     clear = [r["min_clearance_m"] for r in records if r["min_clearance_m"] is not None]
     lat = [r["perception_ms"]["p50"] for r in records if r["perception_ms"]["p50"] is not None]
+    epe = [r["flow_epe_px"]["mean"] for r in records if (r.get("flow_epe_px") or {}).get("mean") is not None]
     return _clean({
         "trials": n, "successes": len(ok), "sr": len(ok) / n if n else None,
         "pli": float(np.mean(plis)) if plis else None, "dr": hits / preds if preds else None,
@@ -191,6 +219,7 @@ def summarise(records: list[dict[str, Any]]) -> dict[str, Any]:
         "timeouts": sum(1 for r in records if r["timed_out"]),
         "min_clearance_m": min(clear) if clear else None, "mean_min_clearance_m": float(np.mean(clear)) if clear else None,
         "perception_ms_p50": float(np.median(lat)) if lat else None,
+        "flow_epe_px_mean": float(np.mean(epe)) if epe else None,
     })
 
 
@@ -209,7 +238,7 @@ def results_table(records: list[dict[str, Any]], summary: dict[str, Any]) -> str
     lines.append("-" * len(head))
     lines.append(f"SR {_fmt(s['sr'])} ({s['successes']}/{s['trials']})  PLI {_fmt(s['pli'])}  DR {_fmt(s['dr'])} "
                  f"({s['detections']} detections)  collisions {s['collisions']}  min clearance {_fmt(s['min_clearance_m'])} m  "
-                 f"perception p50 {_fmt(s['perception_ms_p50'], '.1f')} ms")
+                 f"perception p50 {_fmt(s['perception_ms_p50'], '.1f')} ms  flow EPE {_fmt(s.get('flow_epe_px_mean'))} px")
     return "\n".join(lines)
 
 
