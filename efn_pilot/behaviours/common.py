@@ -38,6 +38,7 @@ class CleanFlow:
     scale_xy: tuple[float, float] = (1.0, 1.0)
     input_intrinsics: Intrinsics | None = None
     input_hw: tuple[int, int] | None = None
+    all_valid: bool = False  # True when every grid px is valid (lets statistics skip their masks)
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -70,6 +71,23 @@ def _area(a: np.ndarray, gh: int, gw: int) -> np.ndarray:
     return cv2.resize(a, (gw, gh), interpolation=cv2.INTER_AREA)
 
 
+_SQRT2_UP = 1.415  # sqrt(2) rounded up with margin for float32 rounding of the scaled values and of hypot
+
+
+def _scale_xy(grid: np.ndarray, kx: np.float32, ky: np.float32, in_place: bool) -> np.ndarray:
+    """(h,w,2) float32 * (kx, ky) per channel; a new C-contiguous array unless in_place.
+
+    Same float32 products as grid * np.array([kx, ky]), but broadcasting over a last axis of 2 costs ~15x a
+    scalar multiply, so equal factors (the usual integer pooling) take one scalar multiply.
+    """
+    out = grid if in_place else np.empty(grid.shape, np.float32)
+    if kx == ky:
+        return np.multiply(grid, kx, out=out)
+    np.multiply(grid[..., 0], kx, out=out[..., 0])
+    np.multiply(grid[..., 1], ky, out=out[..., 1])
+    return out
+
+
 def clean_flow(ff: FlowField, max_flow_px: float, min_valid_frac: float,
                grid_width_px: int = GRID_WIDTH_PX) -> CleanFlow:
     """FlowField (H,W,2) px -> CleanFlow on the working grid: NaN/inf -> invalid, |flow| clipped. Raises BadFlow."""
@@ -96,10 +114,14 @@ def clean_flow(ff: FlowField, max_flow_px: float, min_valid_frac: float,
         with np.errstate(over="ignore", invalid="ignore"):
             f32 = flow.astype(np.float32)
     grid = _area(f32, gh, gw)
-    if grid is flow:
-        grid = grid.copy()
-    if np.isfinite(grid).all():  # fast path: a finite box average means every input value was finite
+    # min/max propagate NaN and show +-inf: both finite <=> every value finite (cheaper than isfinite().all())
+    lo, hi = float(grid.min()), float(grid.max())
+    finite = math.isfinite(lo) and math.isfinite(hi)
+    kx, ky = np.float32(1.0 / sx), np.float32(1.0 / sy)
+    if finite:  # fast path: a finite box average means every input value was finite
         valid = np.ones((gh, gw), bool)
+        all_valid = True
+        grid = _scale_xy(grid, kx, ky, in_place=grid is not flow)
     else:
         ok = np.isfinite(f32).all(axis=-1)
         frac = float(ok.mean())
@@ -108,18 +130,23 @@ def clean_flow(ff: FlowField, max_flow_px: float, min_valid_frac: float,
         f32 = np.where(ok[..., None], f32, np.float32(0.0))
         cover = _area(ok.astype(np.float32), gh, gw)
         valid = cover >= 0.5
+        all_valid = bool(valid.all())
         grid = _area(f32, gh, gw) / np.maximum(cover, 1e-6)[..., None]
         grid[~valid] = 0.0
-    grid *= np.array([1.0 / sx, 1.0 / sy], np.float32)
+        grid = _scale_xy(grid, kx, ky, in_place=True)
     limit = max_flow_px / (0.5 * (sx + sy))
-    mag = np.hypot(grid[..., 0], grid[..., 1])
-    over = mag > limit
-    if over.any():
-        grid[over] *= (limit / mag[over])[:, None]
+    # |(u, v)| <= sqrt(2) * max(|u|, |v|): when even that bound is under the limit nothing is clipped, so the
+    # magnitude (a slow per-element libm hypot) is only computed when some vector may be over it
+    if not (finite and max(-lo, hi) * float(max(kx, ky)) * _SQRT2_UP <= limit):
+        mag = np.hypot(grid[..., 0], grid[..., 1])
+        over = mag > limit
+        if over.any():
+            grid[over] *= (limit / mag[over])[:, None]
     unc = _clean_unc(getattr(ff, "uncertainty", None), (fh, fw), (gh, gw), (sx, sy))
     ts = _finite_float(getattr(ff, "timestamp_s", None))
     g_intr = Intrinsics(in_intr.fx / sx, in_intr.fy / sy, (in_intr.cx + 0.5) / sx - 0.5, (in_intr.cy + 0.5) / sy - 0.5)
-    return CleanFlow(grid, valid, unc, dt, ts if ts is not None else float("nan"), g_intr, (sx, sy), in_intr, (h, w))
+    return CleanFlow(grid, valid, unc, dt, ts if ts is not None else float("nan"), g_intr, (sx, sy), in_intr, (h, w),
+                     all_valid)
 
 
 def _image_hw(ff: FlowField, flow_hw: tuple[int, int]) -> tuple[int, int]:
@@ -144,8 +171,10 @@ def _clean_unc(unc: object, hw: tuple[int, int], ghw: tuple[int, int],
     with np.errstate(over="ignore", invalid="ignore"):
         g = _area(unc.astype(np.float32, copy=False), *ghw)
         k = np.float32(2.0 / (scale_xy[0] + scale_xy[1]))
-        u = np.hypot(g[..., 0], g[..., 1]) * k if g.ndim == 3 else np.abs(g) * k
-    if not np.isfinite(u).all():
+        u = np.hypot(g[..., 0], g[..., 1]) if g.ndim == 3 else np.abs(g)
+        u *= k
+    # u >= 0 or NaN, so its max is finite exactly when every value is
+    if not math.isfinite(float(u.max())):
         u[~np.isfinite(u)] = np.inf
     return u
 
@@ -163,53 +192,96 @@ def confidence_weights(unc_px: np.ndarray | None, valid: np.ndarray, scale_px: f
     w = valid.astype(np.float32)
     if unc_px is not None:
         with np.errstate(over="ignore", invalid="ignore"):
-            w = w / (1.0 + np.square(unc_px / max(scale_px, 1e-6)))
-        w = np.nan_to_num(w, nan=0.0, posinf=0.0)
+            d = np.divide(unc_px, max(scale_px, 1e-6))
+            np.square(d, out=d)
+            np.add(d, 1.0, out=d)
+            w = np.divide(w, d, out=d)
+        # the clean uncertainty (>= 0, never NaN) gives weights in [0, 1]: skip nan_to_num's full-grid passes
+        if not (math.isfinite(float(w.min())) and math.isfinite(float(w.max()))):
+            w = np.nan_to_num(w, nan=0.0, posinf=0.0)
     return w
 
 
-def pool_grid(values: np.ndarray, weights: np.ndarray, rows: int, cols: int) -> tuple[np.ndarray, np.ndarray]:
-    """(H,W) values, (H,W) weights -> ((rows,cols) weighted means, (rows,cols) weight fraction per cell)."""
-    h, w = values.shape
+@dataclass(frozen=True)
+class PoolEdges:
+    """Cell layout of pool_grid for one (H,W,rows,cols): reduceat start indices and px per cell."""
+
+    row_starts: np.ndarray
+    col_starts: np.ndarray
+    counts: np.ndarray  # (rows,cols) float32
+
+
+def pool_edges(h: int, w: int, rows: int, cols: int) -> PoolEdges:
+    """The (constant per shape) cell layout of pool_grid; cache it per shape to skip linspace per frame."""
     rows, cols = max(1, min(rows, h)), max(1, min(cols, w))
     re = np.linspace(0, h, rows + 1).astype(int)[:-1]
     ce = np.linspace(0, w, cols + 1).astype(int)[:-1]
+    counts = np.add.reduceat(np.add.reduceat(np.ones((h, w), np.float32), re, axis=0), ce, axis=1)
+    return PoolEdges(re, ce, counts)
+
+
+def pool_grid(values: np.ndarray, weights: np.ndarray, rows: int, cols: int,
+              edges: PoolEdges | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """(H,W) values, (H,W) weights -> ((rows,cols) weighted means, (rows,cols) weight fraction per cell).
+
+    edges: pool_edges(H, W, rows, cols), precomputed (must match the shape; None computes it).
+    """
+    h, w = values.shape
+    e = pool_edges(h, w, rows, cols) if edges is None else edges
+    re, ce = e.row_starts, e.col_starts
     sw = np.add.reduceat(np.add.reduceat(weights, re, axis=0), ce, axis=1)
     svw = np.add.reduceat(np.add.reduceat(values * weights, re, axis=0), ce, axis=1)
-    counts = np.add.reduceat(np.add.reduceat(np.ones_like(weights), re, axis=0), ce, axis=1)
+    counts = e.counts if e.counts.dtype == weights.dtype else e.counts.astype(weights.dtype)
     means = np.where(sw > 1e-9, svw / np.maximum(sw, 1e-9), 0.0)
-    return means.astype(np.float32), (sw / counts).astype(np.float32)
+    return means.astype(np.float32, copy=False), (sw / counts).astype(np.float32, copy=False)
 
 
-def median_divergence(flow_px: np.ndarray, valid: np.ndarray, stride: int = 2) -> float:
-    """(H,W,2) px -> median du/dx + dv/dy (per frame; 2/TTC in frames for a frontal wall) on a stride grid."""
+def median_divergence(flow_px: np.ndarray, valid: np.ndarray, stride: int = 2, all_valid: bool = False) -> float:
+    """(H,W,2) px -> median du/dx + dv/dy (per frame; 2/TTC in frames for a frontal wall) on a stride grid.
+
+    all_valid: every px is valid (CleanFlow.all_valid), so the neighbour mask is skipped.
+    """
     f, ok = flow_px[::stride, ::stride], valid[::stride, ::stride]
     if min(ok.shape) < 3:
         return 0.0
     # central differences at interior points whose four neighbours are valid (np.gradient's interior, no copies)
     div = (f[1:-1, 2:, 0] - f[1:-1, :-2, 0] + f[2:, 1:-1, 1] - f[:-2, 1:-1, 1]) * np.float32(0.5 / stride)
+    if all_valid:
+        return median_inplace(div.reshape(-1))
     m = ok[1:-1, 1:-1] & ok[1:-1, 2:] & ok[1:-1, :-2] & ok[2:, 1:-1] & ok[:-2, 1:-1]
-    return fast_median(div[m]) if m.any() else 0.0
+    return median_inplace(div[m]) if m.any() else 0.0
 
 
-def sub_median(values: np.ndarray, mask: np.ndarray, stride: int = 2) -> float:
-    """Median of values[mask] over a stride x stride subsample (robust statistics need not see every px)."""
-    v, m = values[::stride, ::stride], mask[::stride, ::stride]
+def sub_median(values: np.ndarray, mask: np.ndarray | None, stride: int = 2) -> float:
+    """Median of values[mask] over a stride x stride subsample (robust statistics need not see every px).
+
+    mask None: every px (the same as an all-True mask, without building or indexing one).
+    """
+    v = values[::stride, ::stride]
+    if mask is None:
+        return median_inplace(v.flatten())  # flatten always copies, so partitioning it in place is safe
+    m = mask[::stride, ::stride]
     if not m.any():
         v, m = values, mask
-    return fast_median(v[m]) if m.any() else 0.0
+    return median_inplace(v[m]) if m.any() else 0.0
 
 
 def fast_median(a: np.ndarray) -> float:
     """Median of a 1-D array by one partition (np.median's overhead dominates on the working grid's sizes)."""
+    return median_inplace(np.array(a, copy=True))
+
+
+def median_inplace(a: np.ndarray) -> float:
+    """fast_median of a 1-D array the caller owns (a fresh copy): partitions it in place instead of copying it."""
     n = a.size
     if n == 0:
         return 0.0
     k = n // 2
+    a.partition(k)
     if n % 2:
-        return float(np.partition(a, k)[k])
-    part = np.partition(a, (k - 1, k))
-    return 0.5 * (float(part[k - 1]) + float(part[k]))
+        return float(a[k])
+    # a[:k] holds the k smallest values, so the (k-1)-th is their max: one partition instead of two
+    return 0.5 * (float(a[:k].max()) + float(a[k]))
 
 
 def perception_latency_s(cf: CleanFlow, now_s: float) -> float:

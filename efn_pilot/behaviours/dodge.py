@@ -68,27 +68,43 @@ class Obstacle:
     area_frac: float
 
 
+def _residual_px_s(flow_px: np.ndarray, bg0: np.float32, bg1: np.float32, dt_s: float) -> np.ndarray:
+    """(h,w,2) flow px/frame minus the background (bg0, bg1) px/frame, per second -> new (h,w,2) float32.
+
+    The same values as (flow_px - np.array([bg0, bg1])) / dt_s, channel by channel: broadcasting a (2,)
+    vector over the last axis runs a length-2 inner loop per px and costs several times as much.
+    """
+    out = np.empty(flow_px.shape, np.result_type(flow_px, bg0))
+    np.subtract(flow_px[..., 0], bg0, out=out[..., 0])
+    np.subtract(flow_px[..., 1], bg1, out=out[..., 1])
+    out /= dt_s
+    return out
+
+
 def detect_obstacle(cf: CleanFlow, flow_px: np.ndarray, params: DodgeParams) -> Obstacle | None:
     """(h,w,2) grid px flow -> the largest connected region moving against the median background, or None."""
-    ok = cf.valid
-    bg = np.array([sub_median(flow_px[..., 0], ok), sub_median(flow_px[..., 1], ok)], np.float32)
-    resid = (flow_px - bg) / cf.dt_s  # grid px/s
+    ok = None if cf.all_valid else cf.valid  # None: every px valid (the medians skip the mask)
+    bg0, bg1 = sub_median(flow_px[..., 0], ok), sub_median(flow_px[..., 1], ok)
+    resid = _residual_px_s(flow_px, np.float32(bg0), np.float32(bg1), cf.dt_s)  # grid px/s
     rmag = np.hypot(resid[..., 0], resid[..., 1])
     mad = sub_median(rmag, ok)
     thr0 = max(cf.px(params.residual_min_px_s), params.residual_mad_k * mad)
     if params.use_uncertainty and cf.unc_px is not None:
         thr = np.where(cf.unc_px > cf.px(params.uncertainty_hi_px), np.float32(thr0 * params.uncertainty_relax),
                        np.float32(thr0))
-        mask = (rmag > thr) & ok
+        mask = rmag > thr
     else:
-        mask = (rmag > thr0) & ok
-    if not mask.any():
+        mask = rmag > thr0
+    if ok is not None:
+        mask &= ok
+    h, w = mask.shape
+    # no region can be larger than all mask px together: below the smallest area, skip the labelling
+    if not mask.any() or float(np.count_nonzero(mask)) / (h * w) < params.min_area_frac:
         return None
-    n, labels, stats, cents = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
+    n, labels, stats, cents = cv2.connectedComponentsWithStats(mask.view(np.uint8), connectivity=8)
     if n <= 1:
         return None
     i = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
-    h, w = mask.shape
     area = float(stats[i, cv2.CC_STAT_AREA]) / (h * w)
     if not (params.min_area_frac <= area <= params.max_area_frac):
         return None

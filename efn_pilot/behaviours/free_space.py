@@ -17,8 +17,8 @@ import numpy as np
 from ..flow import FlowField
 from ..params_schema import param
 from ..types import Command, VehicleState
-from .common import (BadFlow, SlewFilter, clean_flow, confidence_weights, median_divergence,
-                     perception_latency_s, pool_grid, safe_command, state_or_default, sub_median)
+from .common import (BadFlow, PoolEdges, SlewFilter, clean_flow, confidence_weights, median_divergence,
+                     perception_latency_s, pool_edges, pool_grid, safe_command, state_or_default, sub_median)
 from .derotation import Derotator
 from .governor import LatencyGovernor
 
@@ -60,6 +60,22 @@ class FreeSpaceParams:
     command_validity_s: float = param(0.3, "validity of each command", "s", 0.02, 3.0)
 
 
+_SMOOTH3 = np.array([0.25, 0.5, 0.25])  # read-only constant: the column cost smoothing kernel
+_SMOOTH3.flags.writeable = False
+
+
+def _smooth3(a: np.ndarray) -> np.ndarray:
+    """(n,) -> (n,) float64 [0.25, 0.5, 0.25] smoothing with edge padding.
+
+    np.convolve(np.pad(a, 1, mode="edge"), kernel, "valid") with the edge pad written directly: np.pad's
+    generality costs more than the rest of the column arithmetic; the convolution itself is unchanged.
+    """
+    padded = np.empty(a.shape[0] + 2, np.float64)
+    padded[1:-1] = a
+    padded[0], padded[-1] = a[0], a[-1]
+    return np.convolve(padded, _SMOOTH3, mode="valid")
+
+
 class FreeSpaceBehaviour:
     """FlowField + VehicleState -> body velocity (vx forward, vy lateral) and yaw rate."""
 
@@ -74,6 +90,10 @@ class FreeSpaceBehaviour:
         self._vx = SlewFilter(p.smoothing_tau_s, 2.0 * max(p.cruise_speed_m_s, 0.5))
         self._radius_key: tuple | None = None
         self._inv_radius = np.ones((1, 1), np.float32)
+        self._edges_key: tuple | None = None
+        self._edges: PoolEdges | None = None
+        self._columns_key: tuple | None = None
+        self._columns: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self.debug: dict = {}
 
     def reset(self) -> None:
@@ -96,8 +116,31 @@ class FreeSpaceBehaviour:
             self._inv_radius = 1.0 / np.maximum(np.sqrt(x * x + y * y), self.params.eccentricity_min)
             self._radius_key = key
         # flow in px -> normalised image units, per second, over eccentricity
-        fn = np.hypot(flow_px[..., 0] / intr.fx, flow_px[..., 1] / intr.fy)
-        return (fn * (self._inv_radius / dt_s)).astype(np.float32)
+        if intr.fx == intr.fy:  # square px: one division of the whole block instead of two strided ones
+            q = flow_px / intr.fx
+            fn = np.hypot(q[..., 0], q[..., 1])
+        else:
+            fn = np.hypot(flow_px[..., 0] / intr.fx, flow_px[..., 1] / intr.fy)
+        return (fn * (self._inv_radius / dt_s)).astype(np.float32, copy=False)
+
+    def _pool_edges(self, h: int, w: int) -> PoolEdges:
+        """pool_grid's cell layout for an (h,w) band, cached while the band's shape holds."""
+        key = (h, w, self.params.grid_rows, self.params.grid_cols)
+        if key != self._edges_key or self._edges is None:
+            self._edges, self._edges_key = pool_edges(*key), key
+        return self._edges
+
+    def _column_consts(self, w: int, cols: int, cx: float, fx: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Per-column constants for (grid width, columns, intrinsics), cached: centres (grid px), bearings (rad)
+        and goal cost goal_weight * |bearing - goal|; they only change with the input size or intrinsics."""
+        key = (w, cols, cx, fx)
+        if key != self._columns_key or self._columns is None:
+            p = self.params
+            col_x = (np.arange(cols) + 0.5) * (w / cols) - 0.5  # column centres, grid pixel coordinates
+            bearing = np.arctan((col_x - cx) / fx)
+            self._columns = col_x, bearing, p.goal_weight * np.abs(bearing - p.goal_bearing_rad)
+            self._columns_key = key
+        return self._columns
 
     def foe(self, state: VehicleState) -> tuple[float, float]:
         """Focus of expansion (normalised image x right, y down) from velocity telemetry; (0, 0) without it."""
@@ -138,27 +181,30 @@ class FreeSpaceBehaviour:
         r1 = max(r0 + 1, int(round(max(p.band_bottom_frac, p.band_top_frac) * h)))
         foe = self.foe(state)
         near = self.nearness_1_s(flow_t[r0:r1], cf.dt_s, cf.intrinsics, r0, foe)
-        weights = confidence_weights(cf.unc_px[r0:r1] if p.use_uncertainty and cf.unc_px is not None else None,
-                                     cf.valid[r0:r1], cf.px(p.uncertainty_scale_px))
-        cells, cell_w = pool_grid(near, weights, p.grid_rows, p.grid_cols)
+        unc = cf.unc_px[r0:r1] if p.use_uncertainty and cf.unc_px is not None else None
+        valid = cf.valid[r0:r1]
+        weights = confidence_weights(unc, valid, cf.px(p.uncertainty_scale_px))
+        cells, cell_w = pool_grid(near, weights, p.grid_rows, p.grid_cols, self._pool_edges(*near.shape))
         blocked = cell_w < p.min_cell_weight
         col_near = np.where(blocked, np.inf, cells).max(axis=0)  # a column is as near as its nearest cell
-        finite_near = col_near[np.isfinite(col_near)]
+        known = np.isfinite(col_near)
+        finite_near = col_near[known]
         ref = max(p.nearness_ref_1_s, float(finite_near.max()) if finite_near.size else 0.0)
-        col_cost_near = np.where(np.isfinite(col_near), col_near / ref, 2.0)
+        col_cost_near = np.where(known, col_near / ref, 2.0)
         cols = col_cost_near.shape[0]
-        col_x = (np.arange(cols) + 0.5) * (w / cols) - 0.5  # column centres, grid pixel coordinates
-        bearing = np.arctan((col_x - cf.intrinsics.cx) / cf.intrinsics.fx)
-        smoothed = np.convolve(np.pad(col_cost_near, 1, mode="edge"), [0.25, 0.5, 0.25], mode="valid")
-        cost = smoothed + p.goal_weight * np.abs(bearing - p.goal_bearing_rad)
+        col_x, bearing, goal_cost = self._column_consts(w, cols, cf.intrinsics.cx, cf.intrinsics.fx)
+        cost = _smooth3(col_cost_near) + goal_cost
         best = int(np.argmin(cost))
         target = float(bearing[best])
         if abs(target) < p.deadband_rad:
             target = 0.0
-        # looming: the whole view approaches -> slow down
-        ok = cf.valid[r0:r1] & (weights > 0)
+        # looming: the whole view approaches -> slow down (valid & (weights > 0); None: every px)
+        if unc is None:  # weights are the valid mask itself
+            ok = None if cf.all_valid else valid
+        else:
+            ok = weights > 0 if cf.all_valid else valid & (weights > 0)
         loom_near = sub_median(near, ok)
-        loom_div = 0.5 * median_divergence(flow_t, cf.valid) / cf.dt_s
+        loom_div = 0.5 * median_divergence(flow_t, cf.valid, all_valid=cf.all_valid) / cf.dt_s
         loom = max(loom_near, loom_div, 0.0)
         span = max(p.loom_stop_1_s - p.loom_slow_1_s, 1e-6)
         loom_factor = min(max((p.loom_stop_1_s - loom) / span, 0.0), 1.0)

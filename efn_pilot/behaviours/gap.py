@@ -112,26 +112,47 @@ class GapDetection:
     wall_flow_px: tuple[float, float]
 
 
-def wall_flow_px(cf: CleanFlow, flow_px: np.ndarray) -> tuple[float, float, float]:
-    """Median flow vector (grid px/frame) and median magnitude (grid px/s) over valid px: the wall dominates."""
+def wall_flow_px(cf: CleanFlow, flow_px: np.ndarray, mag: np.ndarray | None = None) -> tuple[float, float, float]:
+    """Median flow vector (grid px/frame) and median magnitude (grid px/s) over valid px: the wall dominates.
+
+    mag: np.hypot of flow_px's channels when the caller has it (only its stride-2 subsample is used).
+    """
     ok = cf.valid
-    if not ok.any():
+    if not cf.all_valid and not ok.any():
         return 0.0, 0.0, 0.0
-    mag = np.hypot(flow_px[::2, ::2, 0], flow_px[::2, ::2, 1])
-    return (sub_median(flow_px[..., 0], ok), sub_median(flow_px[..., 1], ok),
-            sub_median(mag, ok[::2, ::2], 1) / cf.dt_s)
+    mag2 = np.hypot(flow_px[::2, ::2, 0], flow_px[::2, ::2, 1]) if mag is None else mag[::2, ::2]
+    m = None if cf.all_valid else ok  # None: every px valid (the medians skip the mask)
+    return (sub_median(flow_px[..., 0], m), sub_median(flow_px[..., 1], m),
+            sub_median(mag2, None if m is None else m[::2, ::2], 1) / cf.dt_s)
+
+
+def _ratio_and_wall(cf: CleanFlow, flow_px: np.ndarray,
+                    params: GapParams) -> tuple[np.ndarray | None, tuple[float, float, float]]:
+    """flow_ratio_map's ratio map (None without parallax) and the wall stats, which are returned either way."""
+    mag = np.hypot(flow_px[..., 0], flow_px[..., 1])  # full grid first: the wall stats use its subsample
+    wall = wall_flow_px(cf, flow_px, mag)
+    if wall[2] < params.min_parallax_rad_s * cf.intrinsics.fx:
+        return None, wall
+    mag = mag.astype(np.float32, copy=False)
+    k = int(round(params.blur_px / cf.scale)) | 1
+    if k > 1:
+        mag = cv2.blur(mag, (k, k))
+    mag *= np.float32(1.0 / (wall[2] * cf.dt_s))  # mag is this function's own array
+    return mag, wall
 
 
 def flow_ratio_map(cf: CleanFlow, flow_px: np.ndarray, params: GapParams) -> tuple[np.ndarray, tuple] | None:
     """(h,w,2) grid translational flow -> ((h,w) float32 |flow| / wall's median |flow|, wall stats) or None (no parallax)."""
-    wall = wall_flow_px(cf, flow_px)
-    if wall[2] < params.min_parallax_rad_s * cf.intrinsics.fx:
-        return None
-    mag = np.hypot(flow_px[..., 0], flow_px[..., 1]).astype(np.float32)
-    k = int(round(params.blur_px / cf.scale)) | 1
-    if k > 1:
-        mag = cv2.blur(mag, (k, k))
-    return mag * np.float32(1.0 / (wall[2] * cf.dt_s)), wall
+    ratio, wall = _ratio_and_wall(cf, flow_px, params)
+    return None if ratio is None else (ratio, wall)
+
+
+def _zero_border_u8(mask: np.ndarray) -> np.ndarray:
+    """(h,w) bool -> (h+2,w+2) uint8 0/1 with a zero border: np.pad(mask, 1).astype(np.uint8) without np.pad's
+    per-call overhead (the border makes the distance transform measure to the image edge too)."""
+    out = np.zeros((mask.shape[0] + 2, mask.shape[1] + 2), np.uint8)
+    out[1:-1, 1:-1] = mask
+    return out
 
 
 def detect_gap(cf: CleanFlow, flow_px: np.ndarray, params: GapParams,
@@ -148,11 +169,12 @@ def detect_gap(cf: CleanFlow, flow_px: np.ndarray, params: GapParams,
         ratio, wall = (found[0] if ratio is None else ratio), found[1]
     wx, wy, _ = wall
     r = ratio
-    ok_px = cf.valid
+    low = r < max(params.gap_extent_ratio, params.gap_flow_ratio)
+    if not cf.all_valid:
+        low &= cf.valid
     if params.use_uncertainty and cf.unc_px is not None:
-        ok_px = ok_px & (cf.unc_px <= cf.px(params.uncertainty_max_px))
-    low = (r < max(params.gap_extent_ratio, params.gap_flow_ratio)) & ok_px
-    n, labels, stats, _ = cv2.connectedComponentsWithStats(low.astype(np.uint8), connectivity=4)
+        low &= cf.unc_px <= cf.px(params.uncertainty_max_px)
+    n, labels, stats, _ = cv2.connectedComponentsWithStats(low.view(np.uint8), connectivity=4)
     h, w = low.shape
     if n <= 1:
         return None
@@ -167,18 +189,21 @@ def detect_gap(cf: CleanFlow, flow_px: np.ndarray, params: GapParams,
         return None
     best = 1 + int(np.argmax(np.where(ok, st[:, cv2.CC_STAT_AREA], -1)))
     mask = labels == best
-    dist = cv2.distanceTransform(np.pad(mask, 1).astype(np.uint8), cv2.DIST_L2, 5)[1:-1, 1:-1]
-    iy, ix = np.unravel_index(int(np.argmax(dist)), dist.shape)
-    clearance = float(dist[iy, ix])
+    dist = cv2.distanceTransform(_zero_border_u8(mask), cv2.DIST_L2, 5)[1:-1, 1:-1]
+    # the distance is 0 outside the region, so its maximum and plateau lie in the region's bbox: search there
+    x, y, bw, bh, _ = (int(v) for v in stats[best])
+    box = (slice(y, y + bh), slice(x, x + bw))
+    d, m = dist[box], mask[box]
+    by, bx = np.unravel_index(int(np.argmax(d)), d.shape)  # row-major first maximum, as over the whole grid
+    iy, ix = by + y, bx + x
+    clearance = float(d[by, bx])
     if clearance * cf.scale < params.min_clearance_px:
         return None
     # centre of the plateau of maximal clearance (a symmetric hole has a ridge, not one pixel)
-    top = dist >= clearance - 0.5
-    ys, xs = np.nonzero(top & mask)
-    sx, sy = float(xs.mean()), float(ys.mean())
+    ys, xs = np.nonzero((d >= clearance - 0.5) & m)
+    sx, sy = float((xs + x).mean()), float((ys + y).mean())
     if not mask[int(round(sy)), int(round(sx))]:
         sx, sy = float(ix), float(iy)
-    x, y, bw, bh, _ = (int(v) for v in stats[best])
     return GapDetection(mask, cf.to_input_xy(sx, sy), clearance * cf.scale, cf.to_input_bbox(x, y, x + bw, y + bh),
                         (wx * cf.scale_xy[0], wy * cf.scale_xy[1]))
 
@@ -234,19 +259,19 @@ class GapBehaviour:
         v_perp = self._cross_speed_m_s(state)
         usable = self._usable(state, v_perp)
         det = None
+        wall = None  # this frame's wall stats, when computed for detection (reused by the ALIGN events)
         if usable and self.state in (GapState.DETECT, GapState.ALIGN):
-            found = flow_ratio_map(cf, flow_t, p)
-            if found is not None:
-                r = found[0]
+            r, wall = _ratio_and_wall(cf, flow_t, p)
+            if r is not None:
                 if self._ratio is None or self._ratio.shape != r.shape or p.ratio_alpha >= 1.0:
                     self._ratio = r
                 else:
                     self._ratio += np.float32(p.ratio_alpha) * (r - self._ratio)
-                det = detect_gap(cf, flow_t, p, self._ratio, found[1])
+                det = detect_gap(cf, flow_t, p, self._ratio, wall)
         if det is not None and v_perp is not None and v_perp > 0.0:
             z = v_perp * cf.intrinsics.fx * cf.dt_s / max(math.hypot(*det.wall_flow_px) / cf.scale, 1e-6)
             self._wall_m = z if self._wall_m is None else 0.7 * self._wall_m + 0.3 * z
-        events = self._events(cf, flow_t, det, usable, now)
+        events = self._events(cf, flow_t, det, usable, now, wall)
         self._enter(next_state(self.state, events), now)
         cmd = self._command(cf, now)
         self.debug = {
@@ -295,8 +320,11 @@ class GapBehaviour:
         return min(max((self._wall_m + p.traverse_margin_m) / v, p.traverse_s), p.traverse_max_s)
 
     def _events(self, cf: CleanFlow, flow_t: np.ndarray, det: GapDetection | None, usable: bool,
-                now: float) -> set[str]:
-        """The events that hold this frame (only the current state's rows of the table can fire)."""
+                now: float, wall: tuple[float, float, float] | None = None) -> set[str]:
+        """The events that hold this frame (only the current state's rows of the table can fire).
+
+        wall: wall_flow_px(cf, flow_t) when already computed this frame (else computed here if needed).
+        """
         p = self.params
         ev: set[str] = set()
         in_state_s = now - self._entered_s
@@ -317,7 +345,7 @@ class GapBehaviour:
                 self._misses = 0
                 self._safe = self._blend(det.safe_point_px)
             else:
-                wx, wy, wall_px_s = wall_flow_px(cf, flow_t)
+                wx, wy, wall_px_s = wall if wall is not None else wall_flow_px(cf, flow_t)
                 if self._safe is not None:  # the gap moves with the wall
                     self._safe = (self._safe[0] + wx * cf.scale_xy[0], self._safe[1] + wy * cf.scale_xy[1])
                 if usable and wall_px_s >= p.min_parallax_rad_s * cf.intrinsics.fx:
