@@ -225,8 +225,10 @@ def _write_card(path: Path, report: dict, eval_report: Path | None, argv: list[s
             for name, d in ev.get("datasets", {}).items()}}
     training = {"checkpoint": report["checkpoint"], "step": report["step"], "samples": report["samples"],
                 "params": report["params"], "width": report["width"],
-                "data": "procedural FlyingChairs-style pairs (efn_pilot/model/generator.py, seeded), curriculum "
-                        "in params/train.yaml"}
+                "data": "procedural FlyingChairs-style pairs (efn_pilot/model/generator.py, seeded) and, from 102k "
+                        "samples on, rendered 3D parallax pairs of the simulator's scenes (efn_pilot/sim/"
+                        "training_pairs.py via the seeded cache of efn_pilot/model/parallax_cache.py; share "
+                        "parallax_fraction); curriculum of crop size and motion caps in params/train.yaml"}
     write_card(path, measured, training)
 
 
