@@ -136,6 +136,30 @@ def save_checkpoint(path: Path, net: EdgeFlowNet, opt: torch.optim.Optimizer | N
     os.replace(tmp, path)
 
 
+BEST_NAME = "best-fp16.pt"  # in run_dir: the evaluated weights with the lowest summed dev EPE so far
+
+
+def keep_best(run: Path, net: EdgeFlowNet, step: int, samples: int, dev: dict[str, float]) -> bool:
+    """Save fp16 weights as run/best-fp16.pt (+ best.json) when the summed dev EPE beats the stored best.
+
+    Why: the dev EPE of one step fluctuates by +-10-50% from one eval to the next while the data mix changes,
+    and the last checkpoint is not the best one; export takes this file when asked. The dev pairs are only a
+    validation set here; the model is also measured on data that is not in shared/."""
+    if not dev:
+        return False
+    score = float(sum(dev.values()))
+    meta = run / "best.json"
+    if meta.exists():
+        try:
+            if json.loads(meta.read_text()).get("score", float("inf")) <= score:
+                return False
+        except (OSError, ValueError):
+            pass
+    save_checkpoint(run / BEST_NAME, net, None, step, samples, half=True)
+    meta.write_text(json.dumps({"score": score, "step": step, "samples": samples, "dev_epe": dev}))
+    return True
+
+
 def load_network(path: str | Path) -> tuple[EdgeFlowNet, dict]:
     """Build the network from a checkpoint file (fp16 or fp32)."""
     blob = torch.load(path, map_location="cpu", weights_only=False)
@@ -227,6 +251,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
             print(f"eval step {step}: " + " ".join(f"{k} {v:.3f}" for k, v in dev.items()), flush=True)
             log.write(json.dumps({"t": time.time(), "step": step, "samples": samples, "dev_epe": dev}) + "\n")
             log.flush()
+            if keep_best(run, net, step, samples, dev):
+                print(f"best so far (sum of dev EPE {sum(dev.values()):.3f}): {run / BEST_NAME}", flush=True)
         if samples >= cfg.total_samples or (deadline and time.time() > deadline):
             break
     save_checkpoint(local, net, opt, step, samples)
