@@ -159,15 +159,12 @@ class FlowEstimator:
             t1 = self._timer()
             work_hw = (chunker.height, chunker.width)
             pool = out_hw is not None and tuple(out_hw) != work_hw and getattr(self.backend, "can_pool", False)
-            if pool:
-                flow, unc = self.backend.infer_stitched(chunker.batch_shape, fill, chunker.stitch_into,  # type: ignore[attr-defined]
-                                                        work_hw, scale_xy, pool_hw=tuple(out_hw))
-            else:
-                flow, unc = self.backend.infer_stitched(chunker.batch_shape, fill, chunker.stitch_into,  # type: ignore[attr-defined]
-                                                        work_hw, scale_xy)
-                target = tuple(out_hw) if out_hw is not None else (h, w)
-                if flow.shape[:2] != target:
-                    flow, unc = _resize_pair(flow, unc, target, area=out_hw is not None)
+            extra = {"pool_hw": tuple(out_hw)} if pool else {}
+            flow, unc = self.backend.infer_stitched(chunker.batch_shape, fill, chunker.stitch_into,  # type: ignore[attr-defined]
+                                                    work_hw, scale_xy, **extra)
+            target = tuple(out_hw) if out_hw is not None else (h, w)
+            if flow.shape[:2] != target:
+                flow, unc = _resize_pair(flow, unc, target, area=out_hw is not None)
             t3 = self._timer()
             infer_ms = float(getattr(self.backend, "last_invoke_ms", 0.0))
             chunk_ms = (t1 - t0 + t_fill[0]) * 1e3

@@ -114,6 +114,7 @@ class TfliteBackend:
         out_dtype = np.dtype(self._out["dtype"])
         self._lut_decode = (out_dtype.itemsize == 1 and np.issubdtype(out_dtype, np.integer)
                             and (self._out_scale.size == 1 or axis == 3))
+        self._out_signed = out_dtype == np.int8  # the pooled decode averages int8 bytes as offset binary
 
     def _quantise(self, batch_u8: np.ndarray) -> np.ndarray:
         """(B,H,W,6) u8 -> input tensor dtype with the input's (scale, zero_point)."""
@@ -228,7 +229,6 @@ class TfliteBackend:
                 flow = cv2.resize(flow, size, interpolation=cv2.INTER_AREA)
                 unc = cv2.resize(unc, size, interpolation=cv2.INTER_AREA)
             return flow * np.float32([sx, sy]), unc * np.float32([sx, sy])
-
         bufs = self._raw_bufs.get(out_hw)
         if bufs is None:
             bufs = (np.empty(out_hw, np.uint16), np.empty(out_hw, np.uint16))
@@ -257,11 +257,10 @@ class TfliteBackend:
         view = self._interp.tensor(self._out["index"])()  # the output tensor itself: no copy (gone before the next invoke)
         stitch(view.view(np.uint8), buf)
         del view
-        signed = np.dtype(self._out["dtype"]) == np.int8
-        if signed:  # int8 -> offset binary, so that averaging the bytes averages the values
+        if self._out_signed:  # int8 -> offset binary, so that averaging the bytes averages the values
             np.bitwise_xor(buf, np.uint8(0x80), out=buf)
         pooled = cv2.resize(buf, (int(pool_hw[1]), int(pool_hw[0])), interpolation=cv2.INTER_AREA)
-        if signed:
+        if self._out_signed:
             np.bitwise_xor(pooled, np.uint8(0x80), out=pooled)
         lut_flow, lut_unc = self._decode_luts(scale_xy)
         return (cv2.LUT(np.ascontiguousarray(pooled[..., :2]), lut_flow),
