@@ -46,6 +46,9 @@ class PerceptionParams:
     flow_grid_width_px: int = param(120, "flow handed to the behaviours is box-averaged to about this width "
                                     "(an integer reduction, see grid_shape; the behaviours' grid_width_px should "
                                     "match); 0 = full input resolution", unit="px", lo=0, hi=4096)
+    pair_stride: int = param(1, "flow runs from the frame this many frames back to the newest one: a longer "
+                             "parallax baseline (the flow grows with it, the estimator's px error does not) at the "
+                             "same latency; 1 = consecutive frames", unit="frames", lo=1, hi=10)
     dis_preset: str = param("medium", "OpenCV DIS preset when backend is dis (or auto falls back to it)",
                             choices=tuple(DIS_PRESETS))
 

@@ -7,6 +7,7 @@ announced by STATUSTEXT. The grabber and the MAVLink reader are the only other t
 """
 from __future__ import annotations
 
+import collections
 import dataclasses
 import logging
 import math
@@ -109,7 +110,9 @@ class Pilot:
         self.health = HealthMonitor(Thresholds.of(cfg.failsafe, cfg.mavlink), clock, cfg.failsafe.fault_clear_frames)
         self.result = PilotResult()
         self.samples: dict[str, SampleRing] = {s: SampleRing(STATS_WINDOW) for s in STAGES}
-        self.prev: Optional[Frame] = None
+        # the last perception.pair_stride frames: the oldest one is the flow's first frame (a longer parallax
+        # baseline when > 1, at the same latency: the newest frame is always the second one)
+        self.history: collections.deque[Frame] = collections.deque(maxlen=int(cfg.perception.pair_stride))
         self.last_report: HealthReport = self.health.report
         self.last_fault_text = ""
         self.braked = False
@@ -220,9 +223,9 @@ class Pilot:
         if frame is not None:
             self.result.frames += 1
             self.health.frame(frame.timestamp_s)
-            if self.prev is not None:
-                flow, cmd, debug = self._perceive_and_behave(self.prev, frame, ms)
-            self.prev = frame
+            if self.history:
+                flow, cmd, debug = self._perceive_and_behave(self.history[0], frame, ms)
+            self.history.append(frame)
         if self.cfg.mavlink.sitl_arm_takeoff and not self.took_off and self.commander.link_ok():
             self._sitl_takeoff()
         now = self.clock()
@@ -398,6 +401,8 @@ def build_pilot(cfg: Config, clock: Clock | None = None, source: FrameSource | N
         source = open_source(cfg.source, cfg.camera, clock or time.monotonic)
     if clock is None:
         clock = getattr(source, "clock", None) or time.monotonic
+    if hasattr(source, "set_pair_stride"):  # the simulator's exact flow must span the same frames as the estimate
+        source.set_pair_stride(cfg.perception.pair_stride)
     sim_url = getattr(source, "mavlink_url", None)
     if sim_url and cfg.mavlink.url == MavlinkParams().url:
         cfg = cfg.replace(mavlink=dataclasses.replace(cfg.mavlink, url=sim_url))

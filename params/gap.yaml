@@ -1,2 +1,10 @@
 # Mode file: gap (merged after default.yaml)
 mode: gap  # -, one of free_space|gap|dodge: navigation mode
+perception:
+  pair_stride: 3  # frames, 1-10: flow from the frame 3 back (0.1 s at 30 Hz): the gap's parallax is sub-pixel per frame, 3x the baseline lifts it above the int8 network's error
+  overlap_px: 32  # px, 0-128: the gap is usually near the image centre, where the 2x2 chunk seams cross; 32 px of overlap gives the network context there
+  work_width: 416  # px, 0-4096: 2 x (240 - 32): with 32 px overlap the 2x2 chunks stay 176x240, the shipped model's fixed input
+  work_height: 288  # px, 0-4096: 2 x (176 - 32)
+gap:
+  gap_flow_ratio: 0.8  # -, 0.05-0.95: gap core below this x the wall's flow; the network blurs the gap (median ratio there 0.81 vs 0.57 with DIS), 0.8 separates it from the wall (seeds 1-8, 896 frames: 86% of frames find the true gap, 3% a wrong region)
+  gap_extent_ratio: 0.85  # -, 0.05-0.99: gap extent (hysteresis) around a core

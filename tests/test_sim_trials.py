@@ -54,6 +54,16 @@ def test_gap_with_exact_flow_flies_through_the_detected_gap(tmp_path: Path) -> N
     assert t["detection"]["predictions"] > 5 and t["detection"]["dr"] > 0.8
 
 
+def test_gap_with_exact_flow_over_a_three_frame_pair_stride(tmp_path: Path) -> None:
+    """perception.pair_stride 3: the exact flow spans 3 frames, derotation and safe-point tracking follow it."""
+    report = tmp_path / "gap3.json"
+    assert main(["--scenario", "gap", "--trials", "1", "--seed", "2", "--backend", "gt", "--width", "160",
+                 "--height", "128", "--set", "perception.pair_stride=3", "--report", str(report)]) == 0
+    t = json.loads(report.read_text())["trials"][0]
+    assert t["success"] and not t["collided"] and not t["timed_out"]
+    assert t["detection"]["predictions"] > 5 and t["detection"]["dr"] > 0.8
+
+
 def test_detection_metric_uses_iou_of_mask_or_bbox() -> None:
     true = np.zeros((40, 60), bool)
     true[10:20, 10:30] = True

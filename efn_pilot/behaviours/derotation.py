@@ -6,6 +6,7 @@ in w*dt, independent of depth). Forward camera: camera (x, y, z) = body FRD (y, 
 """
 from __future__ import annotations
 
+import collections
 import math
 from dataclasses import dataclass
 
@@ -62,6 +63,9 @@ class Derotator:
         self.params = params or DerotationParams()
         self._basis_key: tuple | None = None
         self._basis: np.ndarray | None = None
+        # body rates of the last calls (newest last): a flow pair spanning k frame intervals rotates by the sum of
+        # the k intervals' rotations, so its rates are the mean of the last k samples (see apply's span_frames)
+        self._recent_rates: collections.deque[tuple[float, float, float] | None] = collections.deque(maxlen=10)
 
     def _basis_for(self, intrinsics: Intrinsics, h: int, w: int) -> np.ndarray:
         key = (intrinsics.fx, intrinsics.fy, intrinsics.cx, intrinsics.cy, h, w)
@@ -81,10 +85,23 @@ class Derotator:
             return None
         return rates  # type: ignore[return-value]
 
+    def reset(self) -> None:
+        self._recent_rates.clear()
+
     def apply(self, flow_px: np.ndarray, intrinsics: Intrinsics, dt_s: float,
-              state: VehicleState | None) -> tuple[np.ndarray, bool]:
-        """Returns (derotated flow (H,W,2) px, whether a correction was applied)."""
+              state: VehicleState | None, span_frames: int = 1) -> tuple[np.ndarray, bool]:
+        """Returns (derotated flow (H,W,2) px, whether a correction was applied).
+
+        span_frames: frame intervals the flow covers (perception.pair_stride), one call per frame: the rotation is
+        taken from the mean of the last span_frames calls' rates (this one included); 1 = this call's rates.
+        """
         rates = self.usable_rates(state)
+        self._recent_rates.append(rates)
+        k = min(max(int(span_frames), 1), len(self._recent_rates))
+        if k > 1 and rates is not None:
+            recent = list(self._recent_rates)[-k:]
+            if all(r is not None for r in recent):
+                rates = tuple(float(np.mean([r[i] for r in recent])) for i in range(3))  # type: ignore[index]
         if rates is None or not (math.isfinite(dt_s) and dt_s > 0):
             return flow_px, False
         h, w = flow_px.shape[:2]

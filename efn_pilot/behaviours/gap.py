@@ -227,7 +227,10 @@ class GapBehaviour:
         self._wall_m: float | None = None
         self._ratio: np.ndarray | None = None  # (h,w) running average of the flow-ratio map
         self._traverse_for_s = self.params.traverse_s
+        self._last_frame_s: float | None = None  # timestamp of the previous call's newest frame
+        self._frames_per_pair = 1.0  # share of this call's flow that one frame interval is (1 / pair stride)
         self.governor.reset()
+        self.derotator.reset()
         self.debug: dict = {"state": self.state.value}
 
     def _enter(self, state: GapState, now_s: float) -> None:
@@ -255,7 +258,13 @@ class GapBehaviour:
             self.debug = {"state": self.state.value, "reason": str(exc)}
             return Command.hold(now, p.command_validity_s, f"hold: {exc}")
         self.governor.observe(perception_latency_s(cf, now))
-        flow_t, derotated = self.derotator.apply(cf.flow_px, cf.intrinsics, cf.dt_s, state)
+        # the flow spans dt_s, the safe point is tracked per call: with a pair stride k > 1 one call moves the
+        # view by 1/k of the flow (exactly 1 for consecutive frames)
+        if self._last_frame_s is not None and cf.dt_s > 0.0:
+            self._frames_per_pair = min(max((cf.timestamp_s - self._last_frame_s) / cf.dt_s, 0.0), 1.0)
+        self._last_frame_s = cf.timestamp_s
+        span = max(1, int(round(1.0 / self._frames_per_pair))) if self._frames_per_pair > 0.0 else 1
+        flow_t, derotated = self.derotator.apply(cf.flow_px, cf.intrinsics, cf.dt_s, state, span)
         v_perp = self._cross_speed_m_s(state)
         usable = self._usable(state, v_perp)
         det = None
@@ -346,8 +355,9 @@ class GapBehaviour:
                 self._safe = self._blend(det.safe_point_px)
             else:
                 wx, wy, wall_px_s = wall if wall is not None else wall_flow_px(cf, flow_t)
-                if self._safe is not None:  # the gap moves with the wall
-                    self._safe = (self._safe[0] + wx * cf.scale_xy[0], self._safe[1] + wy * cf.scale_xy[1])
+                if self._safe is not None:  # the gap moves with the wall (one call's share of the pair's flow)
+                    f = self._frames_per_pair
+                    self._safe = (self._safe[0] + f * wx * cf.scale_xy[0], self._safe[1] + f * wy * cf.scale_xy[1])
                 if usable and wall_px_s >= p.min_parallax_rad_s * cf.intrinsics.fx:
                     self._misses += 1
             if self._misses >= p.lost_frames:

@@ -170,6 +170,7 @@ class CameraOnlySource:
                                 "pose": {"position_ned_m": list(st.position_ned_m), "yaw_rad": st.yaw_rad}}
         if self._prev is not None:
             meta["gt_flow"], meta["gt_valid"] = self.renderer.flow(self._prev, pose, out.offsets, out)
+            meta["gt_from_seq"] = self.seq - 1  # consecutive frames only: gt perception refuses a pair stride > 1
         self._prev, self._last_t = out, now
         frame = Frame(out.image, now, self.seq, meta)
         self.seq += 1

@@ -20,10 +20,14 @@ class GroundTruthPerception:
         self.last_timings_ms: dict[str, float] = {}
 
     def perceive(self, prev: Frame, cur: Frame) -> FlowField:
-        """(prev, cur) consecutive sim frames -> exact flow from prev to cur; BackendError without ground truth."""
+        """(prev, cur) sim frames -> exact flow from prev to cur; BackendError without ground truth."""
         flow = cur.meta.get("gt_flow")
         if flow is None:
             raise BackendError("gt perception: the frame has no meta['gt_flow'] (only the sim: source provides it)")
+        start = cur.meta.get("gt_from_seq")
+        if start is not None and start != prev.seq:
+            raise BackendError(f"gt perception: the exact flow starts at frame {start}, the pair at frame {prev.seq} "
+                               "(the source's pair stride differs from perception.pair_stride)")
         valid = cur.meta.get("gt_valid")
         unc1 = np.full(flow.shape[:2], VALID_UNC_PX, np.float32)
         if valid is not None:

@@ -5,11 +5,13 @@ previous frame to reach the simulated autopilot, then advances simulated time by
 (GUIDED + dynamics + telemetry) and the world, and renders. The daemon uses `.clock` (simulated seconds), so
 a slow renderer or estimator never changes what happens: runs are reproducible by seed. Realtime: the
 autopilot runs on its own thread at wall-clock time and read() renders whenever a frame is due.
-Frame.meta: "gt_flow" (H,W,2) px exact flow from the previous frame, "gt_valid" (H,W) bool, "depth" (H,W) m,
+Frame.meta: "gt_flow" (H,W,2) px exact flow from the frame `pair_stride` frames back (the previous one by
+default; "gt_from_seq" is its seq, "dt_s" the time between them), "gt_valid" (H,W) bool, "depth" (H,W) m,
 "pose" dict, "true_mask" (H,W) bool pixels of the object to detect, "intrinsics".
 """
 from __future__ import annotations
 
+import collections
 import time
 from typing import Any, Callable, Optional
 from urllib.parse import parse_qsl
@@ -74,11 +76,20 @@ class SimSource:
         self.seq = 0
         self.last_frame: Optional[Frame] = None
         self._prev: Optional[RenderOutput] = None
+        # (render, seq, sim time s) of the last pair_stride frames: the oldest is where gt_flow starts
+        self._back: collections.deque[tuple[RenderOutput, int, float]] = collections.deque(maxlen=1)
         self._started = False
         self._stopped = False
         self._sp_seen = 0
         self._last_t = self.clock()
         self._next_due = self._last_t
+
+    def set_pair_stride(self, stride: int) -> None:
+        """gt_flow from the frame `stride` frames back (the Pilot's perception.pair_stride), from the next frame on."""
+        stride = int(stride)
+        if not 1 <= stride <= 10:
+            raise ConfigError(f"sim source: pair stride {stride} out of range 1-10")
+        self._back = collections.deque(self._back, maxlen=stride)
 
     # ---- FrameSource ---------------------------------------------------------------------------------
     @property
@@ -169,12 +180,16 @@ class SimSource:
                      "roll_rad": st.roll_rad, "pitch_rad": st.pitch_rad, "yaw_rad": st.yaw_rad},
             "sim_time_s": self.world.elapsed_s, "scenario": self.scenario,
         }
-        if self._prev is not None:
-            flow, valid = self.renderer.flow(self._prev, pose, out.offsets, out)
-            meta["gt_flow"], meta["gt_valid"], meta["dt_s"] = flow, valid, dt_s
+        now = self.clock()
+        if self._back:
+            first, first_seq, first_t = self._back[0]
+            flow, valid = self.renderer.flow(first, pose, out.offsets, out)
+            meta["gt_flow"], meta["gt_valid"] = flow, valid
+            meta["gt_from_seq"], meta["dt_s"] = first_seq, now - first_t
+        self._back.append((out, self.seq, now))
         self._prev = out
-        self._last_t = self.clock()
-        frame = Frame(out.image, self.clock(), self.seq, meta)
+        self._last_t = now
+        frame = Frame(out.image, now, self.seq, meta)
         self.seq += 1
         self.last_frame = frame
         return frame

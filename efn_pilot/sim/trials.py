@@ -56,7 +56,8 @@ class TimedPerception:
         self.last_true_mask = prev.meta.get("true_mask")  # forward flow lives on the earlier frame's pixels
         self.calls += 1
         gt = cur.meta.get("gt_flow")
-        if gt is not None and getattr(out, "flow", None) is not None:
+        if (gt is not None and getattr(out, "flow", None) is not None
+                and cur.meta.get("gt_from_seq", prev.seq) == prev.seq):
             e = grid_epe_px(out.flow, gt, cur.meta.get("gt_valid"))
             if e is not None:
                 self.epe_px.append(e)
