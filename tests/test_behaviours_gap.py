@@ -89,17 +89,34 @@ def test_alignment_command_signs(centre, sy, sz):
     d = Driver()
     flow = hole_flow(centre, 25.0)
     _to_align(d, flow)
-    cmd = d.feed(flow)
+    cmd = d.feed(flow, frames=round(1.0 / DT))  # 1 s: past the slew limit's ramp from the explore velocity
+    assert d.b.state == GapState.ALIGN
     vx, vy, vz = cmd.velocity_frd_m_s
     assert np.sign(vy) == sy and np.sign(vz) == sz and vx == 0.0
     assert max(abs(vy), abs(vz)) <= GapParams().max_align_m_s
 
 
 def test_explore_is_lateral_and_alternates():
-    d = Driver(GapParams(explore_period_s=1.0, give_up_s=100.0))
-    vys = [d.feed(plain_wall_flow()).velocity_frd_m_s for _ in range(40)]
+    d = Driver(GapParams(explore_period_s=2.0, give_up_s=100.0))
+    vys = [d.feed(plain_wall_flow()).velocity_frd_m_s for _ in range(round(3.0 / DT))]
     assert all(v[0] == 0.0 and v[2] == 0.0 for v in vys)
-    assert {np.sign(v[1]) for v in vys} == {-1.0, 1.0}
+    assert {np.sign(v[1]) for v in vys} >= {-1.0, 1.0}
+    assert max(v[1] for v in vys) == pytest.approx(GapParams().explore_speed_m_s)
+
+
+def test_commanded_velocity_is_slew_limited_and_holds_are_not():
+    """Velocity steps tilt the vehicle within a frame (rates of several rad/s, useless flow): ramp them."""
+    p = GapParams(explore_period_s=2.0, give_up_s=100.0, max_accel_m_s2=1.5)
+    d = Driver(p)
+    vys = [d.feed(plain_wall_flow()).velocity_frd_m_s[1] for _ in range(round(2.0 / DT))]
+    steps = np.abs(np.diff(vys))
+    assert vys[0] == 0.0  # from rest
+    assert steps.max() <= p.max_accel_m_s2 * DT + 1e-9
+    assert min(vys) < 0.0 < max(vys)  # the reversal still happens, ramped
+    nan = plain_wall_flow().copy()
+    nan[...] = np.nan
+    hold = d.feed(nan)
+    assert hold.is_hold and hold.velocity_frd_m_s == (0.0, 0.0, 0.0)
 
 
 # One scenario per table row: drive the behaviour into the row's source state, then make its event happen.

@@ -11,6 +11,7 @@ Z = v_perp * f / |wall flow| sets how far to fly. Gives up (hold) when no gap is
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from enum import Enum
@@ -82,6 +83,9 @@ class GapParams:
     allow_border_gap: bool = param(False, "accept regions touching the image border (e.g. above the wall)")
     confirm_frames: int = param(3, "consecutive detections that confirm the gap", "", 1, 100)
     lost_frames: int = param(10, "consecutive failed detections (with parallax) that lose it", "", 1, 1000)
+    align_gate_rad: float = param(0.1, "while aligning, a detection whose safe point is farther than this from the "
+                                  "tracked one is a miss, not an update (a wrong region must not yank the target)",
+                                  "rad", 0.005, 3.0)
     safe_point_blend: float = param(0.5, "weight of a new detection in the tracked safe point", "", 0.0, 1.0)
     k_lateral_m_s_rad: float = param(1.5, "K2: lateral speed per rad of horizontal safe-point error", "m/s/rad", 0.0, 20.0)
     k_vertical_m_s_rad: float = param(1.5, "K1: vertical speed per rad of vertical safe-point error", "m/s/rad", 0.0, 20.0)
@@ -99,6 +103,9 @@ class GapParams:
     min_valid_frac: float = param(0.3, "hold when less of the flow than this is finite", "", 0.0, 1.0)
     grid_width_px: int = param(120, "flow is box-averaged to about this width first (0 = full resolution)", "px", 0, 4096)
     command_validity_s: float = param(0.3, "validity of each command", "s", 0.02, 3.0)
+    max_accel_m_s2: float = param(1.5, "slew limit of the commanded velocity (holds are immediate): a velocity step "
+                                  "tilts the vehicle in one frame, and the flow of that frame (rates of several "
+                                  "rad/s) is useless for detection and for tracking the gap", "m/s^2", 0.1, 50.0)
 
 
 @dataclass(frozen=True)
@@ -229,6 +236,9 @@ class GapBehaviour:
         self._traverse_for_s = self.params.traverse_s
         self._last_frame_s: float | None = None  # timestamp of the previous call's newest frame
         self._frames_per_pair = 1.0  # share of this call's flow that one frame interval is (1 / pair stride)
+        # last commanded velocity FRD m/s and its time s (slew limit); from rest at the start and after a hold
+        self._last_vel: tuple[float, float, float] = (0.0, 0.0, 0.0)
+        self._last_vel_s: float | None = None
         self.governor.reset()
         self.derotator.reset()
         self.debug: dict = {"state": self.state.value}
@@ -344,21 +354,23 @@ class GapBehaviour:
         if self.state == GapState.DETECT:
             if det is not None:
                 self._hits += 1
-                self._safe = self._blend(det.safe_point_px) if self._hits > 1 else det.safe_point_px
+                pt = self._in_newest_frame(det)
+                self._safe = self._blend(pt) if self._hits > 1 else pt
             elif usable:
                 self._hits = 0
             if self._hits >= p.confirm_frames:
                 ev.add("gap_found")
         if self.state == GapState.ALIGN:
-            if det is not None:
+            pt = self._in_newest_frame(det) if det is not None else None
+            if pt is not None and self._within_gate(cf, pt):
                 self._misses = 0
-                self._safe = self._blend(det.safe_point_px)
-            else:
+                self._safe = self._blend(pt)
+            else:  # no detection, or one elsewhere (a frame with parallax either way, when one was found)
                 wx, wy, wall_px_s = wall if wall is not None else wall_flow_px(cf, flow_t)
                 if self._safe is not None:  # the gap moves with the wall (one call's share of the pair's flow)
                     f = self._frames_per_pair
                     self._safe = (self._safe[0] + f * wx * cf.scale_xy[0], self._safe[1] + f * wy * cf.scale_xy[1])
-                if usable and wall_px_s >= p.min_parallax_rad_s * cf.intrinsics.fx:
+                if pt is not None or (usable and wall_px_s >= p.min_parallax_rad_s * cf.intrinsics.fx):
                     self._misses += 1
             if self._misses >= p.lost_frames:
                 ev.add("gap_lost")
@@ -369,6 +381,23 @@ class GapBehaviour:
         if self.state == GapState.TRAVERSE and in_state_s >= self._traverse_for_s:
             ev.add("traversed")
         return ev
+
+    def _within_gate(self, cf: CleanFlow, pt: tuple[float, float]) -> bool:
+        """Whether pt (input px) lies within align_gate_rad of the tracked safe point (always, with none yet)."""
+        if self._safe is None:
+            return True
+        intr = cf.input_intrinsics or cf.intrinsics
+        d = math.hypot((pt[0] - self._safe[0]) / intr.fx, (pt[1] - self._safe[1]) / intr.fy)
+        return d <= self.params.align_gate_rad
+
+    @staticmethod
+    def _in_newest_frame(det: GapDetection) -> tuple[float, float]:
+        """A detection lives on the pixels of the pair's first frame: move it by the pair's translational wall
+        flow to the newest frame (input px). Rotation is left out on purpose, as in the tracking between
+        detections: the safe point is steered to in a level frame, and the vehicle's own tilt while it
+        accelerates (up to several rad/s for a frame) must not read as a gap offset. With
+        perception.pair_stride 3 at 30 Hz the first frame is 0.1 s old: 3 px of lag at 0.6 m/s, 2.5 m."""
+        return det.safe_point_px[0] + det.wall_flow_px[0], det.safe_point_px[1] + det.wall_flow_px[1]
 
     def _blend(self, pt: tuple[float, float]) -> tuple[float, float]:
         if self._safe is None:
@@ -384,6 +413,23 @@ class GapBehaviour:
         return (math.atan((self._safe[0] - intr.cx) / intr.fx), math.atan((self._safe[1] - intr.cy) / intr.fy))
 
     def _command(self, cf: CleanFlow, now: float) -> Command:
+        """The state's command, its velocity slew-limited to max_accel_m_s2 from the last one (holds are not)."""
+        cmd = self._state_command(cf, now)
+        if cmd.velocity_frd_m_s is None or cmd.is_hold:
+            self._last_vel, self._last_vel_s = (0.0, 0.0, 0.0), now
+            return cmd
+        v = tuple(float(x) for x in cmd.velocity_frd_m_s)
+        dv = [a - b for a, b in zip(v, self._last_vel)]
+        n = math.sqrt(sum(d * d for d in dv))
+        step = self.params.max_accel_m_s2 * (max(now - self._last_vel_s, 0.0) if self._last_vel_s is not None else 0.0)
+        if n > step:
+            k = step / n
+            v = tuple(b + k * d for b, d in zip(self._last_vel, dv))
+            cmd = dataclasses.replace(cmd, velocity_frd_m_s=v)
+        self._last_vel, self._last_vel_s = v, now  # type: ignore[assignment]
+        return cmd
+
+    def _state_command(self, cf: CleanFlow, now: float) -> Command:
         p = self.params
         lim = max(p.explore_speed_m_s, p.max_align_m_s, p.traverse_speed_m_s, p.align_forward_m_s)
         if self.state in (GapState.EXPLORE, GapState.DETECT):
