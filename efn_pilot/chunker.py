@@ -89,9 +89,11 @@ def plan_axis(size_px: int, parts: int, overlap_px: int, multiple_px: int = NETW
 class Chunker:
     """Splits (H,W,3) u8 pairs of one fixed size into a (rows*cols, ch, cw, 6) u8 batch and stitches flow back.
 
-    The geometry (window and core rectangles) is computed once; the padded [frame1, frame2] pair lives in one
-    preallocated buffer, so a split is one cv2.merge plus one block copy per chunk and a stitch one block copy
-    per chunk (no per-frame Python arithmetic, no temporaries beyond the returned arrays).
+    The geometry (window and core rectangles) is computed once. When no window needs edge padding (the frame is
+    already a multiple of the grid) a u8 split is one cv2.merge per chunk straight from the two frames into the
+    caller's buffer (the backend's input tensor): no intermediate pair, no block copies. Otherwise the padded
+    [frame1, frame2] pair lives in one preallocated buffer and each chunk is a block copy of it. A stitch is one
+    block copy per chunk (no per-frame Python arithmetic, no temporaries beyond the returned arrays).
     """
 
     def __init__(self, layout: ChunkLayout, height: int, width: int, multiple_px: int = NETWORK_MULTIPLE_PX) -> None:
@@ -113,7 +115,9 @@ class Chunker:
                     cores.append((r * layout.cols + c, slice(y0, y1), slice(x0, x1),
                                   slice(oy, oy + y1 - y0), slice(ox, ox + x1 - x0)))
         self.cores: tuple[tuple[int, slice, slice, slice, slice], ...] = tuple(cores)
-        self._pair = np.empty((*self.padded_hw, 6), np.uint8)  # reused by every split (internal)
+        # every window lies inside the unpadded frame: split_into can merge chunks straight from the frames
+        self.windows_inside = self.padded_hw == (self.height, self.width)
+        self._pair: np.ndarray | None = None  # padded pair buffer, only made when a split needs it (internal)
 
     @property
     def chunk_hw(self) -> tuple[int, int]:
@@ -130,6 +134,17 @@ class Chunker:
         """(rows*cols, ch, cw, 6): what the backend receives."""
         return (self.layout.n_chunks, *self.chunk_hw, 6)
 
+    @property
+    def tiles(self) -> tuple[int, int] | None:
+        """(rows, cols) when the chunks tile the frame exactly (no overlap, no padding), else None.
+
+        Then chunk i = r*cols + c is the frame block [r*ch:(r+1)*ch, c*cw:(c+1)*cw] and its core is the whole
+        chunk, so a stitch is a pure rearrangement: a backend may reduce each chunk (e.g. pool it onto a grid
+        whose cells do not straddle chunks) and place the results, instead of stitching the full frame first."""
+        if self.layout.overlap_px or not self.windows_inside:
+            return None
+        return self.layout.rows, self.layout.cols
+
     def _check(self, img1: np.ndarray, img2: np.ndarray) -> None:
         for name, img in (("img1", img1), ("img2", img2)):
             if img.shape != (self.height, self.width, 3) or img.dtype != np.uint8:
@@ -141,6 +156,8 @@ class Chunker:
         self._check(img1, img2)
         h, w = self.height, self.width
         pair = self._pair
+        if pair is None:
+            pair = self._pair = np.empty((*self.padded_hw, 6), np.uint8)
         if pair.shape[:2] == (h, w):
             cv2.merge([img1, img2], dst=pair)
             return pair
@@ -156,6 +173,14 @@ class Chunker:
         want = (self.layout.n_chunks, 6, *self.chunk_hw) if channels_first else self.batch_shape
         if out.shape != want:
             raise BackendError(f"chunker output buffer {out.shape}, expected {want}")
+        if (self.windows_inside and not channels_first and out.dtype == np.uint8
+                and out.flags.c_contiguous and out.flags.writeable):
+            # cv2.merge writes each (ch,cw,6) chunk in place from ROIs of the frames (out[i] is contiguous, so the
+            # dst is used as is): no 1 MB pair buffer to fill and copy out of, only the interleave itself
+            self._check(img1, img2)
+            for i, (ys, xs) in enumerate(self.windows):
+                cv2.merge((img1[ys, xs], img2[ys, xs]), dst=out[i])
+            return
         pair = self.pair(img1, img2)
         for i, (ys, xs) in enumerate(self.windows):
             src = pair[ys, xs]

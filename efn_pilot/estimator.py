@@ -80,7 +80,10 @@ class FlowEstimator:
     """Chunker + Backend: (H,W,3) u8 pair -> (flow (H,W,2) px, unc (H,W,2) px) at the input resolution."""
 
     def __init__(self, backend: Backend, layout: ChunkLayout, work_hw: tuple[int, int] | None = None,
-                 timer: Timer = time.perf_counter) -> None:
+                 timer: Timer = time.perf_counter, history_frames: int = 1) -> None:
+        """history_frames: how many of the latest img2 frames keep their work-size copy for a later call that
+        passes the same object as img1 (the daemon's perception.pair_stride: its img1 is the frame that many
+        calls back), so each frame is resized once."""
         self.backend = backend
         self.layout = layout
         self.work_hw = (int(work_hw[0]), int(work_hw[1])) if work_hw else None
@@ -88,8 +91,10 @@ class FlowEstimator:
         self._multiple = int(getattr(backend, "size_multiple_px", NETWORK_MULTIPLE_PX))
         self._chunkers: dict[tuple[int, int], Chunker] = {}
         self.last_timings_ms: dict[str, float] = {"chunk": 0.0, "infer": 0.0, "stitch": 0.0}
-        self._work_bufs: tuple[np.ndarray, np.ndarray] | None = None  # two reused work-size frames
-        self._prev: tuple[np.ndarray | None, np.ndarray | None] = (None, None)  # (last img2 given, its work copy)
+        self._history = max(1, int(history_frames))
+        self._work_bufs: list[np.ndarray] = []  # history_frames + 1 reused work-size frames (made on first use)
+        # (img2 object given, index of the buffer with its work copy), oldest first, at most history_frames
+        self._work_cache: list[tuple[np.ndarray, int]] = []
         if self.work_hw:
             self.chunker_for(*self.work_hw)  # a fixed-shape model that cannot take these chunks fails now
 
@@ -115,16 +120,39 @@ class FlowEstimator:
         want_b = int(self.backend.input_shape[0])
         return want_b in (-1, chunker.layout.n_chunks)
 
-    def _to_work(self, img: np.ndarray, src: np.ndarray, avoid: np.ndarray | None) -> np.ndarray:
-        """(h,w,3) u8 -> (H,W,3) u8 at the work size, into whichever of the two reused buffers is not `avoid`."""
+    def _to_work(self, img: np.ndarray, dst: np.ndarray) -> np.ndarray:
+        """(h,w,3) u8 -> dst (H,W,3) u8 at the work size (box average when shrinking both ways, else bilinear)."""
         h, w = img.shape[:2]
-        wh, ww = self.work_hw  # type: ignore[misc]
-        if self._work_bufs is None:
-            self._work_bufs = (np.empty((wh, ww, 3), np.uint8), np.empty((wh, ww, 3), np.uint8))
-        dst = self._work_bufs[1] if avoid is self._work_bufs[0] else self._work_bufs[0]
+        wh, ww = dst.shape[:2]
         interp = cv2.INTER_AREA if ww < w and wh < h else cv2.INTER_LINEAR
         cv2.resize(img, (ww, wh), dst=dst, interpolation=interp)
         return dst
+
+    def _work_pair(self, a: np.ndarray, b: np.ndarray, img1_u8: np.ndarray,
+                   img2_u8: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(a, b) BGR at the work size. a's copy is reused when img1_u8 is the very object that exactly one of
+        the last history_frames calls got as img2 (its copy was made from that object's pixels then); b is always
+        resized afresh, so an img2 buffer refilled in place (same object, new pixels) is never mistaken for the
+        frame it held before. Identity that is ambiguous (one object passed as img2 by several of those calls: a
+        source reusing one buffer) is not trusted: img1 is then resized from its pixels now, as without a cache."""
+        bufs = self._work_bufs
+        if not bufs:
+            wh, ww = self.work_hw  # type: ignore[misc]
+            bufs.extend(np.empty((wh, ww, 3), np.uint8) for _ in range(self._history + 1))
+        cache = self._work_cache
+        hits = [i for src, i in cache if src is img1_u8]
+        # buffers still holding cached frames after this call (the oldest entry leaves when the cache is full)
+        held = [i for _, i in (cache[1:] if len(cache) >= self._history else cache)]
+        if len(hits) == 1:
+            ia = hits[0]
+        else:
+            ia = next(i for i in range(len(bufs)) if i not in held)
+            self._to_work(a, bufs[ia])
+        ib = next(i for i in range(len(bufs)) if i not in held and i != ia)
+        self._to_work(b, bufs[ib])
+        cache.append((img2_u8, ib))
+        del cache[:-self._history]
+        return bufs[ia], bufs[ib]
 
     def estimate(self, img1_u8: np.ndarray, img2_u8: np.ndarray,
                  out_hw: tuple[int, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -133,9 +161,9 @@ class FlowEstimator:
         out_hw (h, w): return the flow box-averaged onto an h x w grid instead (values still px of the
         (H,W) input), decoded at that size where the backend can (LiteRT pools the raw int8 output), so no
         full-resolution float flow is made only to be averaged by the behaviours.
-        The work-size copy of img2 is kept for the next call: when that call's img1 is the same array object
-        (the daemon passes the previous frame again), it is not resized twice. Input frames must not be
-        modified in place between calls. The returned arrays are new every call.
+        The work-size copy of img2 is kept for the next history_frames calls: when such a call's img1 is the same
+        array object (the daemon passes that frame again), it is not resized twice (see _work_pair). The
+        returned arrays are new every call and never written to again.
         """
         a, b = as_bgr(img1_u8, "img1"), as_bgr(img2_u8, "img2")
         if a.shape != b.shape:
@@ -144,10 +172,7 @@ class FlowEstimator:
         t0 = self._timer()
         resized = self.work_hw is not None and self.work_hw != (h, w)
         if resized:
-            prev_src, prev_work = self._prev
-            a = prev_work if prev_src is img1_u8 and prev_work is not None else self._to_work(a, img1_u8, None)
-            b = self._to_work(b, img2_u8, a)
-            self._prev = (img2_u8, b)
+            a, b = self._work_pair(a, b, img1_u8, img2_u8)
         chunker = self.chunker_for(*a.shape[:2])
         scale_xy = (w / self.work_hw[1], h / self.work_hw[0]) if resized else (1.0, 1.0)  # type: ignore[index]
         if self._fast_path(chunker):
@@ -162,7 +187,9 @@ class FlowEstimator:
             t1 = self._timer()
             work_hw = (chunker.height, chunker.width)
             pool = out_hw is not None and tuple(out_hw) != work_hw and getattr(self.backend, "can_pool", False)
-            extra = {"pool_hw": tuple(out_hw)} if pool else {}
+            extra: dict[str, tuple[int, int]] = {"pool_hw": tuple(out_hw)} if pool else {}  # type: ignore[arg-type]
+            if pool and chunker.tiles is not None and getattr(self.backend, "pools_tiles", False):
+                extra["tiles"] = chunker.tiles  # exact tiling: the backend may pool chunk by chunk, unstitched
             flow, unc = self.backend.infer_stitched(chunker.batch_shape, fill, chunker.stitch_into,  # type: ignore[attr-defined]
                                                     work_hw, scale_xy, **extra)
             target = tuple(out_hw) if out_hw is not None else (h, w)
@@ -251,5 +278,5 @@ def make_perception(params: PerceptionParams, intrinsics: Intrinsics | None = No
         if params.backend == "auto" and params.dis_preset != backend.preset:
             backend = DisBackend(params.dis_preset)
         layout = ChunkLayout(1, 1, 0)
-    return NetworkPerception(FlowEstimator(backend, layout, work_hw, timer), intrinsics,
-                             grid_width_px=params.flow_grid_width_px)
+    return NetworkPerception(FlowEstimator(backend, layout, work_hw, timer, history_frames=params.pair_stride),
+                             intrinsics, grid_width_px=params.flow_grid_width_px)

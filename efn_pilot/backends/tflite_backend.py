@@ -19,6 +19,7 @@ from ..types import BackendError, ModelError
 from .onnx_backend import UNC_EPS, Fill, Stitch, softplus
 
 EDGETPU_LIBRARY = "libedgetpu.so.1"
+_FLOW_UNC_FROM_TO = [0, 0, 1, 1, 2, 2, 3, 3]  # cv2.mixChannels: [flow x, flow y, unc x, unc y] -> flow, unc
 
 
 def import_litert() -> Any:
@@ -107,14 +108,28 @@ class TfliteBackend:
         self.input_channels_first = False  # infer_stitched hands fill the (B,H,W,6) u8 input tensor itself
         self.last_invoke_ms = 0.0
         self.can_pool = True  # infer_stitched(pool_hw=...) decodes only the behaviours' grid
+        self.pools_tiles = True  # infer_stitched(tiles=...) pools each chunk itself (no stitched frame)
         self._luts: dict[tuple[float, float], tuple[np.ndarray, np.ndarray]] = {}
+        self._lut4s: dict[tuple[float, float], np.ndarray] = {}
         self._raw_bufs: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
         self._stage: np.ndarray | None = None
         self._pool_buf: np.ndarray | None = None  # stitched (H,W,4) output bytes of the pooled decode
+        # pooled-decode buffers (internal, never handed out): per (tiles, factor) the grid bytes, cell slices and
+        # cell size; the table-decoded grid
+        self._tile_plans: dict[tuple[tuple[int, int], int], tuple[np.ndarray, tuple, tuple[int, int]]] = {}
+        self._grid_vals: np.ndarray | None = None
+        self._pool_factors: dict[tuple, int] = {}
         out_dtype = np.dtype(self._out["dtype"])
         self._lut_decode = (out_dtype.itemsize == 1 and np.issubdtype(out_dtype, np.integer)
                             and (self._out_scale.size == 1 or axis == 3))
         self._out_signed = out_dtype == np.int8  # the pooled decode averages int8 bytes as offset binary
+        in_dtype = np.dtype(self._in["dtype"])
+        in_scale, in_zp = float(self._in_scale[0]), float(self._in_zp[0])
+        # how the u8 batch reaches the input tensor: written straight into it (u8 as is, int8 = u8 ^ 0x80, i.e.
+        # x - 128 exactly), or via a staging buffer and _quantise for any other quantisation
+        self._fill_direct = in_scale == 1.0 and ((in_dtype == np.uint8 and in_zp == 0.0)
+                                                 or (in_dtype == np.int8 and in_zp == -128.0))
+        self._fill_xor = self._fill_direct and in_dtype == np.int8
 
     def _quantise(self, batch_u8: np.ndarray) -> np.ndarray:
         """(B,H,W,6) u8 -> input tensor dtype with the input's (scale, zero_point)."""
@@ -179,18 +194,30 @@ class TfliteBackend:
             self._luts[scale_xy] = luts
         return luts
 
+    def _decode_lut4(self, scale_xy: tuple[float, float]) -> np.ndarray:
+        """(1,256,4) float32 table [flow x, flow y, unc x, unc y] (_decode_luts' values) indexed by the pooled
+        byte as the pooled decode holds it: offset binary (byte ^ 0x80) for an int8 output, so the byte needs no
+        converting back before the lookup. One 4-channel cv2.LUT is several times faster than two 2-channel ones
+        on contiguous copies of the channel halves."""
+        lut4 = self._lut4s.get(scale_xy)
+        if lut4 is None:
+            lut_flow, lut_unc = self._decode_luts(scale_xy)
+            lut4 = np.concatenate([lut_flow, lut_unc], axis=2)
+            if self._out_signed:
+                lut4 = np.ascontiguousarray(lut4[:, np.arange(256) ^ 0x80])
+            if len(self._lut4s) >= 8:
+                self._lut4s.clear()
+            self._lut4s[scale_xy] = lut4
+        return lut4
+
     def _fill_input(self, fill: Fill) -> None:
         """fill writes the u8 batch straight into the interpreter's input tensor (no view may outlive this)."""
-        dtype = np.dtype(self._in["dtype"])
-        scale, zp = float(self._in_scale[0]), float(self._in_zp[0])
-        direct_u8 = dtype == np.uint8 and scale == 1.0 and zp == 0.0
-        shifted_i8 = dtype == np.int8 and scale == 1.0 and zp == -128.0
-        if direct_u8 or shifted_i8:
+        if self._fill_direct:
             view = self._interp.tensor(self._in["index"])()
             u8 = view.view(np.uint8)
             fill(u8)
-            if shifted_i8:
-                np.bitwise_xor(u8, np.uint8(0x80), out=u8)  # x - 128 exactly
+            if self._fill_xor:
+                np.bitwise_xor(u8, np.uint8(0x80), out=u8)  # x - 128 exactly (one pass, the tensor is warm)
             del view, u8
             return
         if self._stage is None:
@@ -200,12 +227,15 @@ class TfliteBackend:
 
     def infer_stitched(self, batch_shape: tuple[int, int, int, int], fill: Fill, stitch: Stitch,
                        out_hw: tuple[int, int], scale_xy: tuple[float, float] = (1.0, 1.0),
-                       pool_hw: tuple[int, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
+                       pool_hw: tuple[int, int] | None = None,
+                       tiles: tuple[int, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Hot path: fill writes the (B,h,w,6) u8 batch into the input tensor, the raw int8 output is stitched
         as bytes and decoded by table lookup -> (flow (H,W,2) px, unc (H,W,2) px) float32 times scale_xy (x, y).
         pool_hw (gh, gw): box-average the stitched raw bytes onto that grid first and decode only the grid
         (dequantisation is affine, so pooling the flow bytes is exact up to rounding to the int8 step; the
         uncertainty's softplus is applied after pooling, a smooth approximation of pooling after it).
+        tiles (rows, cols): the chunks tile out_hw exactly (Chunker.tiles); with pool_hw an integer reduction
+        whose cells do not straddle chunks, the chunks are pooled in place without stitching (same bytes).
         The batch must be the model's. last_invoke_ms = invoke alone; the returned arrays are new."""
         if tuple(batch_shape) != self.input_shape:
             raise BackendError(f"{self.name}: fixed-shape model takes {self.input_shape} batches, got {batch_shape}")
@@ -218,6 +248,14 @@ class TfliteBackend:
         self.last_invoke_ms = (time.perf_counter() - t0) * 1e3
         sx, sy = float(scale_xy[0]), float(scale_xy[1])
         if pool_hw is not None and self._lut_decode:
+            key = (tiles, tuple(out_hw), tuple(pool_hw))
+            factor = self._pool_factors.get(key)
+            if factor is None:
+                if len(self._pool_factors) >= 8:
+                    self._pool_factors.clear()
+                factor = self._pool_factors[key] = _tile_pool_factor(self.input_shape, tiles, out_hw, pool_hw)
+            if factor:
+                return self._decode_pooled_tiles(tiles, factor, (sx, sy))  # type: ignore[arg-type]
             return self._decode_pooled(stitch, out_hw, pool_hw, (sx, sy))
         raw = self._interp.get_tensor(self._out["index"])  # a copy: (B,h,w,4) 1-byte integers
         if not self._lut_decode:
@@ -260,8 +298,64 @@ class TfliteBackend:
         if self._out_signed:  # int8 -> offset binary, so that averaging the bytes averages the values
             np.bitwise_xor(buf, np.uint8(0x80), out=buf)
         pooled = cv2.resize(buf, (int(pool_hw[1]), int(pool_hw[0])), interpolation=cv2.INTER_AREA)
-        if self._out_signed:
-            np.bitwise_xor(pooled, np.uint8(0x80), out=pooled)
-        lut_flow, lut_unc = self._decode_luts(scale_xy)
-        return (cv2.LUT(np.ascontiguousarray(pooled[..., :2]), lut_flow),
-                cv2.LUT(np.ascontiguousarray(pooled[..., 2:4]), lut_unc))
+        return self._decode_grid(pooled, scale_xy)
+
+    def _decode_pooled_tiles(self, tiles: tuple[int, int], factor: int,
+                             scale_xy: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+        """_decode_pooled without the stitch: each (h,w,4) chunk of the output tensor is box-averaged by `factor`
+        straight into its (h/f, w/f) cell block of the grid -> the same bytes as pooling the stitched frame,
+        because h and w are multiples of the factor (no grid cell straddles two chunks).
+
+        Why: the stitch was a 0.7 MB copy right after the invoke, when every pass over fresh memory is slow; now
+        the output bytes are converted in place and read once by the pool. The int8 -> offset-binary xor is done
+        in the output tensor itself: it holds nothing of value after this decode and the next invoke rewrites
+        all of it."""
+        plan = self._tile_plans.get((tiles, factor))
+        if plan is None:
+            _, h, w, _ = self.input_shape
+            gh, gw = h // factor, w // factor
+            cells = tuple((slice(r * gh, (r + 1) * gh), slice(c * gw, (c + 1) * gw))
+                          for r in range(tiles[0]) for c in range(tiles[1]))
+            plan = (np.empty((tiles[0] * gh, tiles[1] * gw, 4), np.uint8), cells, (gw, gh))
+            self._tile_plans = {(tiles, factor): plan}
+        grid, cells, cell_wh = plan
+        view = self._interp.tensor(self._out["index"])()  # no copy; the view is gone before the next invoke
+        raw = view.view(np.uint8)
+        if self._out_signed:  # int8 -> offset binary, so that averaging the bytes averages the values
+            np.bitwise_xor(raw, np.uint8(0x80), out=raw)
+        for i, (ys, xs) in enumerate(cells):
+            cv2.resize(raw[i], cell_wh, dst=grid[ys, xs], interpolation=cv2.INTER_AREA)  # in place: ROI of grid
+        del view, raw
+        return self._decode_grid(grid, scale_xy)
+
+    def _decode_grid(self, pooled: np.ndarray, scale_xy: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+        """(gh,gw,4) pooled bytes (offset binary for an int8 output) -> (flow, unc) (gh,gw,2) float32 px, new
+        arrays: one 4-channel table lookup into a reused buffer, then one cv2.mixChannels that de-interleaves
+        it into the two returned arrays (cheaper than contiguous copies of the halves and two 2-channel LUTs)."""
+        vals = self._grid_vals
+        if vals is None or vals.shape[:2] != pooled.shape[:2]:
+            vals = self._grid_vals = np.empty((*pooled.shape[:2], 4), np.float32)
+        cv2.LUT(pooled, self._decode_lut4(scale_xy), dst=vals)
+        flow = np.empty((*pooled.shape[:2], 2), np.float32)
+        unc = np.empty((*pooled.shape[:2], 2), np.float32)
+        cv2.mixChannels([vals], [flow, unc], _FLOW_UNC_FROM_TO)
+        return flow, unc
+
+
+def _tile_pool_factor(input_shape: tuple[int, ...], tiles: tuple[int, int] | None, out_hw: tuple[int, int],
+                      pool_hw: tuple[int, int]) -> int:
+    """The integer box factor k when the (B,h,w) chunks tile out_hw as tiles (rows, cols) and pool_hw is out_hw / k
+    with k dividing h and w (so every grid cell lies inside one chunk); 0 when chunk-wise pooling does not apply."""
+    if tiles is None:
+        return 0
+    b, h, w = (int(d) for d in input_shape[:3])
+    rows, cols = int(tiles[0]), int(tiles[1])
+    if rows * cols != b or tuple(out_hw) != (rows * h, cols * w):
+        return 0
+    gh, gw = int(pool_hw[0]), int(pool_hw[1])
+    if gh <= 0 or gw <= 0 or out_hw[0] % gh or out_hw[1] % gw:
+        return 0
+    k = out_hw[0] // gh
+    if out_hw[1] // gw != k or h % k or w % k:
+        return 0
+    return k
