@@ -216,6 +216,7 @@ def test_bad_frame_holds_without_changing_state():
 
 
 MOVING = VehicleState(velocity_ned_m_s=(0.0, 0.8, 0.0), has_position=True, has_attitude=True)  # = LATERAL
+SETTLED = VehicleState(velocity_ned_m_s=(0.0, 0.05, 0.0), has_position=True, has_attitude=True)
 
 
 def _detect_with(state: VehicleState, params: GapParams | None = None) -> GapBehaviour:
@@ -241,14 +242,37 @@ def test_wall_distance_from_parallax_sets_the_traverse_duration():
     b = _detect_with(MOVING, p)
     assert b.debug["wall_distance_m"] == pytest.approx(2.0, rel=0.1)  # wall_with_hole's wall is 2 m away
     t, flow = 10.0, hole_flow(CENTRE)
-    while b.state != GapState.TRAVERSE:
-        b.update(field(flow, t_s=t), MOVING, t)
-        t += DT
+    t = _align_then_settle(b, flow, t)
+    assert b.state == GapState.TRAVERSE
     t0 = t
-    while b.state == GapState.TRAVERSE:
-        b.update(field(flow, t_s=t), MOVING, t)
+    for _ in range(2000):
+        if b.state != GapState.TRAVERSE:
+            break
+        b.update(field(flow, t_s=t), SETTLED, t)
         t += DT
     assert b.state == GapState.DONE and t - t0 >= (2.0 + 3.0) / p.traverse_speed_m_s * 0.9 - 2 * DT
+
+
+def _align_then_settle(b: GapBehaviour, flow, t: float, moving_frames: int = 60) -> float:
+    """Detect and centre while translating (MOVING), then slow down (SETTLED, flow scaled to its speed)."""
+    for _ in range(moving_frames):
+        b.update(field(flow, t_s=t), MOVING, t)
+        t += DT
+    assert b.state == GapState.ALIGN  # centred, but still sliding sideways at 0.8 m/s: no traverse yet
+    slow = flow * np.float32(0.05 / 0.8)
+    for _ in range(60):
+        if b.state != GapState.ALIGN:
+            break
+        b.update(field(slow, t_s=t), SETTLED, t)
+        t += DT
+    return t
+
+
+def test_no_traverse_while_still_moving_across_the_view():
+    """Braking from a sideways slide would carry the vehicle off the safe point: traverse only once slow."""
+    b = _detect_with(MOVING)
+    _align_then_settle(b, hole_flow(CENTRE), 10.0)
+    assert b.state == GapState.TRAVERSE
 
 
 def test_blurred_gap_edge_is_recovered_by_the_extent_threshold():

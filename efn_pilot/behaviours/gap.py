@@ -93,6 +93,9 @@ class GapParams:
     align_forward_m_s: float = param(0.0, "K3*V: forward speed while aligning", "m/s", 0.0, 3.0)
     centre_tol_rad: float = param(0.03, "safe point within this of the image centre counts as centred", "rad", 0.001, 0.5)
     settle_frames: int = param(5, "consecutive centred frames before traversing", "", 1, 100)
+    settle_speed_m_s: float = param(0.15, "with velocity telemetry: a frame counts as centred only while the speed "
+                                    "across the view is below this (the drift while braking would carry the "
+                                    "vehicle off the safe point)", "m/s", 0.01, 5.0)
     traverse_speed_m_s: float = param(1.0, "forward speed through the gap (capped by the governor)", "m/s", 0.0, 10.0)
     traverse_s: float = param(3.0, "forward flight through the gap when the wall distance is unknown", "s", 0.1, 60.0)
     traverse_margin_m: float = param(1.0, "flight past the wall distance estimated from parallax and speed", "m", 0.0, 20.0)
@@ -290,7 +293,7 @@ class GapBehaviour:
         if det is not None and v_perp is not None and v_perp > 0.0:
             z = v_perp * cf.intrinsics.fx * cf.dt_s / max(math.hypot(*det.wall_flow_px) / cf.scale, 1e-6)
             self._wall_m = z if self._wall_m is None else 0.7 * self._wall_m + 0.3 * z
-        events = self._events(cf, flow_t, det, usable, now, wall)
+        events = self._events(cf, flow_t, det, usable, now, wall, v_perp)
         self._enter(next_state(self.state, events), now)
         cmd = self._command(cf, now)
         self.debug = {
@@ -336,10 +339,12 @@ class GapBehaviour:
         v = min(p.traverse_speed_m_s, self.governor.cap_m_s())
         if self._wall_m is None or v <= 0.0:
             return p.traverse_s
-        return min(max((self._wall_m + p.traverse_margin_m) / v, p.traverse_s), p.traverse_max_s)
+        ramp_s = v / (2.0 * p.max_accel_m_s2)  # the slew limit's ramp from rest covers v*t/2: time lost to it
+        return min(max((self._wall_m + p.traverse_margin_m) / v + ramp_s, p.traverse_s), p.traverse_max_s)
 
     def _events(self, cf: CleanFlow, flow_t: np.ndarray, det: GapDetection | None, usable: bool,
-                now: float, wall: tuple[float, float, float] | None = None) -> set[str]:
+                now: float, wall: tuple[float, float, float] | None = None,
+                v_perp: float | None = None) -> set[str]:
         """The events that hold this frame (only the current state's rows of the table can fire).
 
         wall: wall_flow_px(cf, flow_t) when already computed this frame (else computed here if needed).
@@ -375,7 +380,8 @@ class GapBehaviour:
             if self._misses >= p.lost_frames:
                 ev.add("gap_lost")
             ex, ey = self._error_rad(cf)
-            self._centred = self._centred + 1 if max(abs(ex), abs(ey)) <= p.centre_tol_rad else 0
+            slow = v_perp is None or v_perp <= p.settle_speed_m_s
+            self._centred = self._centred + 1 if max(abs(ex), abs(ey)) <= p.centre_tol_rad and slow else 0
             if self._centred >= p.settle_frames:
                 ev.add("centred")
         if self.state == GapState.TRAVERSE and in_state_s >= self._traverse_for_s:
