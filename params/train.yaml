@@ -2,7 +2,7 @@
 # Resumes from runs/train/ckpt.pt, else from models/checkpoint-fp16.pt (committed), else starts fresh.
 seed: 1                 # RNG seed of weights init and the data stream (int)
 batch_size: 8           # samples per step (1-64)
-lr: 1.0e-4              # Adam learning rate after warm-up (1e-6 - 1e-3); 2e-4 until 130k samples, then the paper's 1e-4 (dev EPE swung +-50% between evals at 2e-4 once large motions and parallax pairs came in)
+lr: 5.0e-5              # Adam learning rate after warm-up (1e-6 - 1e-3); 2e-4 until 130k samples, 1e-4 (the paper's) until 220k, then 5e-5: the summed dev EPE had not improved on step 17000's in 80k samples at 1e-4 and swung +-40% between evals
 lr_warmup_steps: 300    # linear warm-up, steps (0-10000)
 weight_decay: 0.0       # AdamW decoupled weight decay (0-0.1)
 grad_clip: 10.0         # gradient L2-norm clip (0.1-1000)
