@@ -83,6 +83,10 @@ class GapParams:
     allow_border_gap: bool = param(False, "accept regions touching the image border (e.g. above the wall)")
     confirm_frames: int = param(3, "consecutive detections that confirm the gap", "", 1, 100)
     lost_frames: int = param(10, "consecutive failed detections (with parallax) that lose it", "", 1, 1000)
+    miss_min_speed_m_s: float = param(0.3, "with velocity telemetry: a failed detection counts toward lost_frames only "
+                                      "while moving across the view at least this fast (aligning is slow, and a "
+                                      "learned estimator's gap fades below its noise well before exact flow's)",
+                                      "m/s", 0.0, 5.0)
     align_gate_rad: float = param(0.1, "while aligning, a detection whose safe point is farther than this from the "
                                   "tracked one is a miss, not an update (a wrong region must not yank the target)",
                                   "rad", 0.005, 3.0)
@@ -375,7 +379,8 @@ class GapBehaviour:
                 if self._safe is not None:  # the gap moves with the wall (one call's share of the pair's flow)
                     f = self._frames_per_pair
                     self._safe = (self._safe[0] + f * wx * cf.scale_xy[0], self._safe[1] + f * wy * cf.scale_xy[1])
-                if pt is not None or (usable and wall_px_s >= p.min_parallax_rad_s * cf.intrinsics.fx):
+                fast = v_perp is None or v_perp >= p.miss_min_speed_m_s
+                if pt is not None or (usable and fast and wall_px_s >= p.min_parallax_rad_s * cf.intrinsics.fx):
                     self._misses += 1
             if self._misses >= p.lost_frames:
                 ev.add("gap_lost")
