@@ -118,7 +118,6 @@ class TfliteBackend:
         # cell size; the table-decoded grid
         self._tile_plans: dict[tuple[tuple[int, int], int], tuple[np.ndarray, tuple, tuple[int, int]]] = {}
         self._grid_vals: np.ndarray | None = None
-        self._pool_factors: dict[tuple, int] = {}
         out_dtype = np.dtype(self._out["dtype"])
         self._lut_decode = (out_dtype.itemsize == 1 and np.issubdtype(out_dtype, np.integer)
                             and (self._out_scale.size == 1 or axis == 3))
@@ -248,12 +247,7 @@ class TfliteBackend:
         self.last_invoke_ms = (time.perf_counter() - t0) * 1e3
         sx, sy = float(scale_xy[0]), float(scale_xy[1])
         if pool_hw is not None and self._lut_decode:
-            key = (tiles, tuple(out_hw), tuple(pool_hw))
-            factor = self._pool_factors.get(key)
-            if factor is None:
-                if len(self._pool_factors) >= 8:
-                    self._pool_factors.clear()
-                factor = self._pool_factors[key] = _tile_pool_factor(self.input_shape, tiles, out_hw, pool_hw)
+            factor = _tile_pool_factor(self.input_shape, tiles, out_hw, pool_hw)  # a few integer ops
             if factor:
                 return self._decode_pooled_tiles(tiles, factor, (sx, sy))  # type: ignore[arg-type]
             return self._decode_pooled(stitch, out_hw, pool_hw, (sx, sy))

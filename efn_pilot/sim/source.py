@@ -75,7 +75,6 @@ class SimSource:
         self.world = SimWorld(self.scene, self.dynamics, self.clock, vehicle_radius_m)
         self.seq = 0
         self.last_frame: Optional[Frame] = None
-        self._prev: Optional[RenderOutput] = None
         # (render, seq, sim time s) of the last pair_stride frames: the oldest is where gt_flow starts
         self._back: collections.deque[tuple[RenderOutput, int, float]] = collections.deque(maxlen=1)
         self._started = False
@@ -112,7 +111,7 @@ class SimSource:
         """Next frame (lockstep: always one; realtime: None until one is due); SourceEnded when the trial is over."""
         if not self._started or self._stopped:
             raise SourceError("sim source: read() before start() or after stop()")
-        if self._prev is None:
+        if not self._back:  # the first frame
             self._next_due = self.clock() + 1.0 / self.fps
             return self._emit(0.0)
         if self.world.done:
@@ -187,7 +186,6 @@ class SimSource:
             meta["gt_flow"], meta["gt_valid"] = flow, valid
             meta["gt_from_seq"], meta["dt_s"] = first_seq, now - first_t
         self._back.append((out, self.seq, now))
-        self._prev = out
         self._last_t = now
         frame = Frame(out.image, now, self.seq, meta)
         self.seq += 1
