@@ -12,7 +12,10 @@ input:
   channels: '[frame1 B,G,R, frame2 B,G,R] raw 0-255 (OpenCV BGR order, no normalisation)'
 output:
   onnx: flow_unc float32 (B,4,H,W) = [flow x px, flow y px, S_x, S_y] from frame1 to frame2
-  tflite: int8 (4,176,240,4) NHWC, dequantise with the output tensor's scale/zero point
+  tflite: 'int8 (4,176,240,4) NHWC, dequantise with the output tensor''s scale/zero point; plus int8 (4,44,60,4):
+    the same tensor box-averaged over 4x4 cells in the graph (depthwise conv, weights 1/16, its own scale/zero point),
+    which the hot path decodes for an exact 2x2 tiling at 480x352 (the behaviours'' 120x88 grid) instead of pooling
+    676 KB on the host'
   uncertainty: unc px = softplus(S + 1e-3) (the loss's scale term)
 operating_point:
   frame: 480x352 (W x H) work resolution
@@ -35,8 +38,9 @@ edgetpu:
   note: 'Coral''s edgetpu_compiler is not on PyPI/Debian and cannot run on the build machines; run it on a host
     that has it, ship the _edgetpu.tflite beside the .tflite and select backend edgetpu (loads libedgetpu.so.1 lazily,
     fails with a clear message when absent). -s prints which ops map to the TPU. The graph holds CONV_2D, ADD, PAD,
-    RESIZE_BILINEAR, DEPTH_TO_SPACE and one QUANTIZE; check DEPTH_TO_SPACE in that log (not verified here): an op
-    the compiler cannot map runs on the CPU and splits the graph.'
+    RESIZE_BILINEAR, DEPTH_TO_SPACE, one QUANTIZE and the pooled output''s 4x4 stride-4 DEPTHWISE_CONV_2D; check
+    DEPTH_TO_SPACE and the depthwise stride in that log (not verified here): an op the compiler cannot map runs
+    on the CPU and splits the graph.'
 network_deviations:
 - 'every stride-2 transposed conv is a conv -> PixelShuffle(2) (ONNX DepthToSpace CRD), because onnxruntime has
   no int8 ConvTranspose; a 3x3 conv to 4*Cout covers a 3x3 or 5x5 stride-2 transposed conv exactly. The T4 -> T2
@@ -95,9 +99,14 @@ measured:
     - 6
     keras_vs_onnx_max_abs_px: 2.956390380859375e-05
     epe_int8: 3.234639883041382
+    pool_factor: 4
+    pooled_vs_host_pool_max_abs_px: 0.1385021209716797
     epe_fp32: 3.228667974472046
     int8_vs_fp32_px: 0.23112088441848755
-    size_bytes: 3851168
+    size_bytes: 3851888
+    command: efn-pilot export --checkpoint runs/best-17000-fp16.pt --out-dir models --calib-frames 64 --tflite-only
+      --report results/eval/export.json
+    step: 17000
   eval:
     command: efn-pilot eval --data ../shared/data/flow-dev --report results/eval/flow-dev.json
     datasets:

@@ -118,9 +118,12 @@ def qdq_int8_model(src: Path, dst: Path, seed: int = 0, hw: tuple[int, int] = (3
 # ---------------------------------------------------------------- TFLite (needs ai_edge_litert's schema)
 
 def tflite_pointwise_model(path: Path, seed: int = 0, shape: tuple[int, int, int] = (4, 176, 240),
-                           out_scale: float = 1.0, in_dtype: str = "int8") -> tuple[Path, np.ndarray, np.ndarray]:
+                           out_scale: float = 1.0, in_dtype: str = "int8",
+                           pool_factor: int = 0) -> tuple[Path, np.ndarray, np.ndarray]:
     """Full-integer TFLite 1x1 conv (B,H,W,6) -> (B,H,W,4); input scale 1 so u8 frames quantise exactly.
 
+    pool_factor k > 1 adds a second output: AVERAGE_POOL_2D k x k / stride k of the first, (B,H/k,W/k,4), the
+    shipped model's in-graph pooled output (VALID padding: a k that does not divide H, W makes a malformed one).
     Returns (path, w (4,6) float, b (4,) float): the real-valued model is out = x_u8 @ w.T + b.
     """
     import flatbuffers
@@ -169,11 +172,28 @@ def tflite_pointwise_model(path: Path, seed: int = 0, shape: tuple[int, int, int
     op.builtinOptionsType, op.builtinOptions = s.BuiltinOptions.Conv2DOptions, opts
     code = s.OperatorCodeT()
     code.builtinCode, code.deprecatedBuiltinCode, code.version = s.BuiltinOperator.CONV_2D, s.BuiltinOperator.CONV_2D, 3
+    ops, codes, outputs, buffers = [op], [code], [3], [buf(None), buf(None), buf(w_bytes), buf(b_q.tobytes()), buf(None)]
+    if pool_factor > 1:
+        k = pool_factor
+        pshape = [bsz, h // k, wd // k, 4]
+        tensors.append(tensor(pshape, out_t, 5, "flow_unc_pool", quant([out_scale], [out_zp])))
+        buffers.append(buf(None))
+        popts = s.Pool2DOptionsT()
+        popts.padding, popts.strideW, popts.strideH, popts.filterWidth, popts.filterHeight = s.Padding.VALID, k, k, k, k
+        pop = s.OperatorT()
+        pop.opcodeIndex, pop.inputs, pop.outputs = 1, [3], [4]
+        pop.builtinOptionsType, pop.builtinOptions = s.BuiltinOptions.Pool2DOptions, popts
+        pcode = s.OperatorCodeT()
+        pcode.builtinCode = pcode.deprecatedBuiltinCode = s.BuiltinOperator.AVERAGE_POOL_2D
+        pcode.version = 2
+        ops.append(pop)
+        codes.append(pcode)
+        outputs.append(4)
     sub = s.SubGraphT()
-    sub.tensors, sub.inputs, sub.outputs, sub.operators, sub.name = tensors, [0], [3], [op], "main"
+    sub.tensors, sub.inputs, sub.outputs, sub.operators, sub.name = tensors, [0], outputs, ops, "main"
     model = s.ModelT()
-    model.version, model.operatorCodes, model.subgraphs = 3, [code], [sub]
-    model.buffers = [buf(None), buf(None), buf(w_bytes), buf(b_q.tobytes()), buf(None)]
+    model.version, model.operatorCodes, model.subgraphs = 3, codes, [sub]
+    model.buffers = buffers
     model.description = "efn-pilot test model"
     builder = flatbuffers.Builder(1024)
     builder.Finish(model.Pack(builder), file_identifier=b"TFL3")

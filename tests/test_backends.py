@@ -294,6 +294,49 @@ def test_pooled_estimate_tflite_pools_the_int8_bytes(tmp_path):
     np.testing.assert_allclose(flow_s, flow * np.float32([3.0, 2.0]), rtol=1e-5, atol=1e-5)  # image px
 
 
+@needs_litert
+def test_in_graph_pooled_output_is_decoded_for_an_exact_tiling(tmp_path):
+    """A model with a second, in-graph k x k pooled output: the tiled hot path decodes that tensor (checked
+    against the interpreter's own pooled tensor, dequantised by hand), which is the box average of the full
+    decode within one int8 step; the full-resolution output and any other grid are unchanged."""
+    step = 0.25
+    plain, _, _ = tflite_pointwise_model(tmp_path / "plain.tflite", seed=6, shape=(4, 32, 48), out_scale=step)
+    pooled_path, _, _ = tflite_pointwise_model(tmp_path / "pool.tflite", seed=6, shape=(4, 32, 48),
+                                               out_scale=step, pool_factor=4)
+    backend = TfliteBackend(pooled_path, 1)
+    assert backend.graph_pool_factor == 4 and TfliteBackend(plain, 1).graph_pool_factor == 0
+    est = FlowEstimator(backend, ChunkLayout(2, 2, 0), work_hw=(64, 96))
+    ref = FlowEstimator(TfliteBackend(plain, 1), ChunkLayout(2, 2, 0), work_hw=(64, 96))
+    rng = np.random.default_rng(15)
+    a, b = (rng.integers(0, 256, (64, 96, 3), dtype=np.uint8) for _ in range(2))
+    flow, unc = est.estimate(a, b, out_hw=(16, 24))
+    # the graph's own pooled tensor, decoded independently: chunk i -> its 8x12 block of the 16x24 grid
+    it = backend._interp
+    detail = next(d for d in it.get_output_details() if tuple(d["shape"]) == (4, 8, 12, 4))
+    q = it.get_tensor(detail["index"]).astype(np.float64)
+    scale, zp = detail["quantization"]
+    real = (q - zp) * scale
+    grid = np.concatenate([np.concatenate([real[0], real[1]], 1), np.concatenate([real[2], real[3]], 1)], 0)
+    np.testing.assert_allclose(flow, grid[..., :2], atol=1e-5)
+    np.testing.assert_allclose(unc, np.logaddexp(0.0, grid[..., 2:] + 1e-3), rtol=1e-5, atol=1e-5)
+    full_flow, full_unc = est.estimate(a, b)
+    rfull, runc = ref.estimate(a, b)
+    np.testing.assert_array_equal(full_flow, rfull)  # the extra output leaves the full one alone
+    np.testing.assert_array_equal(full_unc, runc)
+    box = _area_of(full_flow, (16, 24))
+    assert np.ptp(box) > 4 * step and np.abs(flow - box).max() <= step + 1e-5
+    other, _ = est.estimate(a, b, out_hw=(32, 48))  # k = 2: not the graph's factor, pooled on the host
+    np.testing.assert_array_equal(other, ref.estimate(a, b, out_hw=(32, 48))[0])
+
+
+@needs_litert
+def test_malformed_pooled_output_is_a_model_error(tmp_path):
+    """A second output that is not an integer reduction of the first (5x5 VALID pool of 32x48 -> 6x9)."""
+    path, _, _ = tflite_pointwise_model(tmp_path / "bad.tflite", shape=(4, 32, 48), pool_factor=5)
+    with pytest.raises(ModelError, match=r"bad\.tflite: second output \(4, 6, 9, 4\) is not the \(B,H,W,4\) output"):
+        TfliteBackend(path, 1)
+
+
 def test_perception_pools_to_the_behaviour_grid(tmp_path):
     """grid_width_px: the FlowField samples the image on grid_shape, values stay image px (image_hw set)."""
     from efn_pilot.behaviours.common import clean_flow

@@ -1,6 +1,7 @@
 """Export: a random small EdgeFlowNet -> fp32 ONNX (== torch), int8 QDQ (agreed I/O), TFLite, model card."""
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -98,9 +99,14 @@ def test_tflite_full_integer_matches_the_onnx_graph(exported, tmp_path: Path) ->
     import tensorflow as tf
 
     it = tf.lite.Interpreter(model_path=str(path))
-    inp, out = it.get_input_details()[0], it.get_output_details()[0]
+    inp = it.get_input_details()[0]
+    outs = {tuple(int(d) for d in o["shape"]): o for o in it.get_output_details()}
     assert tuple(inp["shape"]) == (4, 176, 240, 6) and inp["dtype"] == np.uint8
-    assert inp["quantization"] == (1.0, 0) and out["dtype"] == np.int8 and tuple(out["shape"]) == (4, 176, 240, 4)
+    assert set(outs) == {(4, 176, 240, 4), (4, 44, 60, 4)}  # full output + the in-graph 4x4 pooled grid
+    out, pool = outs[(4, 176, 240, 4)], outs[(4, 44, 60, 4)]
+    assert inp["quantization"] == (1.0, 0) and out["dtype"] == np.int8 and pool["dtype"] == np.int8
+    # the graph's pool is the k x k mean of the int8 full output, rounded to its own int8 step
+    assert rep["pool_factor"] == 4 and rep["pooled_vs_host_pool_max_abs_px"] <= 0.5 * pool["quantization"][0] + 1e-4
     batch = np.random.default_rng(2).integers(0, 256, (4, 176, 240, 6), dtype=np.uint8)
     y = run_tflite(path, batch)
     ref = export.run_onnx(export.ort_session(fp32), batch.transpose(0, 3, 1, 2).astype(np.float32))
@@ -124,3 +130,32 @@ def test_export_cli_writes_models_and_card(tmp_path: Path) -> None:
     assert card["measured"]["fp32_onnx_vs_torch_max_abs_px"] < 1e-2  # fp16 checkpoint, fp32 graph
     with pytest.raises(ModelError, match="checkpoint not found"):
         export.main(["--checkpoint", str(tmp_path / "nope.pt"), "--out-dir", str(out)])
+
+
+def test_tflite_only_reconverts_and_patches_the_card(tmp_path: Path) -> None:
+    """--tflite-only: the TFLite file is (re)made from the checkpoint, the ONNX files are left alone and the card's
+    and report's tflite entries are replaced; a card of another step is refused."""
+    pytest.importorskip("tensorflow", reason="TFLite export needs tensorflow-cpu (export-time tool only)")
+    ckpt = tmp_path / "ckpt.pt"
+    save_checkpoint(ckpt, small_net(2), None, step=7, samples=56, half=True)
+    out, report = tmp_path / "models", tmp_path / "r.json"
+    assert export.main(["--checkpoint", str(ckpt), "--out-dir", str(out), "--calib-frames", "4", "--methods",
+                        "minmax", "--no-tflite", "--report", str(report)]) == 0
+    onnx_bytes = (out / export.INT8_NAME).read_bytes()
+    assert export.main(["--checkpoint", str(ckpt), "--out-dir", str(out), "--calib-frames", "4", "--tflite-only",
+                        "--report", str(report)]) == 0
+    assert (out / export.TFLITE_NAME).is_file() and (out / export.INT8_NAME).read_bytes() == onnx_bytes
+    card = yaml.safe_load((out / export.CARD_NAME).read_text())
+    tfl = card["measured"]["tflite"]
+    assert tfl["step"] == 7 and tfl["pool_factor"] == 4 and "--tflite-only" in tfl["command"]
+    assert card["training"]["step"] == 7 and card["measured"]["int8"]  # the rest of the card kept
+    assert json.loads(report.read_text())["tflite"]["pool_factor"] == 4
+    other = tmp_path / "other.pt"
+    save_checkpoint(other, small_net(2), None, step=8, samples=64, half=True)
+    tfl_bytes = (out / export.TFLITE_NAME).read_bytes()
+    with pytest.raises(ModelError, match="step 7, checkpoint is step 8"):
+        export.main(["--checkpoint", str(other), "--out-dir", str(out), "--calib-frames", "4", "--tflite-only",
+                     "--report", str(report)])
+    with pytest.raises(ModelError, match="card is of step 7, checkpoint is step 8"):
+        export.main(["--checkpoint", str(other), "--out-dir", str(out), "--calib-frames", "4", "--tflite-only"])
+    assert (out / export.TFLITE_NAME).read_bytes() == tfl_bytes  # refused before anything was written

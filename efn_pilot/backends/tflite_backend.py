@@ -1,7 +1,10 @@
 """LiteRT (TFLite) backend, CPU/XNNPACK or the Coral EdgeTPU delegate: fixed-shape full-integer NHWC model.
 
 Model I/O (API): input (B,H,W,6) int8/uint8 (fixed, e.g. (4,176,240,6)), output (B,H,W,4) int8/uint8
-[flow x px, flow y px, S_x, S_y]; (scale, zero_point) of each are read from the tensor details. The backend
+[flow x px, flow y px, S_x, S_y]; optionally a second output, the same tensor box-averaged over k x k cells
+inside the graph ((B,H/k,W/k,4), the shipped model's k = 4: the behaviours' grid at 480x352), which the hot
+path decodes instead of reading and pooling the full output on the host; (scale, zero_point) of each are read
+from the tensor details. The backend
 owns quantisation: u8 frames -> input integers, output integers -> px. `ai-edge-litert` is an optional extra
 (pip install 'efn-pilot[tflite]') and is imported only when this backend is built.
 """
@@ -85,16 +88,24 @@ class TfliteBackend:
             msg = str(exc).strip().splitlines()[0][:200] if str(exc).strip() else type(exc).__name__
             raise ModelError(f"{path}: not a loadable TFLite model ({msg})") from None
         ins, outs = self._interp.get_input_details(), self._interp.get_output_details()
-        if len(ins) != 1 or len(outs) != 1:
-            raise ModelError(f"{path}: expected 1 input and 1 output, model has {len(ins)} and {len(outs)}")
-        self._in, self._out = ins[0], outs[0]
-        ishape, oshape = tuple(int(d) for d in self._in["shape"]), tuple(int(d) for d in self._out["shape"])
+        if len(ins) != 1:
+            raise ModelError(f"{path}: expected 1 input (B,H,W,6), model has {len(ins)}")
+        self._in = ins[0]
+        ishape = tuple(int(d) for d in self._in["shape"])
         if len(ishape) != 4 or ishape[3] != 6:
             raise ModelError(f"{path}: input shape {ishape}, expected NHWC (B,H,W,6) [frame1 BGR, frame2 BGR]")
-        if len(oshape) != 4 or oshape[3] != 4 or oshape[:3] != ishape[:3]:
-            raise ModelError(f"{path}: output shape {oshape}, expected (B,H,W,4) matching input {ishape}")
+        self._out, self._pool_out, self._pool_factor = _outputs(outs, ishape, path)
         self._in_scale, self._in_zp, _ = _quant(self._in, path, "input")
         self._out_scale, self._out_zp, axis = _quant(self._out, path, "output")
+        # the in-graph pooled output's own (per-tensor) quantisation, as 4-vectors for its decode table
+        self._pool_q: tuple[np.ndarray, np.ndarray] | None = None
+        if self._pool_out is not None:
+            pscale, pzp, _ = _quant(self._pool_out, path, "pooled output")
+            if np.dtype(self._pool_out["dtype"]).itemsize != 1 or pscale.size not in (1, 4):
+                raise ModelError(f"{path}: pooled output must be 1-byte integers with per-tensor or per-channel "
+                                 f"quantisation, got {np.dtype(self._pool_out['dtype']).name} x{pscale.size}")
+            self._pool_q = (np.broadcast_to(pscale.astype(np.float64), (4,)).copy(),
+                            np.broadcast_to(pzp.astype(np.float64), (4,)).copy())
         if self._out_scale.size > 1:  # per-channel output: broadcast along its axis
             shape = [1, 1, 1, 1]
             shape[axis] = self._out_scale.size
@@ -109,6 +120,8 @@ class TfliteBackend:
         self.last_invoke_ms = 0.0
         self.can_pool = True  # infer_stitched(pool_hw=...) decodes only the behaviours' grid
         self.pools_tiles = True  # infer_stitched(tiles=...) pools each chunk itself (no stitched frame)
+        self.graph_pool_factor = self._pool_factor  # k of the model's in-graph pooled output; 0 = none
+        self._pool_lut4s: dict[tuple[float, float], np.ndarray] = {}
         self._luts: dict[tuple[float, float], tuple[np.ndarray, np.ndarray]] = {}
         self._lut4s: dict[tuple[float, float], np.ndarray] = {}
         self._raw_bufs: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
@@ -300,6 +313,11 @@ class TfliteBackend:
         straight into its (h/f, w/f) cell block of the grid -> the same bytes as pooling the stitched frame,
         because h and w are multiples of the factor (no grid cell straddles two chunks).
 
+        When the model has an in-graph pooled output of this factor, its (B,h/k,w/k,4) cells are placed instead
+        (42 KB for the shipped model instead of a 676 KB pass right after the invoke). The graph computes the
+        same k x k mean (a depthwise conv of weights 1/k^2, exact int32 sums) and rounds it to its own int8 step
+        (0.28 px for the shipped model, finer than the full output's 0.31 px), decoded with its own table.
+
         Why: the stitch was a 0.7 MB copy right after the invoke, when every pass over fresh memory is slow; now
         the output bytes are converted in place and read once by the pool. The int8 -> offset-binary xor is done
         in the output tensor itself: it holds nothing of value after this decode and the next invoke rewrites
@@ -313,6 +331,13 @@ class TfliteBackend:
             plan = (np.empty((tiles[0] * gh, tiles[1] * gw, 4), np.uint8), cells, (gw, gh))
             self._tile_plans = {(tiles, factor): plan}
         grid, cells, cell_wh = plan
+        if factor == self._pool_factor:  # the graph pooled already: place its cells, no pass over the full output
+            view = self._interp.tensor(self._pool_out["index"])()  # type: ignore[index]
+            pooled = view.view(np.uint8)
+            for i, (ys, xs) in enumerate(cells):
+                grid[ys, xs] = pooled[i]
+            del view, pooled
+            return self._decode_grid(grid, scale_xy, self._graph_pool_lut4(scale_xy))
         view = self._interp.tensor(self._out["index"])()  # no copy; the view is gone before the next invoke
         raw = view.view(np.uint8)
         if self._out_signed:  # int8 -> offset binary, so that averaging the bytes averages the values
@@ -322,18 +347,58 @@ class TfliteBackend:
         del view, raw
         return self._decode_grid(grid, scale_xy)
 
-    def _decode_grid(self, pooled: np.ndarray, scale_xy: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
-        """(gh,gw,4) pooled bytes (offset binary for an int8 output) -> (flow, unc) (gh,gw,2) float32 px, new
+    def _graph_pool_lut4(self, scale_xy: tuple[float, float]) -> np.ndarray:
+        """(1,256,4) float32 table for the in-graph pooled output, indexed by its raw byte (read as u8):
+        [flow x, flow y] = (q - zp) * scale * scale_xy, [unc x, unc y] = softplus((q - zp) * scale + eps) *
+        scale_xy, with the pooled tensor's own (scale, zero point)."""
+        lut4 = self._pool_lut4s.get(scale_xy)
+        if lut4 is None:
+            scale, zp = self._pool_q  # type: ignore[misc]
+            dtype = np.dtype(self._pool_out["dtype"])  # type: ignore[index]
+            q = np.arange(256, dtype=np.uint8).view(dtype).astype(np.float64)
+            real = (q[:, None] - zp[None, :]) * scale[None, :]  # (256, 4)
+            s = np.asarray(scale_xy, np.float64)
+            vals = np.concatenate([real[:, :2] * s, np.logaddexp(0.0, real[:, 2:4] + UNC_EPS) * s], axis=1)
+            lut4 = vals.astype(np.float32)[None]
+            if len(self._pool_lut4s) >= 8:
+                self._pool_lut4s.clear()
+            self._pool_lut4s[scale_xy] = lut4
+        return lut4
+
+    def _decode_grid(self, pooled: np.ndarray, scale_xy: tuple[float, float],
+                     lut4: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """(gh,gw,4) pooled bytes (offset binary for an int8 output; lut4 = the table they index, default the
+        full output's offset-binary one) -> (flow, unc) (gh,gw,2) float32 px, new
         arrays: one 4-channel table lookup into a reused buffer, then one cv2.mixChannels that de-interleaves
         it into the two returned arrays (cheaper than contiguous copies of the halves and two 2-channel LUTs)."""
         vals = self._grid_vals
         if vals is None or vals.shape[:2] != pooled.shape[:2]:
             vals = self._grid_vals = np.empty((*pooled.shape[:2], 4), np.float32)
-        cv2.LUT(pooled, self._decode_lut4(scale_xy), dst=vals)
+        cv2.LUT(pooled, self._decode_lut4(scale_xy) if lut4 is None else lut4, dst=vals)
         flow = np.empty((*pooled.shape[:2], 2), np.float32)
         unc = np.empty((*pooled.shape[:2], 2), np.float32)
         cv2.mixChannels([vals], [flow, unc], _FLOW_UNC_FROM_TO)
         return flow, unc
+
+
+def _outputs(outs: list[dict], ishape: tuple[int, ...], path: Path) -> tuple[dict, dict | None, int]:
+    """Output details -> (the (B,H,W,4) output matching the input, the in-graph pooled (B,H/k,W/k,4) output or
+    None, its k; 0 without one). ModelError for anything else."""
+    shapes = [tuple(int(d) for d in t["shape"]) for t in outs]
+    full = [t for t, sh in zip(outs, shapes) if sh == (*ishape[:3], 4)]
+    if len(outs) not in (1, 2) or len(full) != 1:
+        raise ModelError(f"{path}: expected an output (B,H,W,4) matching input {ishape} (and at most one pooled "
+                         f"output), model has {shapes}")
+    rest = [t for t in outs if t is not full[0]]
+    if not rest:
+        return full[0], None, 0
+    b, h, w = ishape[:3]
+    psh = tuple(int(d) for d in rest[0]["shape"])
+    k = h // psh[1] if len(psh) == 4 and psh[1] > 0 else 0
+    if len(psh) != 4 or psh[0] != b or psh[3] != 4 or k < 2 or psh[1] * k != h or psh[2] * k != w:
+        raise ModelError(f"{path}: second output {psh} is not the (B,H,W,4) output pooled by an integer factor "
+                         f"(input {ishape})")
+    return full[0], rest[0], k
 
 
 def _tile_pool_factor(input_shape: tuple[int, ...], tiles: tuple[int, int] | None, out_hw: tuple[int, int],

@@ -59,7 +59,10 @@ def card_dict(measured: Mapping[str, Any], training: Mapping[str, Any]) -> dict:
         },
         "output": {
             "onnx": "flow_unc float32 (B,4,H,W) = [flow x px, flow y px, S_x, S_y] from frame1 to frame2",
-            "tflite": "int8 (4,176,240,4) NHWC, dequantise with the output tensor's scale/zero point",
+            "tflite": "int8 (4,176,240,4) NHWC, dequantise with the output tensor's scale/zero point; plus int8 "
+                      "(4,44,60,4): the same tensor box-averaged over 4x4 cells in the graph (depthwise conv, "
+                      "weights 1/16, its own scale/zero point), which the hot path decodes for an exact 2x2 tiling "
+                      "at 480x352 (the behaviours' 120x88 grid) instead of pooling 676 KB on the host",
             "uncertainty": "unc px = softplus(S + 1e-3) (the loss's scale term)",
         },
         "operating_point": {
@@ -85,9 +88,10 @@ def card_dict(measured: Mapping[str, Any], training: Mapping[str, Any]) -> dict:
             "note": "Coral's edgetpu_compiler is not on PyPI/Debian and cannot run on the build machines; run it "
                     "on a host that has it, ship the _edgetpu.tflite beside the .tflite and select backend "
                     "edgetpu (loads libedgetpu.so.1 lazily, fails with a clear message when absent). -s prints "
-                    "which ops map to the TPU. The graph holds CONV_2D, ADD, PAD, RESIZE_BILINEAR, DEPTH_TO_SPACE and "
-                    "one QUANTIZE; check DEPTH_TO_SPACE in that log (not verified here): an op the compiler cannot "
-                    "map runs on the CPU and splits the graph.",
+                    "which ops map to the TPU. The graph holds CONV_2D, ADD, PAD, RESIZE_BILINEAR, DEPTH_TO_SPACE, "
+                    "one QUANTIZE and the pooled output's 4x4 stride-4 DEPTHWISE_CONV_2D; check DEPTH_TO_SPACE and "
+                    "the depthwise stride in that log (not verified here): an op the compiler cannot map runs on "
+                    "the CPU and splits the graph.",
         },
         "network_deviations": network_deviations(),
         "training": {"command": TRAIN_COMMAND, **dict(training)},

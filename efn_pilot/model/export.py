@@ -194,8 +194,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--eval-report", type=Path, default=None,
                     help="an `efn-pilot eval --report` JSON whose per-dataset EPE/FPS go into the model card")
     ap.add_argument("--no-card", action="store_true", help="do not (re)write OUT_DIR/edgeflownet.yaml")
+    ap.add_argument("--tflite-only", action="store_true",
+                    help="re-convert only the TFLite file from the checkpoint (the ONNX files in OUT_DIR stay; its "
+                         "fp32 ONNX is the reference): updates the card's and the --report JSON's tflite entry")
     a = ap.parse_args(argv)
     torch.set_num_threads(2)
+    if a.tflite_only:
+        return _tflite_only(a, argv if argv is not None else sys.argv[1:])
     methods = tuple(m.strip() for m in a.methods.split(",") if m.strip())
     report = export_all(a.checkpoint, a.out_dir, a.calib_frames, not a.no_tflite, a.seed, methods, a.activations)
     text = json.dumps(report, indent=2, default=float)
@@ -204,6 +209,47 @@ def main(argv: list[str] | None = None) -> int:
     print(text)
     if not a.no_card:
         _write_card(a.out_dir / CARD_NAME, report, a.eval_report, argv if argv is not None else sys.argv[1:])
+    return 0
+
+
+def _tflite_only(a: argparse.Namespace, argv: list[str]) -> int:
+    """--tflite-only: convert the checkpoint's weights to OUT_DIR's TFLite; patch the existing report and card."""
+    import yaml
+
+    from .card import write_card
+    from .tflite_export import convert_tflite
+    from .train import load_network
+
+    if not a.checkpoint.exists():
+        raise ModelError(f"{a.checkpoint}: checkpoint not found")
+    fp32 = a.out_dir / FP32_NAME
+    if not fp32.is_file():
+        raise ModelError(f"{fp32}: --tflite-only needs the fp32 ONNX of the same checkpoint in --out-dir")
+    net, blob = load_network(a.checkpoint)
+    net.eval()
+    step = int(blob.get("step", 0))
+    # refuse a report or card of another checkpoint before anything is written
+    full = json.loads(a.report.read_text()) if a.report and a.report.is_file() else {}
+    if int(full.get("step", step)) != step:
+        raise ModelError(f"{a.report}: report is of step {full.get('step')}, checkpoint is step {step}")
+    card = a.out_dir / CARD_NAME
+    old = yaml.safe_load(card.read_text()) or {} if not a.no_card and card.is_file() else None
+    training = (old or {}).get("training", {})
+    if int(training.get("step", step)) != step:
+        raise ModelError(f"{card}: card is of step {training.get('step')}, checkpoint is step {step}: "
+                         "run the full export")
+    rep = convert_tflite(weights_nhwc(net), a.out_dir / TFLITE_NAME, calib_frames=a.calib_frames, seed=a.seed,
+                         fp32_onnx=fp32)
+    rep["command"] = "efn-pilot export " + " ".join(argv)
+    rep["step"] = step
+    print(json.dumps(rep, indent=2, default=float))
+    if a.report:
+        full["tflite"] = rep
+        a.report.write_text(json.dumps(full, indent=2, default=float) + "\n")
+    if old is not None:
+        measured = dict(old.get("measured", {}))
+        measured["tflite"] = rep
+        write_card(card, measured, {k: v for k, v in training.items() if k != "command"})
     return 0
 
 

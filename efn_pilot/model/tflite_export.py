@@ -6,7 +6,12 @@ tensorflow-cpu at export time (a [train]-time tool, never a runtime dependency).
 - stride-2 convs: TF "same" pads asymmetrically; torch pads k//2 on both sides -> explicit ZeroPadding2D.
 - PixelShuffle is DepthToSpace CRD; TF's depth_to_space is DCR -> the conv's output channels are permuted.
 - bilinear x2 with half-pixel centres (UpSampling2D bilinear == torch align_corners=False).
-Fixed shape (4,176,240,6) NHWC uint8 in (raw 0-255, scale 1, zero point 0), (4,176,240,4) int8 out.
+Fixed shape (4,176,240,6) NHWC uint8 in (raw 0-255, scale 1, zero point 0), (4,176,240,4) int8 out, plus a
+second int8 output (4,44,60,4): the same tensor box-averaged over 4x4 cells by a depthwise conv of weights 1/16
+(the behaviours' 120x88 grid at 480x352 for 2x2 chunks). Why in the graph: on the host that pool was a 676 KB
+pass right after the invoke (0.3 ms on the 2-core CPU); XNNPACK runs the depthwise conv on the freshly written
+tensor for ~0.14 ms (AVERAGE_POOL_2D cost 0.6 ms there: not delegated), and on an EdgeTPU the host then reads
+42 KB. The full output is unchanged (bit-identical to the model without the pooled output).
 EdgeTPU: `edgetpu_compiler -s models/edgeflownet-int8.tflite` (not runnable here; see the model card).
 """
 from __future__ import annotations
@@ -18,6 +23,7 @@ import numpy as np
 from ..types import ModelError
 
 SHAPE_NHWC = (4, 176, 240, 6)
+POOL_FACTOR = 4  # k of the in-graph pooled output (0 = none): 480x352 -> the behaviours' 120x88 grid
 _STRIDE2 = ("enc1", "enc2", "enc3", "enc4")
 _UPCONVS = ("up3.conv", "up2.conv", "up1.conv", "head3", "head3_up")  # convs feeding a DepthToSpace
 
@@ -42,8 +48,10 @@ def _kernel(w: dict[str, np.ndarray], name: str) -> tuple[np.ndarray, np.ndarray
     return np.ascontiguousarray(k), np.ascontiguousarray(b)
 
 
-def build_keras(w: dict[str, np.ndarray], shape_nhwc: tuple[int, int, int, int] = SHAPE_NHWC):
-    """Keras model (B,H,W,6) float 0-255 -> (B,H,W,4) px mirroring ExportWrapper.forward."""
+def build_keras(w: dict[str, np.ndarray], shape_nhwc: tuple[int, int, int, int] = SHAPE_NHWC,
+                pool_factor: int = POOL_FACTOR):
+    """Keras model (B,H,W,6) float 0-255 -> (B,H,W,4) px mirroring ExportWrapper.forward; with pool_factor k > 1
+    also -> (B,H/k,W/k,4), the k x k box average of that output (a second model output)."""
     tf = _tf()
     keras = tf.keras
     L = keras.layers
@@ -81,9 +89,16 @@ def build_keras(w: dict[str, np.ndarray], shape_nhwc: tuple[int, int, int, int] 
     out2 = L.Add()([bil()(out1), conv(t2, "head2")])
     fine = L.Add()([conv(out2, "head3_up"), conv(t2, "head3")])  # sub-pixel scale 3 at 1/2 res
     out = L.Lambda(lambda t: tf.nn.depth_to_space(t, 2), name="flow_unc")(fine)
-    model = keras.Model(inp, out)
+    pool = None
+    if pool_factor > 1:
+        if shape_nhwc[1] % pool_factor or shape_nhwc[2] % pool_factor:
+            raise ModelError(f"pool factor {pool_factor} does not divide the model's {shape_nhwc[1]}x{shape_nhwc[2]}")
+        pool = L.DepthwiseConv2D(pool_factor, strides=pool_factor, use_bias=False, name=f"flow_unc_pool{pool_factor}")
+    model = keras.Model(inp, [out, pool(out)] if pool is not None else out)
     for layer, name in convs:
         layer.set_weights(list(_kernel(w, name)))
+    if pool is not None:
+        pool.set_weights([np.full((pool_factor, pool_factor, 4, 1), 1.0 / pool_factor**2, np.float32)])
     return model
 
 
@@ -116,24 +131,33 @@ def to_tflite(model, frames_nchw: list[np.ndarray], path: Path, batch: int = SHA
     return path
 
 
-def run_tflite(path: Path, batch_nhwc_u8: np.ndarray, threads: int = 2) -> np.ndarray:
-    """(4,176,240,6) u8 -> (4,176,240,4) float32 through the TFLite interpreter, dequantised with its params."""
+def run_tflite(path: Path, batch_nhwc_u8: np.ndarray, threads: int = 2, pooled: bool = False):
+    """(4,176,240,6) u8 -> (4,176,240,4) float32 through the TFLite interpreter, dequantised with its params;
+    pooled=True -> (full, in-graph pooled output or None)."""
     try:
         from ai_edge_litert.interpreter import Interpreter
     except ModuleNotFoundError:
         Interpreter = _tf().lite.Interpreter
     it = Interpreter(model_path=str(path), num_threads=threads)
     it.allocate_tensors()
-    inp, out = it.get_input_details()[0], it.get_output_details()[0]
+    inp = it.get_input_details()[0]
+    outs = sorted(it.get_output_details(), key=lambda d: -int(np.prod(d["shape"])))  # full-resolution first
     s_in, z_in = inp["quantization"]
     x = batch_nhwc_u8.astype(np.float32)
     if s_in:
         x = np.round(x / s_in + z_in)
     it.set_tensor(inp["index"], np.clip(x, np.iinfo(inp["dtype"]).min, np.iinfo(inp["dtype"]).max).astype(inp["dtype"]))
     it.invoke()
-    y = it.get_tensor(out["index"])
-    s_out, z_out = out["quantization"]
-    return (y.astype(np.float32) - z_out) * s_out if s_out else y.astype(np.float32)
+
+    def real(d: dict) -> np.ndarray:
+        y = it.get_tensor(d["index"])
+        s_out, z_out = d["quantization"]
+        return (y.astype(np.float32) - z_out) * s_out if s_out else y.astype(np.float32)
+
+    full = real(outs[0])
+    if not pooled:
+        return full
+    return full, (real(outs[1]) if len(outs) > 1 else None)
 
 
 def convert_tflite(weights: dict[str, np.ndarray], path: Path, calib_frames: int = 64, seed: int = 7,
@@ -150,12 +174,19 @@ def convert_tflite(weights: dict[str, np.ndarray], path: Path, calib_frames: int
         from .export import ort_session, run_onnx
 
         ref = run_onnx(ort_session(fp32_onnx), x_u8.transpose(0, 3, 1, 2).astype(np.float32)).transpose(0, 2, 3, 1)
-        keras_out = np.asarray(model(x_u8.astype(np.float32)))
-        report["keras_vs_onnx_max_abs_px"] = float(np.abs(keras_out - ref).max())
+        keras_out = model(x_u8.astype(np.float32))
+        keras_full = np.asarray(keras_out[0] if isinstance(keras_out, (list, tuple)) else keras_out)
+        report["keras_vs_onnx_max_abs_px"] = float(np.abs(keras_full - ref).max())
     to_tflite(model, frames, path)
-    y = run_tflite(path, x_u8)
+    y, y_pool = run_tflite(path, x_u8, pooled=True)
     gt = np.stack([p.flow for p in pairs])
     report["epe_int8"] = float(np.linalg.norm(y[..., :2] - gt, axis=-1).mean())
+    if y_pool is not None:  # the in-graph pool against the host box average of the int8 full output
+        k = SHAPE_NHWC[1] // y_pool.shape[1]
+        b, h, w_, c = y.shape
+        host = y.reshape(b, h // k, k, w_ // k, k, c).mean(axis=(2, 4))
+        report["pool_factor"] = int(k)
+        report["pooled_vs_host_pool_max_abs_px"] = float(np.abs(y_pool - host).max())
     if fp32_onnx is not None:
         report["epe_fp32"] = float(np.linalg.norm(ref[..., :2] - gt, axis=-1).mean())
         report["int8_vs_fp32_px"] = float(np.linalg.norm(y[..., :2] - ref[..., :2], axis=-1).mean())
