@@ -17,12 +17,14 @@ import numpy as np
 from .backends import BACKEND_KINDS, DEFAULT_ONNX, DisBackend, make_backend
 from .backends.dis_backend import DIS_PRESETS
 from .chunker import NETWORK_MULTIPLE_PX, Chunker, ChunkLayout
-from .flow import FlowField, Intrinsics, grid_shape
+from .flow import FlowField, Intrinsics, grid_shape, is_working_grid
 from .params_schema import param
 from .types import Backend, ConfigError, Frame, ModelError, SourceError
 
 log = logging.getLogger(__name__)
 
+WORK_INTERPOLATIONS = ("auto", "area", "linear")
+AREA_FROM_SHRINK = 2.0  # auto: box-average only from this shrink factor on (below it bilinear taps see every px)
 DEFAULT_HFOV_DEG = 90.0  # used only when neither the config nor the frame gives intrinsics
 Timer = Callable[[], float]  # seconds; stage timings are measurements, not logic, so perf_counter by default
 
@@ -49,6 +51,10 @@ class PerceptionParams:
     pair_stride: int = param(1, "flow runs from the frame this many frames back to the newest one: a longer "
                              "parallax baseline (the flow grows with it, the estimator's px error does not) at the "
                              "same latency; 1 = consecutive frames", unit="frames", lo=1, hi=10)
+    work_interpolation: str = param("auto", "how frames are resized to the work size: area (box average when "
+                                    "shrinking), linear (bilinear), auto = area only when shrinking 2x or more "
+                                    "(a 640x480 camera -> 480x352: linear, 0.3 ms instead of 1.5 ms per frame)",
+                                    choices=WORK_INTERPOLATIONS)
     dis_preset: str = param("medium", "OpenCV DIS preset when backend is dis (or auto falls back to it)",
                             choices=tuple(DIS_PRESETS))
 
@@ -80,10 +86,13 @@ class FlowEstimator:
     """Chunker + Backend: (H,W,3) u8 pair -> (flow (H,W,2) px, unc (H,W,2) px) at the input resolution."""
 
     def __init__(self, backend: Backend, layout: ChunkLayout, work_hw: tuple[int, int] | None = None,
-                 timer: Timer = time.perf_counter, history_frames: int = 1) -> None:
+                 timer: Timer = time.perf_counter, history_frames: int = 1, interpolation: str = "auto") -> None:
         """history_frames: how many of the latest img2 frames keep their work-size copy for a later call that
         passes the same object as img1 (the daemon's perception.pair_stride: its img1 is the frame that many
-        calls back), so each frame is resized once."""
+        calls back), so each frame is resized once. interpolation: one of WORK_INTERPOLATIONS (_to_work)."""
+        if interpolation not in WORK_INTERPOLATIONS:
+            raise ConfigError(f"perception.work_interpolation {interpolation!r}: one of {', '.join(WORK_INTERPOLATIONS)}")
+        self.interpolation = interpolation
         self.backend = backend
         self.layout = layout
         self.work_hw = (int(work_hw[0]), int(work_hw[1])) if work_hw else None
@@ -113,6 +122,25 @@ class FlowEstimator:
             self._chunkers[(height, width)] = chunker
         return chunker
 
+    def working_grid(self, height: int, width: int, grid_width_px: int) -> tuple[int, int]:
+        """(h, w) grid to pool the flow of height x width px frames onto for the behaviours.
+
+        grid_shape of the frame, except when frames are resized to a work size whose chunks tile it exactly and
+        the model pools in its graph by k: then the work size / k (e.g. a 640x480 camera at work size 480x352
+        -> 120x88 instead of 128x96), so the pooled output is used as is instead of a non-integer pool of the
+        work-size flow on the host. Both are grids the behaviours accept (is_working_grid)."""
+        image_grid = grid_shape(height, width, grid_width_px)
+        k = int(getattr(self.backend, "graph_pool_factor", 0) or 0)
+        if k < 2 or self.work_hw is None or self.work_hw == (height, width) or grid_width_px <= 0:
+            return image_grid
+        wh, ww = self.work_hw
+        chunker = self.chunker_for(wh, ww)
+        ch, cw = chunker.chunk_hw
+        if chunker.tiles is None or ch % k or cw % k or not self._fast_path(chunker):
+            return image_grid
+        grid = (wh // k, ww // k)
+        return grid if is_working_grid(grid, (height, width), grid_width_px) else image_grid
+
     def _fast_path(self, chunker: Chunker) -> bool:
         """True when the backend can fill/stitch in place (infer_stitched) for this chunker's batch."""
         if getattr(self.backend, "infer_stitched", None) is None:
@@ -121,10 +149,18 @@ class FlowEstimator:
         return want_b in (-1, chunker.layout.n_chunks)
 
     def _to_work(self, img: np.ndarray, dst: np.ndarray) -> np.ndarray:
-        """(h,w,3) u8 -> dst (H,W,3) u8 at the work size (box average when shrinking both ways, else bilinear)."""
+        """(h,w,3) u8 -> dst (H,W,3) u8 at the work size: a box average when shrinking both ways (area; auto
+        only from AREA_FROM_SHRINK on), else bilinear.
+
+        Why auto: a non-integer INTER_AREA (640x480 -> 480x352) cost 1.5 ms p50 per frame against 0.3 ms
+        bilinear, and on flow-dev's 640x480 Middlebury pairs the int8 2x2 EPE was 4.96 (area) vs 4.99 (linear),
+        FlyingChairs (512x384) 4.577 vs 4.573; at 2x and beyond bilinear skips pixels and aliases."""
         h, w = img.shape[:2]
         wh, ww = dst.shape[:2]
-        interp = cv2.INTER_AREA if ww < w and wh < h else cv2.INTER_LINEAR
+        shrink = min(w / ww, h / wh)
+        area = ww < w and wh < h and (self.interpolation == "area"
+                                      or (self.interpolation == "auto" and shrink >= AREA_FROM_SHRINK))
+        interp = cv2.INTER_AREA if area else cv2.INTER_LINEAR
         cv2.resize(img, (ww, wh), dst=dst, interpolation=interp)
         return dst
 
@@ -251,10 +287,10 @@ class NetworkPerception:
     def perceive(self, prev: Frame, cur: Frame) -> FlowField:
         """prev, cur (H,W,3) u8 -> FlowField of px of the (H,W) image; dt_s = cur.timestamp_s - prev.timestamp_s.
 
-        With grid_width_px > 0 the arrays sample the image on the behaviours' working grid (grid_shape), else
-        they are (H,W)."""
+        With grid_width_px > 0 the arrays sample the image on the behaviours' working grid
+        (FlowEstimator.working_grid), else they are (H,W)."""
         h, w = cur.image.shape[:2]
-        grid = grid_shape(h, w, self.grid_width_px) if self.grid_width_px > 0 else (h, w)
+        grid = self.estimator.working_grid(h, w, self.grid_width_px) if self.grid_width_px > 0 else (h, w)
         pooled = grid != (h, w)
         flow, unc = self.estimator.estimate(prev.image, cur.image, out_hw=grid if pooled else None)
         meta = {"timings_ms": dict(self.estimator.last_timings_ms), "backend": self.estimator.backend.name,
@@ -278,5 +314,6 @@ def make_perception(params: PerceptionParams, intrinsics: Intrinsics | None = No
         if params.backend == "auto" and params.dis_preset != backend.preset:
             backend = DisBackend(params.dis_preset)
         layout = ChunkLayout(1, 1, 0)
-    return NetworkPerception(FlowEstimator(backend, layout, work_hw, timer, history_frames=params.pair_stride),
+    return NetworkPerception(FlowEstimator(backend, layout, work_hw, timer, history_frames=params.pair_stride,
+                                           interpolation=params.work_interpolation),
                              intrinsics, grid_width_px=params.flow_grid_width_px)

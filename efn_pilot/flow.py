@@ -43,6 +43,27 @@ def grid_shape(h: int, w: int, grid_width_px: int) -> tuple[int, int]:
     return max(MIN_SIDE_PX, h // k), max(MIN_SIDE_PX, w // k)
 
 
+GRID_ASPECT_TOLERANCE = 0.1  # a working grid's x and y reduction factors may differ by this fraction
+
+
+def is_working_grid(grid_hw: tuple[int, int], image_hw: tuple[int, int], grid_width_px: int) -> bool:
+    """True when a flow pooled onto grid_hw (h,w) from an image_hw (H,W) image can be worked on as it is.
+
+    It must be as wide as grid_shape makes grids (grid_width_px <= w < 2 * grid_width_px), no larger than the
+    image, and about the same reduction in x and y. Why a second rule: with a work size the perception may pool
+    onto a grid of the work size (480x352 -> 120x88, the model's in-graph pool) instead of the camera's
+    (640x480 -> 128x96, a non-integer pool of the work-size flow); behaviours then take that grid instead of
+    resampling it to their own."""
+    h, w = int(grid_hw[0]), int(grid_hw[1])
+    big_h, big_w = int(image_hw[0]), int(image_hw[1])
+    if grid_width_px <= 0 or not (grid_width_px <= w < 2 * grid_width_px):
+        return False
+    if not (MIN_SIDE_PX <= h <= big_h and w <= big_w):
+        return False
+    kx, ky = big_w / w, big_h / h
+    return abs(kx - ky) <= GRID_ASPECT_TOLERANCE * max(kx, ky)
+
+
 @dataclass
 class FlowField:
     """Dense flow (h,w,2) float32 px from frame t-1 to frame t, uncertainty (h,w,2) px (larger = less sure).

@@ -23,6 +23,7 @@ perception:
   work_height: 352  # px, 0-4096: frames are resized to this height before inference; 0 = input height
   flow_grid_width_px: 120  # px, 0-4096: flow handed to the behaviours is box-averaged to about this width (an integer reduction, see grid_shape; the behaviours' grid_width_px should match); 0 = full input resolution
   pair_stride: 1  # frames, 1-10: flow runs from the frame this many frames back to the newest one: a longer parallax baseline (the flow grows with it, the estimator's px error does not) at the same latency; 1 = consecutive frames
+  work_interpolation: auto  # -, one of auto|area|linear: how frames are resized to the work size: area (box average when shrinking), linear (bilinear), auto = area only when shrinking 2x or more (a 640x480 camera -> 480x352: linear, 0.3 ms instead of 1.5 ms per frame; flow-dev Middlebury 640x480 EPE 4.99 vs 4.96 with area)
   dis_preset: medium  # -, one of ultrafast|fast|medium: OpenCV DIS preset when backend is dis (or auto falls back to it)
 mavlink:
   url: udpout:127.0.0.1:14550  # -, string: udpin:HOST:PORT | udpout:HOST:PORT | tcp:HOST:PORT | /dev/DEVICE,BAUD (udpin binds and answers peers it heard; udpout sends)

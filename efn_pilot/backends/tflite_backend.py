@@ -4,9 +4,9 @@ Model I/O (API): input (B,H,W,6) int8/uint8 (fixed, e.g. (4,176,240,6)), output 
 [flow x px, flow y px, S_x, S_y]; optionally a second output, the same tensor box-averaged over k x k cells
 inside the graph ((B,H/k,W/k,4), the shipped model's k = 4: the behaviours' grid at 480x352), which the hot
 path decodes instead of reading and pooling the full output on the host; (scale, zero_point) of each are read
-from the tensor details. The backend
-owns quantisation: u8 frames -> input integers, output integers -> px. `ai-edge-litert` is an optional extra
-(pip install 'efn-pilot[tflite]') and is imported only when this backend is built.
+from the tensor details. The backend owns quantisation: u8 frames -> input integers, output integers -> px.
+`ai-edge-litert` is an optional extra (pip install 'efn-pilot[tflite]') and is imported only when this backend
+is built.
 """
 from __future__ import annotations
 
@@ -97,7 +97,7 @@ class TfliteBackend:
         self._out, self._pool_out, self._pool_factor = _outputs(outs, ishape, path)
         self._in_scale, self._in_zp, _ = _quant(self._in, path, "input")
         self._out_scale, self._out_zp, axis = _quant(self._out, path, "output")
-        # the in-graph pooled output's own (per-tensor) quantisation, as 4-vectors for its decode table
+        # the in-graph pooled output's own quantisation (per tensor or per channel) as 4-vectors for its table
         self._pool_q: tuple[np.ndarray, np.ndarray] | None = None
         if self._pool_out is not None:
             pscale, pzp, _ = _quant(self._pool_out, path, "pooled output")

@@ -8,7 +8,7 @@ from typing import Sequence
 import cv2
 import numpy as np
 
-from ..flow import MIN_SIDE_PX, FlowField, Intrinsics, grid_shape
+from ..flow import MIN_SIDE_PX, FlowField, Intrinsics, grid_shape, is_working_grid
 from ..types import Command, VehicleState
 
 
@@ -106,7 +106,9 @@ def clean_flow(ff: FlowField, max_flow_px: float, min_valid_frac: float,
     if any(v is None for v in vals) or vals[0] <= 0 or vals[1] <= 0:  # type: ignore[operator]
         raise BadFlow("bad intrinsics")
     in_intr = Intrinsics(*vals)  # type: ignore[arg-type]
-    gh, gw = grid_shape(h, w, grid_width_px)
+    # a pooled field on a working grid of its own (the perception's, e.g. of its work size) is kept as it is
+    pooled = getattr(ff, "image_hw", None) is not None
+    gh, gw = (fh, fw) if pooled and is_working_grid((fh, fw), (h, w), grid_width_px) else grid_shape(h, w, grid_width_px)
     sx, sy = w / gw, h / gh
     if flow.dtype == np.float32:
         f32 = flow
