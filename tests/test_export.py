@@ -142,13 +142,16 @@ def test_tflite_only_reconverts_and_patches_the_card(tmp_path: Path) -> None:
     assert export.main(["--checkpoint", str(ckpt), "--out-dir", str(out), "--calib-frames", "4", "--methods",
                         "minmax", "--no-tflite", "--report", str(report)]) == 0
     onnx_bytes = (out / export.INT8_NAME).read_bytes()
+    ev = tmp_path / "eval.json"
+    ev.write_text(json.dumps({"command": "efn-pilot eval --data D", "datasets": {"D": {"pairs": 2, "epe": {"x": 1.5}}}}))
     assert export.main(["--checkpoint", str(ckpt), "--out-dir", str(out), "--calib-frames", "4", "--tflite-only",
-                        "--report", str(report)]) == 0
+                        "--report", str(report), "--eval-report", str(ev)]) == 0
     assert (out / export.TFLITE_NAME).is_file() and (out / export.INT8_NAME).read_bytes() == onnx_bytes
     card = yaml.safe_load((out / export.CARD_NAME).read_text())
     tfl = card["measured"]["tflite"]
     assert tfl["step"] == 7 and tfl["pool_factor"] == 4 and "--tflite-only" in tfl["command"]
     assert card["training"]["step"] == 7 and card["measured"]["int8"]  # the rest of the card kept
+    assert card["measured"]["eval"]["datasets"]["D"]["epe"] == {"x": 1.5}
     assert json.loads(report.read_text())["tflite"]["pool_factor"] == 4
     other = tmp_path / "other.pt"
     save_checkpoint(other, small_net(2), None, step=8, samples=64, half=True)

@@ -212,8 +212,19 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
+def _eval_measured(eval_report: Path) -> dict:
+    """The card's measured.eval section from an `efn-pilot eval --report` JSON: command and per-dataset numbers."""
+    if not eval_report.is_file():
+        raise ModelError(f"{eval_report}: eval report not found")
+    ev = json.loads(eval_report.read_text())
+    return {"command": ev.get("command"), "datasets": {
+        name: {k: d[k] for k in ("pairs", "epe", "fps", "int8_vs_fp32_rel", "ratio_to_dis_medium") if k in d}
+        for name, d in ev.get("datasets", {}).items()}}
+
+
 def _tflite_only(a: argparse.Namespace, argv: list[str]) -> int:
-    """--tflite-only: convert the checkpoint's weights to OUT_DIR's TFLite; patch the existing report and card."""
+    """--tflite-only: convert the checkpoint's weights to OUT_DIR's TFLite; patch the existing report and card
+    (and the card's eval section from --eval-report)."""
     import yaml
 
     from .card import write_card
@@ -249,6 +260,8 @@ def _tflite_only(a: argparse.Namespace, argv: list[str]) -> int:
     if old is not None:
         measured = dict(old.get("measured", {}))
         measured["tflite"] = rep
+        if a.eval_report is not None:
+            measured["eval"] = _eval_measured(a.eval_report)
         write_card(card, measured, {k: v for k, v in training.items() if k != "command"})
     return 0
 
@@ -263,12 +276,7 @@ def _write_card(path: Path, report: dict, eval_report: Path | None, argv: list[s
     if "tflite" in report:
         measured["tflite"] = report["tflite"]
     if eval_report is not None:
-        if not eval_report.is_file():
-            raise ModelError(f"{eval_report}: eval report not found")
-        ev = json.loads(eval_report.read_text())
-        measured["eval"] = {"command": ev.get("command"), "datasets": {
-            name: {k: d[k] for k in ("pairs", "epe", "fps", "int8_vs_fp32_rel", "ratio_to_dis_medium") if k in d}
-            for name, d in ev.get("datasets", {}).items()}}
+        measured["eval"] = _eval_measured(eval_report)
     training = {"checkpoint": report["checkpoint"], "step": report["step"], "samples": report["samples"],
                 "params": report["params"], "width": report["width"],
                 "data": "procedural FlyingChairs-style pairs (efn_pilot/model/generator.py, seeded) and, from 102k "
