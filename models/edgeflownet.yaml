@@ -100,7 +100,7 @@ measured:
     keras_vs_onnx_max_abs_px: 2.956390380859375e-05
     epe_int8: 3.234639883041382
     pool_factor: 4
-    pooled_vs_host_pool_max_abs_px: 0.1385021209716797
+    pooled_vs_host_pool_max_abs_px: 0.1538562774658203
     epe_fp32: 3.228667974472046
     int8_vs_fp32_px: 0.23112088441848755
     size_bytes: 3851888

@@ -105,8 +105,10 @@ def test_tflite_full_integer_matches_the_onnx_graph(exported, tmp_path: Path) ->
     assert set(outs) == {(4, 176, 240, 4), (4, 44, 60, 4)}  # full output + the in-graph 4x4 pooled grid
     out, pool = outs[(4, 176, 240, 4)], outs[(4, 44, 60, 4)]
     assert inp["quantization"] == (1.0, 0) and out["dtype"] == np.int8 and pool["dtype"] == np.int8
-    # the graph's pool is the k x k mean of the int8 full output, rounded to its own int8 step
-    assert rep["pool_factor"] == 4 and rep["pooled_vs_host_pool_max_abs_px"] <= 0.5 * pool["quantization"][0] + 1e-4
+    # the graph's pool is the k x k mean of the int8 full output, quantised like it (no narrower range to clip
+    # in), so within half of its int8 step of the host's box average
+    assert pool["quantization"] == out["quantization"]
+    assert rep["pool_factor"] == 4 and rep["pooled_vs_host_pool_max_abs_px"] <= 0.5 * out["quantization"][0] + 1e-4
     batch = np.random.default_rng(2).integers(0, 256, (4, 176, 240, 6), dtype=np.uint8)
     y = run_tflite(path, batch)
     ref = export.run_onnx(export.ort_session(fp32), batch.transpose(0, 3, 1, 2).astype(np.float32))

@@ -315,8 +315,9 @@ class TfliteBackend:
 
         When the model has an in-graph pooled output of this factor, its (B,h/k,w/k,4) cells are placed instead
         (42 KB for the shipped model instead of a 676 KB pass right after the invoke). The graph computes the
-        same k x k mean (a depthwise conv of weights 1/k^2, exact int32 sums) and rounds it to its own int8 step
-        (0.28 px for the shipped model, finer than the full output's 0.31 px), decoded with its own table.
+        same k x k mean (a depthwise conv of weights 1/k^2, exact int32 sums) and rounds it to its int8 step (the
+        shipped model's export gives it the full output's scale and zero point, 0.31 px), decoded with a table of
+        its own parameters (a tie may round the other way than the host pool's).
 
         Why: the stitch was a 0.7 MB copy right after the invoke, when every pass over fresh memory is slow; now
         the output bytes are converted in place and read once by the pool. The int8 -> offset-binary xor is done

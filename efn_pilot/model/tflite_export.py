@@ -8,10 +8,11 @@ tensorflow-cpu at export time (a [train]-time tool, never a runtime dependency).
 - bilinear x2 with half-pixel centres (UpSampling2D bilinear == torch align_corners=False).
 Fixed shape (4,176,240,6) NHWC uint8 in (raw 0-255, scale 1, zero point 0), (4,176,240,4) int8 out, plus a
 second int8 output (4,44,60,4): the same tensor box-averaged over 4x4 cells by a depthwise conv of weights 1/16
-(the behaviours' 120x88 grid at 480x352 for 2x2 chunks). Why in the graph: on the host that pool was a 676 KB
-pass right after the invoke (0.3 ms on the 2-core CPU); XNNPACK runs the depthwise conv on the freshly written
-tensor for ~0.14 ms (AVERAGE_POOL_2D cost 0.6 ms there: not delegated), and on an EdgeTPU the host then reads
-42 KB. The full output is unchanged (bit-identical to the model without the pooled output).
+(the behaviours' 120x88 grid at 480x352 for 2x2 chunks), quantised like the full output
+(pin_pooled_quantisation). Why in the graph: on the host that pool was a 676 KB pass right after the invoke
+(0.3 ms on the 2-core CPU); XNNPACK runs the depthwise conv on the freshly written tensor for ~0.14 ms
+(AVERAGE_POOL_2D cost 0.6 ms there: not delegated), and on an EdgeTPU the host then reads 42 KB. The full output
+is unchanged (bit-identical to the model without the pooled output).
 EdgeTPU: `edgetpu_compiler -s models/edgeflownet-int8.tflite` (not runnable here; see the model card).
 """
 from __future__ import annotations
@@ -127,8 +128,35 @@ def to_tflite(model, frames_nchw: list[np.ndarray], path: Path, batch: int = SHA
     conv.inference_input_type = tf.uint8
     conv.inference_output_type = tf.int8
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_bytes(conv.convert())
+    path.write_bytes(pin_pooled_quantisation(conv.convert()))
     return path
+
+
+def pin_pooled_quantisation(model: bytes) -> bytes:
+    """The flatbuffer with the pooled output quantised exactly like the full output (same scale, zero point).
+
+    Why: the converter calibrates each tensor's range on the representative data, and a 4x4 mean has a narrower
+    range than the pixels it averages (the shipped model: [-29.7, 41.0] px pooled vs [-32.3, 46.2] px full), so
+    a large flow that the full output holds would clip in the pooled one. With the full output's parameters the
+    pooled cell is the mean rounded to the full output's step, what the host pool of the full output gives. The
+    depthwise conv's requantisation multiplier is derived from the tensors' parameters when the interpreter is
+    prepared, so editing them is all it takes. A model without a second output is returned unchanged."""
+    tf = _tf()
+    from tensorflow.lite.python import schema_py_generated as schema  # ships with tensorflow
+    import flatbuffers
+
+    del tf
+    m = schema.ModelT.InitFromObj(schema.Model.GetRootAsModel(model, 0))
+    sub = m.subgraphs[0]
+    outs = [sub.tensors[i] for i in sub.outputs]
+    if len(outs) != 2:
+        return model
+    full, pooled = sorted(outs, key=lambda t: -int(np.prod(t.shape)))
+    pooled.quantization.scale = list(full.quantization.scale)
+    pooled.quantization.zeroPoint = list(full.quantization.zeroPoint)
+    builder = flatbuffers.Builder(len(model) + 1024)
+    builder.Finish(m.Pack(builder), file_identifier=b"TFL3")
+    return bytes(builder.Output())
 
 
 def run_tflite(path: Path, batch_nhwc_u8: np.ndarray, threads: int = 2, pooled: bool = False):
