@@ -21,6 +21,8 @@ width: 32               # channels after conv1 (the shipped layout is 32)
 flow_scale: 4.0         # px per unit head output (folded into the heads at export)
 parallax_cache: runs/parallax-cache  # folder of rendered 3D parallax pairs (efn-pilot train --build-parallax-cache N makes it; ignored by git)
 parallax_fraction: 0.3  # share of training samples drawn from that cache (0-1); 0 = generator only. 0.3 from 104k samples: in the sim the network's flow error was 4.6x DIS medium's (0.88 vs 0.19 px, gap scenario)
+photo_dirs: [../shared/data/video]  # folders of real videos/images whose frames become generator textures (list of paths; missing ones are skipped). Not the dev benchmark: flow-dev is never trained on
+photo_fraction: 0.3     # share of generator textures that are crops of those real frames (0-1); 0 = procedural only. 0.3 from 270k samples: dev Middlebury (real, small motion) stayed at EPE 4.8-7.4 vs DIS 0.95 on procedural textures
 # Curriculum: small crops and small motions first (reference section 9), then full motions.
 # until_samples (int), height/width px (multiples of 16), max_*_shift_px = translation caps in px.
 stages:

@@ -12,7 +12,7 @@ from torch.utils.data import IterableDataset
 
 from .generator import GeneratorParams, generate_pair
 from .parallax_cache import ParallaxCache, cache_sizes, load_cache, sample_parallax
-from .textures import TextureBank
+from .textures import TextureBank, load_photos
 
 
 @dataclass(frozen=True)
@@ -50,11 +50,16 @@ class GeneratedBatches(IterableDataset):
     parallax pair from the cache in parallax_cache_dir (see parallax_cache.py); valid is all ones for generated
     pairs and the occlusion/out-of-view mask for rendered ones. Deterministic given seed, start_samples and the
     cache contents; with parallax off (fraction 0 or no cache) the stream is the same as before the mix existed.
+    With photo_fraction > 0 that share of the generator's textures are crops of real images from photo_dirs
+    (videos or image files; TextureBank), the same images for a given seed and folder contents.
     """
 
     def __init__(self, stages: list[Stage], batch_size: int, seed: int, start_samples: int = 0,
                  base: GeneratorParams = GeneratorParams(), texture_count: int = 96,
-                 parallax_cache_dir: str = "", parallax_fraction: float = 0.0) -> None:
+                 parallax_cache_dir: str = "", parallax_fraction: float = 0.0,
+                 photo_dirs: tuple[str, ...] = (), photo_fraction: float = 0.0) -> None:
+        if not 0.0 <= photo_fraction <= 1.0:
+            raise ValueError(f"photo_fraction must be in [0, 1], got {photo_fraction}")
         if not 0.0 <= parallax_fraction <= 1.0:
             raise ValueError(f"parallax_fraction must be in [0, 1], got {parallax_fraction}")
         self.stages = stages
@@ -65,6 +70,8 @@ class GeneratedBatches(IterableDataset):
         self.texture_count = texture_count
         self.parallax_cache_dir = parallax_cache_dir
         self.parallax_fraction = parallax_fraction
+        self.photo_dirs = tuple(photo_dirs)
+        self.photo_fraction = photo_fraction
 
     def _load_parallax(self, announce: bool) -> ParallaxCache | None:
         """The cache to draw from, loaded once per worker; None (after one warning line) when there is none.
@@ -98,7 +105,12 @@ class GeneratedBatches(IterableDataset):
         info = torch.utils.data.get_worker_info()
         wid = info.id if info is not None else 0
         rng = np.random.default_rng([self.seed, self.start_samples, wid])
-        bank = TextureBank(rng, count=self.texture_count)
+        photos = load_photos(self.photo_dirs, np.random.default_rng([self.seed, 7])) if self.photo_fraction else []
+        if self.photo_fraction and wid == 0:
+            print(f"photo textures: {len(photos)} real images from {', '.join(self.photo_dirs) or '(none)'}, "
+                  f"fraction {self.photo_fraction}" + ("" if photos else ": none found, procedural only"),
+                  file=sys.stderr, flush=True)
+        bank = TextureBank(rng, count=self.texture_count, photos=photos, photo_fraction=self.photo_fraction)
         cache = self._load_parallax(announce=wid == 0)
         told: set[tuple[int, int]] = set()
         seen = self.start_samples

@@ -87,19 +87,81 @@ def make_texture(rng: np.random.Generator, size: int = 512) -> np.ndarray:
     return np.clip(img, 0, 255).astype(np.uint8)
 
 
-class TextureBank:
-    """A bank of procedural textures, refreshed slowly so a long stream keeps seeing new ones."""
+VIDEO_SUFFIXES = (".mp4", ".avi", ".mkv", ".mov")
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp")
 
-    def __init__(self, rng: np.random.Generator, count: int = 96, size: int = 512, refresh_every: int = 400) -> None:
+
+def load_photos(dirs: "list[str] | tuple[str, ...]", rng: np.random.Generator, max_photos: int = 200) -> list[np.ndarray]:
+    """Up to max_photos real (H,W,3) u8 BGR images from the videos and image files in dirs (missing dirs are
+    skipped): frames spread evenly through each video, drawn in a seeded order. [] when none is readable."""
+    from pathlib import Path
+
+    files = sorted(f for d in dirs if Path(d).is_dir() for f in Path(d).iterdir()
+                   if f.suffix.lower() in VIDEO_SUFFIXES + IMAGE_SUFFIXES)
+    if not files:
+        return []
+    per_file = max(1, -(-max_photos // len(files)))
+    photos: list[np.ndarray] = []
+    for f in files:
+        if f.suffix.lower() in IMAGE_SUFFIXES:
+            img = cv2.imread(str(f), cv2.IMREAD_COLOR)
+            if img is not None:
+                photos.append(img)
+            continue
+        cap = cv2.VideoCapture(str(f))
+        n = int(cap.get(cv2.CAP_PROP_FRAME_COUNT) or 0)
+        for idx in sorted(set(np.linspace(0, max(n - 1, 0), per_file).astype(int).tolist())):
+            cap.set(cv2.CAP_PROP_POS_FRAMES, idx)
+            ok, img = cap.read()
+            if ok and img is not None and min(img.shape[:2]) >= 64:
+                photos.append(img)
+        cap.release()
+    order = rng.permutation(len(photos))[:max_photos]
+    return [photos[i] for i in order]
+
+
+def photo_texture(rng: np.random.Generator, photo: np.ndarray, size: int) -> np.ndarray:
+    """(size,size,3) u8 from a random crop of a real photo: random scale 0.5-1.5x of the photo's own px (so
+    its texture stays at a natural scale), random flips; the crop is resized up when the photo is smaller."""
+    h, w = photo.shape[:2]
+    scale = float(rng.uniform(0.5, 1.5))
+    side = int(min(h, w, max(32, round(size / scale))))
+    y0, x0 = int(rng.integers(0, h - side + 1)), int(rng.integers(0, w - side + 1))
+    crop = photo[y0:y0 + side, x0:x0 + side]
+    interp = cv2.INTER_AREA if side > size else cv2.INTER_LINEAR
+    tex = cv2.resize(crop, (size, size), interpolation=interp)
+    if rng.random() < 0.5:
+        tex = tex[:, ::-1]
+    if rng.random() < 0.5:
+        tex = tex[::-1]
+    return np.ascontiguousarray(tex)
+
+
+class TextureBank:
+    """A bank of procedural textures, refreshed slowly so a long stream keeps seeing new ones.
+
+    photos (real images, load_photos) with photo_fraction > 0: that share of the draws is a fresh random crop of
+    one of them instead. Why: on flow-dev's real Middlebury pairs the network trained on procedural textures
+    only stays far behind DIS (EPE ~5 vs 0.95) while it is close on FlyingChairs; real surfaces under synthetic,
+    exact motion close that texture gap without needing real flow ground truth."""
+
+    def __init__(self, rng: np.random.Generator, count: int = 96, size: int = 512, refresh_every: int = 400,
+                 photos: "list[np.ndarray] | None" = None, photo_fraction: float = 0.0) -> None:
+        if not 0.0 <= photo_fraction <= 1.0:
+            raise ValueError(f"photo_fraction must be in [0, 1], got {photo_fraction}")
         self.rng = rng
         self.size = size
         self.refresh_every = refresh_every
         self._draws = 0
         self.textures = [make_texture(rng, size) for _ in range(count)]
+        self.photos = list(photos or [])
+        self.photo_fraction = photo_fraction if self.photos else 0.0
 
     def draw(self) -> np.ndarray:
-        """One texture (size,size,3) u8; every refresh_every draws one slot is regenerated."""
+        """One texture (size,size,3) u8; every refresh_every draws one procedural slot is regenerated."""
         self._draws += 1
+        if self.photo_fraction and self.rng.random() < self.photo_fraction:
+            return photo_texture(self.rng, self.photos[int(self.rng.integers(len(self.photos)))], self.size)
         if self.refresh_every and self._draws % self.refresh_every == 0:
             self.textures[int(self.rng.integers(len(self.textures)))] = make_texture(self.rng, self.size)
         return self.textures[int(self.rng.integers(len(self.textures)))]

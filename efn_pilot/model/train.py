@@ -49,6 +49,8 @@ class TrainConfig:
     flow_scale: float = 4.0
     parallax_cache: str = "runs/parallax-cache"
     parallax_fraction: float = 0.0
+    photo_dirs: list[str] = field(default_factory=list)
+    photo_fraction: float = 0.0
 
     def __post_init__(self) -> None:
         self.validate()
@@ -64,6 +66,14 @@ class TrainConfig:
         self.parallax_fraction = float(f)
         if not isinstance(self.parallax_cache, str):
             raise ValueError(f"parallax_cache: {self.parallax_cache!r} is not a folder path (string)")
+        f = self.photo_fraction
+        if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 <= float(f) <= 1.0:
+            raise ValueError(f"photo_fraction: {f!r} is not a share in [0, 1] (0 = procedural textures only)")
+        self.photo_fraction = float(f)
+        if isinstance(self.photo_dirs, str):
+            self.photo_dirs = [self.photo_dirs]
+        if not isinstance(self.photo_dirs, list) or not all(isinstance(d, str) for d in self.photo_dirs):
+            raise ValueError(f"photo_dirs: {self.photo_dirs!r} is not a list of folder paths")
 
     def stage_list(self) -> list[Stage]:
         """The curriculum as Stage values; one full-size stage when the config has none."""
@@ -211,7 +221,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
     print(f"EdgeFlowNet {count_parameters(net):,} params on {device}", flush=True)
     cfg.validate()
     data = GeneratedBatches(cfg.stage_list(), cfg.batch_size, cfg.seed, start_samples=samples,
-                            parallax_cache_dir=cfg.parallax_cache, parallax_fraction=cfg.parallax_fraction)
+                            parallax_cache_dir=cfg.parallax_cache, parallax_fraction=cfg.parallax_fraction,
+                            photo_dirs=tuple(cfg.photo_dirs), photo_fraction=cfg.photo_fraction)
     loader = torch.utils.data.DataLoader(data, batch_size=None, num_workers=cfg.workers,
                                          prefetch_factor=4 if cfg.workers else None, persistent_workers=False)
     log = open(run / "log.jsonl", "a")
