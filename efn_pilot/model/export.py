@@ -282,7 +282,9 @@ def _write_card(path: Path, report: dict, eval_report: Path | None, argv: list[s
                 "data": "procedural FlyingChairs-style pairs (efn_pilot/model/generator.py, seeded) and, from 102k "
                         "samples on, rendered 3D parallax pairs of the simulator's scenes (efn_pilot/sim/"
                         "training_pairs.py via the seeded cache of efn_pilot/model/parallax_cache.py; share "
-                        "parallax_fraction); curriculum of crop size and motion caps in params/train.yaml"}
+                        "parallax_fraction); from 272k samples 30% of the generator's textures are crops of real "
+                        "video frames (params/train.yaml photo_dirs / photo_fraction; synthetic exact motion, never "
+                        "the dev pairs); curriculum of crop size and motion caps in params/train.yaml"}
     write_card(path, measured, training)
 
 
