@@ -97,15 +97,11 @@ class TfliteBackend:
         self._out, self._pool_out, self._pool_factor = _outputs(outs, ishape, path)
         self._in_scale, self._in_zp, _ = _quant(self._in, path, "input")
         self._out_scale, self._out_zp, axis = _quant(self._out, path, "output")
-        # the in-graph pooled output's own quantisation (per tensor or per channel) as 4-vectors for its table
-        self._pool_q: tuple[np.ndarray, np.ndarray] | None = None
-        if self._pool_out is not None:
-            pscale, pzp, _ = _quant(self._pool_out, path, "pooled output")
-            if np.dtype(self._pool_out["dtype"]).itemsize != 1 or pscale.size not in (1, 4):
-                raise ModelError(f"{path}: pooled output must be 1-byte integers with per-tensor or per-channel "
-                                 f"quantisation, got {np.dtype(self._pool_out['dtype']).name} x{pscale.size}")
-            self._pool_q = (np.broadcast_to(pscale.astype(np.float64), (4,)).copy(),
-                            np.broadcast_to(pzp.astype(np.float64), (4,)).copy())
+        if self._pool_out is not None:  # decoded with the full output's table, so it must be quantised like it
+            pq, oq = _quant(self._pool_out, path, "pooled output"), _quant(self._out, path, "output")
+            if (np.dtype(self._pool_out["dtype"]) != np.dtype(self._out["dtype"])
+                    or not np.array_equal(pq[0], oq[0]) or not np.array_equal(pq[1], oq[1])):
+                self._pool_out, self._pool_factor = None, 0  # a narrower range would clip first: pool on the host
         if self._out_scale.size > 1:  # per-channel output: broadcast along its axis
             shape = [1, 1, 1, 1]
             shape[axis] = self._out_scale.size
@@ -121,7 +117,6 @@ class TfliteBackend:
         self.can_pool = True  # infer_stitched(pool_hw=...) decodes only the behaviours' grid
         self.pools_tiles = True  # infer_stitched(tiles=...) pools each chunk itself (no stitched frame)
         self.graph_pool_factor = self._pool_factor  # k of the model's in-graph pooled output; 0 = none
-        self._pool_lut4s: dict[tuple[float, float], np.ndarray] = {}
         self._luts: dict[tuple[float, float], tuple[np.ndarray, np.ndarray]] = {}
         self._lut4s: dict[tuple[float, float], np.ndarray] = {}
         self._raw_bufs: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
@@ -315,9 +310,9 @@ class TfliteBackend:
 
         When the model has an in-graph pooled output of this factor, its (B,h/k,w/k,4) cells are placed instead
         (42 KB for the shipped model instead of a 676 KB pass right after the invoke). The graph computes the
-        same k x k mean (a depthwise conv of weights 1/k^2, exact int32 sums) and rounds it to its int8 step (the
-        shipped model's export gives it the full output's scale and zero point, 0.31 px), decoded with a table of
-        its own parameters (a tie may round the other way than the host pool's).
+        same k x k mean (a depthwise conv of weights 1/k^2, exact int32 sums) and rounds it to the full output's
+        int8 step: it is used only when quantised exactly like the full output (the export pins that), so the
+        same table decodes it (a tie may round the other way than the host pool's).
 
         Why: the stitch was a 0.7 MB copy right after the invoke, when every pass over fresh memory is slow; now
         the output bytes are converted in place and read once by the pool. The int8 -> offset-binary xor is done
@@ -338,7 +333,9 @@ class TfliteBackend:
             for i, (ys, xs) in enumerate(cells):
                 grid[ys, xs] = pooled[i]
             del view, pooled
-            return self._decode_grid(grid, scale_xy, self._graph_pool_lut4(scale_xy))
+            if self._out_signed:  # int8 -> the offset binary the decode table is indexed by
+                np.bitwise_xor(grid, np.uint8(0x80), out=grid)
+            return self._decode_grid(grid, scale_xy)
         view = self._interp.tensor(self._out["index"])()  # no copy; the view is gone before the next invoke
         raw = view.view(np.uint8)
         if self._out_signed:  # int8 -> offset binary, so that averaging the bytes averages the values
@@ -348,34 +345,14 @@ class TfliteBackend:
         del view, raw
         return self._decode_grid(grid, scale_xy)
 
-    def _graph_pool_lut4(self, scale_xy: tuple[float, float]) -> np.ndarray:
-        """(1,256,4) float32 table for the in-graph pooled output, indexed by its raw byte (read as u8):
-        [flow x, flow y] = (q - zp) * scale * scale_xy, [unc x, unc y] = softplus((q - zp) * scale + eps) *
-        scale_xy, with the pooled tensor's own (scale, zero point)."""
-        lut4 = self._pool_lut4s.get(scale_xy)
-        if lut4 is None:
-            scale, zp = self._pool_q  # type: ignore[misc]
-            dtype = np.dtype(self._pool_out["dtype"])  # type: ignore[index]
-            q = np.arange(256, dtype=np.uint8).view(dtype).astype(np.float64)
-            real = (q[:, None] - zp[None, :]) * scale[None, :]  # (256, 4)
-            s = np.asarray(scale_xy, np.float64)
-            vals = np.concatenate([real[:, :2] * s, np.logaddexp(0.0, real[:, 2:4] + UNC_EPS) * s], axis=1)
-            lut4 = vals.astype(np.float32)[None]
-            if len(self._pool_lut4s) >= 8:
-                self._pool_lut4s.clear()
-            self._pool_lut4s[scale_xy] = lut4
-        return lut4
-
-    def _decode_grid(self, pooled: np.ndarray, scale_xy: tuple[float, float],
-                     lut4: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """(gh,gw,4) pooled bytes (offset binary for an int8 output; lut4 = the table they index, default the
-        full output's offset-binary one) -> (flow, unc) (gh,gw,2) float32 px, new
+    def _decode_grid(self, pooled: np.ndarray, scale_xy: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+        """(gh,gw,4) pooled bytes (offset binary for an int8 output) -> (flow, unc) (gh,gw,2) float32 px, new
         arrays: one 4-channel table lookup into a reused buffer, then one cv2.mixChannels that de-interleaves
         it into the two returned arrays (cheaper than contiguous copies of the halves and two 2-channel LUTs)."""
         vals = self._grid_vals
         if vals is None or vals.shape[:2] != pooled.shape[:2]:
             vals = self._grid_vals = np.empty((*pooled.shape[:2], 4), np.float32)
-        cv2.LUT(pooled, self._decode_lut4(scale_xy) if lut4 is None else lut4, dst=vals)
+        cv2.LUT(pooled, self._decode_lut4(scale_xy), dst=vals)
         flow = np.empty((*pooled.shape[:2], 2), np.float32)
         unc = np.empty((*pooled.shape[:2], 2), np.float32)
         cv2.mixChannels([vals], [flow, unc], _FLOW_UNC_FROM_TO)

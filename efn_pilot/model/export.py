@@ -244,7 +244,9 @@ def _tflite_only(a: argparse.Namespace, argv: list[str]) -> int:
     if int(full.get("step", step)) != step:
         raise ModelError(f"{a.report}: report is of step {full.get('step')}, checkpoint is step {step}")
     card = a.out_dir / CARD_NAME
-    old = yaml.safe_load(card.read_text()) or {} if not a.no_card and card.is_file() else None
+    old = None
+    if not a.no_card and card.is_file():
+        old = yaml.safe_load(card.read_text()) or {}
     training = (old or {}).get("training", {})
     if int(training.get("step", step)) != step:
         raise ModelError(f"{card}: card is of step {training.get('step')}, checkpoint is step {step}: "

@@ -141,11 +141,8 @@ def pin_pooled_quantisation(model: bytes) -> bytes:
     pooled cell is the mean rounded to the full output's step, what the host pool of the full output gives. The
     depthwise conv's requantisation multiplier is derived from the tensors' parameters when the interpreter is
     prepared, so editing them is all it takes. A model without a second output is returned unchanged."""
-    tf = _tf()
-    from tensorflow.lite.python import schema_py_generated as schema  # ships with tensorflow
-    import flatbuffers
-
-    del tf
+    import flatbuffers  # both ship with tensorflow, which to_tflite has already required
+    from tensorflow.lite.python import schema_py_generated as schema
     m = schema.ModelT.InitFromObj(schema.Model.GetRootAsModel(model, 0))
     sub = m.subgraphs[0]
     outs = [sub.tensors[i] for i in sub.outputs]
