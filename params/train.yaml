@@ -22,7 +22,8 @@ flow_scale: 4.0         # px per unit head output (folded into the heads at expo
 parallax_cache: runs/parallax-cache  # folder of rendered 3D parallax pairs (efn-pilot train --build-parallax-cache N makes it; ignored by git)
 parallax_fraction: 0.3  # share of training samples drawn from that cache (0-1); 0 = generator only. 0.3 from 104k samples: in the sim the network's flow error was 4.6x DIS medium's (0.88 vs 0.19 px, gap scenario)
 photo_dirs: [../shared/data/video]  # folders of real videos/images whose frames become generator textures (list of paths; missing ones are skipped). Not the dev benchmark: flow-dev is never trained on
-photo_fraction: 0.3     # share of generator textures that are crops of those real frames (0-1); 0 = procedural only. 0.3 from 270k samples: dev Middlebury (real, small motion) stayed at EPE 4.8-7.4 vs DIS 0.95 on procedural textures
+photo_fraction: 0.6     # share of generator textures that are crops of those real frames (0-1); 0 = procedural only. 0.3 from 270k samples: dev Middlebury (real, small motion) stayed at EPE 4.8-7.4 vs DIS 0.95 on procedural textures, and fell to 2.3-3.8 with them; 0.6 from 326k samples: dev Middlebury was still 2.5x DIS medium, with most of the error in smooth regions of real texture
+flat_fraction: 0.08     # share of generator textures that are textureless: one colour, sometimes near black/white, sometimes faintly shaded (0-1); 0 = none. 0.08 from 330k samples: in flow-dev Yosemite's black sky the network invented 5.7 px of flow (8 px in int8) where the rest of the frame had about 1
 # Curriculum: small crops and small motions first (reference section 9), then full motions.
 # until_samples (int), height/width px (multiples of 16), max_*_shift_px = translation caps in px.
 stages:

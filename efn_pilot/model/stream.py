@@ -51,13 +51,17 @@ class GeneratedBatches(IterableDataset):
     pairs and the occlusion/out-of-view mask for rendered ones. Deterministic given seed, start_samples and the
     cache contents; with parallax off (fraction 0 or no cache) the stream is the same as before the mix existed.
     With photo_fraction > 0 that share of the generator's textures are crops of real images from photo_dirs
-    (videos or image files; TextureBank), the same images for a given seed and folder contents.
+    (videos or image files; TextureBank), the same images for a given seed and folder contents. With
+    flat_fraction > 0 that share of them are textureless surfaces (textures.flat_texture).
     """
 
     def __init__(self, stages: list[Stage], batch_size: int, seed: int, start_samples: int = 0,
                  base: GeneratorParams = GeneratorParams(), texture_count: int = 96,
                  parallax_cache_dir: str = "", parallax_fraction: float = 0.0,
-                 photo_dirs: tuple[str, ...] = (), photo_fraction: float = 0.0) -> None:
+                 photo_dirs: tuple[str, ...] = (), photo_fraction: float = 0.0,
+                 flat_fraction: float = 0.0) -> None:
+        if not 0.0 <= flat_fraction <= 1.0:
+            raise ValueError(f"flat_fraction must be in [0, 1], got {flat_fraction}")
         if not 0.0 <= photo_fraction <= 1.0:
             raise ValueError(f"photo_fraction must be in [0, 1], got {photo_fraction}")
         if not 0.0 <= parallax_fraction <= 1.0:
@@ -72,6 +76,7 @@ class GeneratedBatches(IterableDataset):
         self.parallax_fraction = parallax_fraction
         self.photo_dirs = tuple(photo_dirs)
         self.photo_fraction = photo_fraction
+        self.flat_fraction = flat_fraction
 
     def _load_parallax(self, announce: bool) -> ParallaxCache | None:
         """The cache to draw from, loaded once per worker; None (after one warning line) when there is none.
@@ -110,7 +115,8 @@ class GeneratedBatches(IterableDataset):
             print(f"photo textures: {len(photos)} real images from {', '.join(self.photo_dirs) or '(none)'}, "
                   f"fraction {self.photo_fraction}" + ("" if photos else ": none found, procedural only"),
                   file=sys.stderr, flush=True)
-        bank = TextureBank(rng, count=self.texture_count, photos=photos, photo_fraction=self.photo_fraction)
+        bank = TextureBank(rng, count=self.texture_count, photos=photos, photo_fraction=self.photo_fraction,
+                           flat_fraction=self.flat_fraction)
         cache = self._load_parallax(announce=wid == 0)
         told: set[tuple[int, int]] = set()
         seen = self.start_samples

@@ -137,18 +137,45 @@ def photo_texture(rng: np.random.Generator, photo: np.ndarray, size: int) -> np.
     return np.ascontiguousarray(tex)
 
 
+def flat_texture(rng: np.random.Generator, size: int) -> np.ndarray:
+    """(size,size,3) u8 textureless surface: one colour, in a quarter of the draws near black or white
+    (shadow, sky, blown-out wall), in half of them with a faint linear shading of up to 20 grey levels.
+
+    Why: in a region with no texture the flow is known only from its edges. Without such regions in
+    training the network invents flow there (flow-dev Yosemite's black sky: 5.7 px of error where the
+    rest of the frame has about 1, and 8 px once quantised to int8), and the drone's walls are often plain."""
+    if rng.random() < 0.25:
+        v = int(rng.integers(0, 13)) if rng.random() < 0.5 else int(rng.integers(243, 256))
+        col = np.array([v, v, v], np.float32)
+    else:
+        col = np.array(_random_colour(rng), np.float32)
+    img = np.broadcast_to(col, (size, size, 3)).astype(np.float32)
+    if rng.random() < 0.5:
+        ang = rng.uniform(0, 2 * np.pi)
+        yy, xx = np.mgrid[0:size, 0:size].astype(np.float32) / size - 0.5
+        img = img + rng.uniform(0, 20) * (xx * np.cos(ang) + yy * np.sin(ang))[..., None]
+    return np.clip(img, 0, 255).astype(np.uint8)
+
+
 class TextureBank:
     """A bank of procedural textures, refreshed slowly so a long stream keeps seeing new ones.
 
     photos (real images, load_photos) with photo_fraction > 0: that share of the draws is a fresh random crop of
     one of them instead. Why: on flow-dev's real Middlebury pairs the network trained on procedural textures
     only stays far behind DIS (EPE ~5 vs 0.95) while it is close on FlyingChairs; real surfaces under synthetic,
-    exact motion close that texture gap without needing real flow ground truth."""
+    exact motion close that texture gap without needing real flow ground truth.
+
+    flat_fraction > 0: that share of the draws is a textureless surface (flat_texture), drawn first; 0 leaves
+    the draws exactly as without it."""
 
     def __init__(self, rng: np.random.Generator, count: int = 96, size: int = 512, refresh_every: int = 400,
-                 photos: "list[np.ndarray] | None" = None, photo_fraction: float = 0.0) -> None:
+                 photos: "list[np.ndarray] | None" = None, photo_fraction: float = 0.0,
+                 flat_fraction: float = 0.0) -> None:
         if not 0.0 <= photo_fraction <= 1.0:
             raise ValueError(f"photo_fraction must be in [0, 1], got {photo_fraction}")
+        if not 0.0 <= flat_fraction <= 1.0:
+            raise ValueError(f"flat_fraction must be in [0, 1], got {flat_fraction}")
+        self.flat_fraction = flat_fraction
         self.rng = rng
         self.size = size
         self.refresh_every = refresh_every
@@ -160,6 +187,8 @@ class TextureBank:
     def draw(self) -> np.ndarray:
         """One texture (size,size,3) u8; every refresh_every draws one procedural slot is regenerated."""
         self._draws += 1
+        if self.flat_fraction and self.rng.random() < self.flat_fraction:
+            return flat_texture(self.rng, self.size)
         if self.photo_fraction and self.rng.random() < self.photo_fraction:
             return photo_texture(self.rng, self.photos[int(self.rng.integers(len(self.photos)))], self.size)
         if self.refresh_every and self._draws % self.refresh_every == 0:

@@ -51,6 +51,7 @@ class TrainConfig:
     parallax_fraction: float = 0.0
     photo_dirs: list[str] = field(default_factory=list)
     photo_fraction: float = 0.0
+    flat_fraction: float = 0.0
 
     def __post_init__(self) -> None:
         self.validate()
@@ -70,6 +71,10 @@ class TrainConfig:
         if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 <= float(f) <= 1.0:
             raise ValueError(f"photo_fraction: {f!r} is not a share in [0, 1] (0 = procedural textures only)")
         self.photo_fraction = float(f)
+        f = self.flat_fraction
+        if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 <= float(f) <= 1.0:
+            raise ValueError(f"flat_fraction: {f!r} is not a share in [0, 1] (0 = no textureless surfaces)")
+        self.flat_fraction = float(f)
         if isinstance(self.photo_dirs, str):
             self.photo_dirs = [self.photo_dirs]
         if not isinstance(self.photo_dirs, list) or not all(isinstance(d, str) for d in self.photo_dirs):
@@ -222,7 +227,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
     cfg.validate()
     data = GeneratedBatches(cfg.stage_list(), cfg.batch_size, cfg.seed, start_samples=samples,
                             parallax_cache_dir=cfg.parallax_cache, parallax_fraction=cfg.parallax_fraction,
-                            photo_dirs=tuple(cfg.photo_dirs), photo_fraction=cfg.photo_fraction)
+                            photo_dirs=tuple(cfg.photo_dirs), photo_fraction=cfg.photo_fraction,
+                            flat_fraction=cfg.flat_fraction)
     loader = torch.utils.data.DataLoader(data, batch_size=None, num_workers=cfg.workers,
                                          prefetch_factor=4 if cfg.workers else None, persistent_workers=False)
     log = open(run / "log.jsonl", "a")
