@@ -6,6 +6,7 @@ lr: 5.0e-5              # Adam learning rate after warm-up (1e-6 - 1e-3); 2e-4 u
 lr_warmup_steps: 300    # linear warm-up, steps (0-10000)
 weight_decay: 0.0       # AdamW decoupled weight decay (0-0.1)
 grad_clip: 10.0         # gradient L2-norm clip (0.1-1000)
+ema_decay: 0.999        # weight average: after each step avg = decay*avg + (1-decay)*weights ([0, 1); 0 = off). The average (over ~1/(1-decay) steps) is what is evaluated, kept as best and written to shipped_checkpoint; the raw weights train on in run_dir. 0.999 from 331k samples: raw dev FlyingChairs EPE swung 3.48-3.93 between evals 500 steps apart
 total_samples: 3000000  # stop after this many samples in total, across resumes (int)
 threads: 2              # torch intra-op threads (1-64)
 workers: 1              # generator worker processes (0-8)
@@ -14,7 +15,7 @@ log_every: 25           # steps between progress lines
 eval_every: 500         # steps between dev-set EPE evaluations (fp32, full frame)
 checkpoint_every: 250   # steps between checkpoints (runs/train/ckpt.pt and the fp16 shipped one)
 run_dir: runs/train     # logs and the full-precision resume checkpoint (ignored by git)
-shipped_checkpoint: models/checkpoint-fp16.pt  # fp16 weights committed for resuming on a new machine
+shipped_checkpoint: models/checkpoint-fp16.pt  # fp16 weights committed for resuming on a new machine (with ema_decay > 0: the averaged weights; a resume from it starts the raw weights there too)
 dev_pairs: ../shared/data/flow-dev/pairs.csv   # dev benchmark for progress only (not trained on)
 dev_datasets: [FlyingChairs, Middlebury]
 width: 32               # channels after conv1 (the shipped layout is 32)

@@ -115,6 +115,9 @@ class GeneratedBatches(IterableDataset):
             print(f"photo textures: {len(photos)} real images from {', '.join(self.photo_dirs) or '(none)'}, "
                   f"fraction {self.photo_fraction}" + ("" if photos else ": none found, procedural only"),
                   file=sys.stderr, flush=True)
+        if self.flat_fraction and wid == 0:
+            print(f"textureless surfaces: fraction {self.flat_fraction} of the generator's textures", file=sys.stderr,
+                  flush=True)
         bank = TextureBank(rng, count=self.texture_count, photos=photos, photo_fraction=self.photo_fraction,
                            flat_fraction=self.flat_fraction)
         cache = self._load_parallax(announce=wid == 0)

@@ -52,6 +52,7 @@ class TrainConfig:
     photo_dirs: list[str] = field(default_factory=list)
     photo_fraction: float = 0.0
     flat_fraction: float = 0.0
+    ema_decay: float = 0.0
 
     def __post_init__(self) -> None:
         self.validate()
@@ -75,6 +76,10 @@ class TrainConfig:
         if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 <= float(f) <= 1.0:
             raise ValueError(f"flat_fraction: {f!r} is not a share in [0, 1] (0 = no textureless surfaces)")
         self.flat_fraction = float(f)
+        f = self.ema_decay
+        if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 <= float(f) < 1.0:
+            raise ValueError(f"ema_decay: {f!r} is not in [0, 1) (0 = no weight averaging)")
+        self.ema_decay = float(f)
         if isinstance(self.photo_dirs, str):
             self.photo_dirs = [self.photo_dirs]
         if not isinstance(self.photo_dirs, list) or not all(isinstance(d, str) for d in self.photo_dirs):
@@ -138,13 +143,17 @@ def dev_epe(net: EdgeFlowNet, pairs_csv: str, datasets: list[str], device: str =
 
 
 def save_checkpoint(path: Path, net: EdgeFlowNet, opt: torch.optim.Optimizer | None, step: int, samples: int,
-                    half: bool = False) -> None:
-    """Atomic save: full fp32 state with optimizer (local resume) or fp16 weights only (committed)."""
+                    half: bool = False, ema: EdgeFlowNet | None = None) -> None:
+    """Atomic save: full fp32 state with optimizer (local resume) or fp16 weights only (committed).
+
+    ema: the averaged weights, stored beside the raw ones under "ema" (local resume)."""
     state = {k: (v.half() if half and v.is_floating_point() else v) for k, v in net.state_dict().items()}
     blob = {"model": state, "step": step, "samples": samples,
             "spec": {"width": net.spec.width, "flow_scale": net.spec.flow_scale}}
     if opt is not None and not half:
         blob["optimizer"] = opt.state_dict()
+    if ema is not None:
+        blob["ema"] = ema.state_dict()
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(".tmp")
     torch.save(blob, tmp)
@@ -194,6 +203,30 @@ def load_matching(net: torch.nn.Module, state: dict) -> list[str]:
     return sorted(k for k in own if k not in keep)
 
 
+class WeightAverage:
+    """Exponential moving average of the network's weights (fp32), updated after every optimiser step.
+
+    Why: with batch 8 the raw weights wander; the dev EPE of consecutive evals swung by +-10% (FlyingChairs
+    3.48-3.93 over steps 39500-41500). The average over the last ~1/(1-decay) steps is the model that is
+    evaluated, kept as best and shipped, while training continues on the raw weights."""
+
+    def __init__(self, net: EdgeFlowNet, decay: float, state: dict | None = None) -> None:
+        import copy
+
+        self.decay = decay
+        self.net = copy.deepcopy(net).eval()
+        for p in self.net.parameters():
+            p.requires_grad_(False)
+        if state is not None:
+            load_matching(self.net, state)
+        self._avg = [p for p in self.net.parameters()]
+        self._src = [p for p in net.parameters()]
+
+    @torch.no_grad()
+    def update(self) -> None:
+        torch._foreach_lerp_(self._avg, [p.detach() for p in self._src], 1.0 - self.decay)
+
+
 def _progress(step: int, samples: int, total: int, rate: float, parts: dict, train_epe: float) -> str:
     frac = samples / max(total, 1)
     bar = "#" * int(30 * frac) + "-" * (30 - int(30 * frac))
@@ -215,6 +248,7 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
     step = samples = 0
     local, shipped = run / "ckpt.pt", Path(cfg.shipped_checkpoint)
     src = local if (resume and local.exists()) else (shipped if resume and shipped.exists() else None)
+    blob: dict = {}
     if src is not None:
         blob = torch.load(src, map_location=device, weights_only=False)
         reinit = load_matching(net, blob["model"])
@@ -225,6 +259,13 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
               + (f"; layout changed, re-initialised: {', '.join(reinit)}" if reinit else ""), flush=True)
     print(f"EdgeFlowNet {count_parameters(net):,} params on {device}", flush=True)
     cfg.validate()
+    # the committed fp16 checkpoint holds the averaged weights as "model" (see below): resuming from it starts
+    # both from them; the local one keeps the raw weights and the average apart
+    ema = WeightAverage(net, cfg.ema_decay, blob.get("ema")) if cfg.ema_decay > 0 else None
+    if ema is not None:
+        print(f"weight average: decay {cfg.ema_decay} ({'resumed' if 'ema' in blob else 'from the current weights'})",
+              flush=True)
+    judged = ema.net if ema is not None else net  # the weights that are evaluated, kept as best and shipped
     data = GeneratedBatches(cfg.stage_list(), cfg.batch_size, cfg.seed, start_samples=samples,
                             parallax_cache_dir=cfg.parallax_cache, parallax_fraction=cfg.parallax_fraction,
                             photo_dirs=tuple(cfg.photo_dirs), photo_fraction=cfg.photo_fraction,
@@ -249,6 +290,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
         loss.backward()
         torch.nn.utils.clip_grad_norm_(net.parameters(), cfg.grad_clip)
         opt.step()
+        if ema is not None:
+            ema.update()
         step += 1
         samples += x.shape[0]
         if not math.isfinite(parts["loss"]):
@@ -261,19 +304,19 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
             log.write(json.dumps({"t": time.time(), **metrics}) + "\n")
             log.flush()
         if step % cfg.checkpoint_every == 0:
-            save_checkpoint(local, net, opt, step, samples)
-            save_checkpoint(shipped, net, None, step, samples, half=True)
+            save_checkpoint(local, net, opt, step, samples, ema=ema.net if ema is not None else None)
+            save_checkpoint(shipped, judged, None, step, samples, half=True)
         if step % cfg.eval_every == 0:
-            dev = dev_epe(net, cfg.dev_pairs, cfg.dev_datasets, device)
+            dev = dev_epe(judged, cfg.dev_pairs, cfg.dev_datasets, device)
             print(f"eval step {step}: " + " ".join(f"{k} {v:.3f}" for k, v in dev.items()), flush=True)
             log.write(json.dumps({"t": time.time(), "step": step, "samples": samples, "dev_epe": dev}) + "\n")
             log.flush()
-            if keep_best(run, net, step, samples, dev):
+            if keep_best(run, judged, step, samples, dev):
                 print(f"best so far (sum of dev EPE {sum(dev.values()):.3f}): {run / BEST_NAME}", flush=True)
         if samples >= cfg.total_samples or (deadline and time.time() > deadline):
             break
-    save_checkpoint(local, net, opt, step, samples)
-    save_checkpoint(shipped, net, None, step, samples, half=True)
+    save_checkpoint(local, net, opt, step, samples, ema=ema.net if ema is not None else None)
+    save_checkpoint(shipped, judged, None, step, samples, half=True)
     return metrics
 
 
