@@ -2,7 +2,7 @@
 # Resumes from runs/train/ckpt.pt, else from models/checkpoint-fp16.pt (committed), else starts fresh.
 seed: 1                 # RNG seed of weights init and the data stream (int)
 batch_size: 8           # samples per step (1-64)
-lr: 5.0e-5              # Adam learning rate after warm-up (1e-6 - 1e-3); 2e-4 until 130k samples, 1e-4 (the paper's) until 220k, then 5e-5: the summed dev EPE had not improved on step 17000's in 80k samples at 1e-4 and swung +-40% between evals
+lr: 5.0e-5              # Adam learning rate after warm-up (1e-6 - 1e-3); 2e-4 until 132k samples, 1e-4 (the paper's) until 220k, then 5e-5: the summed dev EPE had not improved on step 17000's in 80k samples at 1e-4 and swung +-40% between evals
 lr_warmup_steps: 300    # linear warm-up, steps (0-10000)
 weight_decay: 0.0       # AdamW decoupled weight decay (0-0.1)
 grad_clip: 10.0         # gradient L2-norm clip (0.1-1000)
@@ -23,7 +23,7 @@ flow_scale: 4.0         # px per unit head output (folded into the heads at expo
 parallax_cache: runs/parallax-cache  # folder of rendered 3D parallax pairs (efn-pilot train --build-parallax-cache N makes it; ignored by git)
 parallax_fraction: 0.3  # share of training samples drawn from that cache (0-1); 0 = generator only. 0.3 from 104k samples: in the sim the network's flow error was 4.6x DIS medium's (0.88 vs 0.19 px, gap scenario)
 photo_dirs: [../shared/data/video]  # folders of real videos/images whose frames become generator textures (list of paths; missing ones are skipped). Not the dev benchmark: flow-dev is never trained on
-photo_fraction: 0.6     # share of generator textures that are crops of those real frames (0-1); 0 = procedural only. 0.3 from 270k samples: dev Middlebury (real, small motion) stayed at EPE 4.8-7.4 vs DIS 0.95 on procedural textures, and fell to 2.3-3.8 with them; 0.6 from 326k samples: dev Middlebury was still 2.5x DIS medium, with most of the error in smooth regions of real texture
+photo_fraction: 0.6     # share of generator textures that are crops of those real frames (0-1); 0 = procedural only. 0.3 from 272k samples: dev Middlebury (real, small motion) stayed at EPE 4.8-7.4 vs DIS 0.95 on procedural textures, and fell to 2.3-3.8 with them; 0.6 from 326k samples: dev Middlebury was still 2.5x DIS medium, with most of the error in smooth regions of real texture
 flat_fraction: 0.08     # share of generator textures that are textureless: one colour, sometimes near black/white, sometimes faintly shaded (0-1); 0 = none. 0.08 from 330k samples: in flow-dev Yosemite's black sky the network invented 5.7 px of flow (8 px in int8) where the rest of the frame had about 1
 # Curriculum: small crops and small motions first (reference section 9), then full motions.
 # until_samples (int), height/width px (multiples of 16), max_*_shift_px = translation caps in px.

@@ -13,6 +13,7 @@ onnx = pytest.importorskip("onnx", reason="export needs onnx")
 
 from efn_pilot.backends import OnnxBackend  # noqa: E402
 from efn_pilot.model import export  # noqa: E402
+from efn_pilot.model.card import TRAINING_HISTORY, training_history  # noqa: E402
 from efn_pilot.model.network import EdgeFlowNet, NetworkSpec  # noqa: E402
 from efn_pilot.model.quantize import quantize_best  # noqa: E402
 from efn_pilot.model.train import save_checkpoint  # noqa: E402
@@ -116,6 +117,14 @@ def test_tflite_full_integer_matches_the_onnx_graph(exported, tmp_path: Path) ->
     assert np.sqrt(np.mean((y - ref) ** 2)) / np.sqrt(np.mean(ref**2)) < 0.35
 
 
+def test_training_history_lists_only_what_the_checkpoint_saw() -> None:
+    early, late = training_history(136_000), training_history(10**7)
+    assert early[0].startswith("procedural") and any("parallax" in t for t in early)
+    assert not any("real video" in t or "textureless" in t or "average" in t for t in early)
+    assert len(late) == len(TRAINING_HISTORY) and all(t.startswith("from ") for t in late[1:])
+    assert any("textureless" in t for t in late) and any("exponential average" in t for t in late)
+
+
 def test_export_cli_writes_models_and_card(tmp_path: Path) -> None:
     ckpt = tmp_path / "ckpt.pt"
     save_checkpoint(ckpt, small_net(1), None, step=12, samples=96, half=True)
@@ -129,6 +138,7 @@ def test_export_cli_writes_models_and_card(tmp_path: Path) -> None:
     assert card["quantisation"]["calibration"]["method"] == "minmax"
     assert "edgetpu_compiler -s" in card["edgetpu"]["command"]
     assert any("PixelShuffle" in d for d in card["network_deviations"])
+    assert card["training"]["data"] == training_history(96)  # a 96-sample checkpoint saw only the first recipe
     assert card["measured"]["fp32_onnx_vs_torch_max_abs_px"] < 1e-2  # fp16 checkpoint, fp32 graph
     with pytest.raises(ModelError, match="checkpoint not found"):
         export.main(["--checkpoint", str(tmp_path / "nope.pt"), "--out-dir", str(out)])

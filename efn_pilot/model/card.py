@@ -20,6 +20,31 @@ EVAL_COMMAND = "efn-pilot eval --data ../shared/data/flow-dev --report runs/eval
 EDGETPU_COMMAND = "edgetpu_compiler -s -o models models/edgeflownet-int8.tflite"
 
 
+# What the training data and recipe were from which sample count on (params/train.yaml records each change
+# beside its key). The card lists the entries up to the shipped checkpoint's samples, so a card never claims a
+# change its weights did not see.
+TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
+    (0, "procedural FlyingChairs-style pairs (efn_pilot/model/generator.py, seeded), curriculum of crop size and "
+        "motion caps (params/train.yaml stages); batch 8, AdamW, bf16 autocast, lr 2e-4 until 132k samples"),
+    (104_000, "rendered 3D parallax pairs of the simulator's scenes mixed in (efn_pilot/sim/training_pairs.py via "
+              "the seeded cache of efn_pilot/model/parallax_cache.py; parallax_fraction 0.3)"),
+    (132_000, "lr 1e-4"),
+    (220_000, "lr 5e-5"),
+    (272_000, "30% of the generator's textures are crops of real video frames (photo_dirs / photo_fraction; "
+              "synthetic exact motion, never the dev pairs)"),
+    (326_000, "photo_fraction 0.6"),
+    (330_000, "8% of the generator's textures are textureless surfaces (flat_fraction 0.08)"),
+    (334_000, "the weights are an exponential average of the trained ones (ema_decay 0.999): that average is "
+              "evaluated, kept as best and shipped"),
+)
+
+
+def training_history(samples: int) -> list[str]:
+    """The TRAINING_HISTORY entries that a checkpoint of `samples` training samples has seen, as 'from Nk: ...'."""
+    return [text if start == 0 else f"from {start // 1000}k samples: {text}"
+            for start, text in TRAINING_HISTORY if start < samples]
+
+
 def network_deviations(path: Path = NETWORK_PY) -> list[str]:
     """The '- ...' bullets under 'Deviations' in network.py's module docstring, one string each."""
     doc = ast.get_docstring(ast.parse(path.read_text())) or ""

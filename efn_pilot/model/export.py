@@ -227,7 +227,7 @@ def _tflite_only(a: argparse.Namespace, argv: list[str]) -> int:
     (and the card's eval section from --eval-report)."""
     import yaml
 
-    from .card import write_card
+    from .card import training_history, write_card
     from .tflite_export import convert_tflite
     from .train import load_network
 
@@ -270,7 +270,7 @@ def _tflite_only(a: argparse.Namespace, argv: list[str]) -> int:
 
 def _write_card(path: Path, report: dict, eval_report: Path | None, argv: list[str]) -> None:
     """Model card from the export report (+ an eval report's per-dataset numbers)."""
-    from .card import write_card
+    from .card import training_history, write_card
 
     measured: dict = {"export_command": "efn-pilot export " + " ".join(argv),
                       "fp32_onnx_vs_torch_max_abs_px": report["fp32_max_abs_diff_px"],
@@ -281,12 +281,7 @@ def _write_card(path: Path, report: dict, eval_report: Path | None, argv: list[s
         measured["eval"] = _eval_measured(eval_report)
     training = {"checkpoint": report["checkpoint"], "step": report["step"], "samples": report["samples"],
                 "params": report["params"], "width": report["width"],
-                "data": "procedural FlyingChairs-style pairs (efn_pilot/model/generator.py, seeded) and, from 102k "
-                        "samples on, rendered 3D parallax pairs of the simulator's scenes (efn_pilot/sim/"
-                        "training_pairs.py via the seeded cache of efn_pilot/model/parallax_cache.py; share "
-                        "parallax_fraction); from 272k samples 30% of the generator's textures are crops of real "
-                        "video frames (params/train.yaml photo_dirs / photo_fraction; synthetic exact motion, never "
-                        "the dev pairs); curriculum of crop size and motion caps in params/train.yaml"}
+                "data": training_history(int(report["samples"]))}
     write_card(path, measured, training)
 
 
