@@ -1,6 +1,6 @@
 # EdgeFlowNet model card, written by efn_pilot/model/card.py (do not edit by hand)
 name: EdgeFlowNet (efn-pilot int8 layout)
-written: '2026-12-13'
+written: '2026-12-14'
 files:
   fp32_onnx: models/edgeflownet-fp32.onnx
   int8_onnx: models/edgeflownet-int8.onnx
@@ -13,9 +13,9 @@ input:
 output:
   onnx: flow_unc float32 (B,4,H,W) = [flow x px, flow y px, S_x, S_y] from frame1 to frame2
   tflite: 'int8 (4,176,240,4) NHWC, dequantise with the output tensor''s scale/zero point; plus int8 (4,44,60,4):
-    the same tensor box-averaged over 4x4 cells in the graph (depthwise conv, weights 1/16, its own scale/zero point),
-    which the hot path decodes for an exact 2x2 tiling at 480x352 (the behaviours'' 120x88 grid) instead of pooling
-    676 KB on the host'
+    the same tensor box-averaged over 4x4 cells in the graph (depthwise conv, weights 1/16, quantised like the full
+    output so it cannot clip sooner), which the hot path decodes for an exact 2x2 tiling at 480x352 (the behaviours''
+    120x88 grid) instead of pooling 676 KB on the host'
   uncertainty: unc px = softplus(S + 1e-3) (the loss's scale term)
 operating_point:
   frame: 480x352 (W x H) work resolution
@@ -27,7 +27,7 @@ quantisation:
     (uint8 = U8S8, ~3x faster than S8S8 in onnxruntime on x86); quant_pre_process(skip_symbolic_shape=True); every
     ReLU moved before its DepthToSpace (exact) so it fuses with the Conv
   calibration:
-    method: minmax
+    method: percentile
     frames: 64
     data: seeded procedural FlyingChairs-style pairs + consecutive frames of the shared videos; method chosen by
       EPE on held-out generated pairs (scores under measured.int8)
@@ -58,214 +58,221 @@ network_deviations:
   at export, so the exported graph takes raw 0-255 BGR like the release.
 training:
   command: efn-pilot train --config params/train.yaml
-  checkpoint: runs/best-17000-fp16.pt
-  step: 17000
-  samples: 136000
+  checkpoint: runs/best-47500-fp16.pt
+  step: 47500
+  samples: 380000
   params: 3765816
   width: 32
-  data: procedural FlyingChairs-style pairs (efn_pilot/model/generator.py, seeded) and, from 102k samples on, rendered
-    3D parallax pairs of the simulator's scenes (efn_pilot/sim/training_pairs.py via the seeded cache of efn_pilot/model/parallax_cache.py;
-    share parallax_fraction); curriculum of crop size and motion caps in params/train.yaml
+  data:
+  - procedural FlyingChairs-style pairs (efn_pilot/model/generator.py, seeded), curriculum of crop size and motion
+    caps (params/train.yaml stages); batch 8, AdamW, bf16 autocast, lr 2e-4 until 132k samples
+  - 'from 102k samples: rendered 3D parallax pairs of the simulator''s scenes mixed in (efn_pilot/sim/training_pairs.py
+    via the seeded cache of efn_pilot/model/parallax_cache.py; parallax_fraction 0.15, 0.3 from 104k)'
+  - 'from 132k samples: lr 1e-4'
+  - 'from 220k samples: lr 5e-5'
+  - 'from 272k samples: 30% of the generator''s textures are crops of real video frames (photo_dirs / photo_fraction;
+    synthetic exact motion, never the dev pairs)'
+  - 'from 326k samples: photo_fraction 0.6'
+  - 'from 330k samples: 8% of the generator''s textures are textureless surfaces (flat_fraction 0.08)'
+  - 'from 334k samples: the weights are an exponential average of the trained ones (ema_decay 0.999): that average
+    is evaluated, kept as best and shipped'
 export:
   command: efn-pilot export --checkpoint models/checkpoint-fp16.pt --out-dir models
 measured:
-  export_command: efn-pilot export --checkpoint runs/best-17000-fp16.pt --out-dir models --calib-frames 64 --report
+  export_command: efn-pilot export --checkpoint runs/best-47500-fp16.pt --out-dir models --calib-frames 64 --report
     results/eval/export.json --eval-report results/eval/flow-dev.json
-  fp32_onnx_vs_torch_max_abs_px: 2.09808349609375e-05
+  fp32_onnx_vs_torch_max_abs_px: 2.6702880859375e-05
   int8:
-    method: minmax
+    method: percentile
     activations: uint8
     calib_frames: 64
     eval_pairs: 8
     scores:
       minmax:
-        epe_fp32: 2.923916459083557
-        epe_int8: 2.9390055537223816
-        int8_vs_fp32_px: 0.23135533556342125
+        epe_fp32: 2.7526400350034237
+        epe_int8: 2.7798647843301296
+        int8_vs_fp32_px: 0.21917772479355335
       percentile:
-        epe_fp32: 2.923916459083557
-        epe_int8: 2.9366132989525795
-        int8_vs_fp32_px: 0.23856525123119354
+        epe_fp32: 2.7526400350034237
+        epe_int8: 2.7881605215370655
+        int8_vs_fp32_px: 0.1948745772242546
       entropy:
-        epe_fp32: 2.923916459083557
-        epe_int8: 2.9390055537223816
-        int8_vs_fp32_px: 0.23135533556342125
-    size_bytes: 3846017
+        epe_fp32: 2.7526400350034237
+        epe_int8: 2.7798647843301296
+        int8_vs_fp32_px: 0.21917772479355335
+    size_bytes: 3846018
   tflite:
     shape_in:
     - 4
     - 176
     - 240
     - 6
-    keras_vs_onnx_max_abs_px: 2.956390380859375e-05
-    epe_int8: 3.234639883041382
+    keras_vs_onnx_max_abs_px: 3.1948089599609375e-05
+    epe_int8: 3.0050268173217773
     pool_factor: 4
-    pooled_vs_host_pool_max_abs_px: 0.1538562774658203
-    epe_fp32: 3.228667974472046
-    int8_vs_fp32_px: 0.23112088441848755
+    pooled_vs_host_pool_max_abs_px: 0.14295387268066406
+    epe_fp32: 2.992100477218628
+    int8_vs_fp32_px: 0.23365625739097595
     size_bytes: 3851888
-    command: efn-pilot export --checkpoint runs/best-17000-fp16.pt --out-dir models --calib-frames 64 --tflite-only
-      --report results/eval/export.json --eval-report results/eval/flow-dev.json
-    step: 17000
   eval:
     command: efn-pilot eval --data ../shared/data/flow-dev --report results/eval/flow-dev.json
     datasets:
       FlyingChairs:
         pairs: 9
         epe:
-          fp32-full: 4.506701350212097
-          fp32-2x2+0: 4.848772141668531
-          fp32-2x2+16: 4.641762733459473
-          fp32-2x2+32: 4.540267957581414
-          fp32-2x2+64: 4.5132775571611194
-          int8-full: 4.382258468204075
-          int8-2x2+0: 4.754021671083239
-          int8-2x2+16: 4.54465929667155
-          int8-2x2+32: 4.431151098675198
-          int8-2x2+64: 4.388638430171543
-          int8-2x2@480x352: 4.606554521454705
-          tflite-2x2@480x352: 4.573068473074171
+          fp32-full: 3.6510910987854004
+          fp32-2x2+0: 3.8688847621281943
+          fp32-2x2+16: 3.7430965767966375
+          fp32-2x2+32: 3.726746439933777
+          fp32-2x2+64: 3.65333800845676
+          int8-full: 3.716181092792087
+          int8-2x2+0: 3.9121321704652576
+          int8-2x2+16: 3.8037517733044095
+          int8-2x2+32: 3.788826028505961
+          int8-2x2+64: 3.7176806926727295
+          int8-2x2@480x352: 3.869333412912157
+          tflite-2x2@480x352: 3.84712635146247
           dis-fast: 4.069361527760823
           dis-medium: 3.6987739933861628
         fps:
-          fp32-full: 13.102530702104527
-          fp32-2x2+0: 12.502669215631267
-          fp32-2x2+16: 11.462045725461289
-          fp32-2x2+32: 11.109942797699986
-          fp32-2x2+64: 8.226290781163868
-          int8-full: 22.753519889947746
-          int8-2x2+0: 32.6969284323886
-          int8-2x2+16: 27.64427622927236
-          int8-2x2+32: 23.578552920781863
-          int8-2x2+64: 19.555387662888844
-          int8-2x2@480x352: 35.1557391434043
-          tflite-2x2@480x352: 38.058902918545726
-          dis-fast: 133.48865281057468
-          dis-medium: 59.99324956088843
+          fp32-full: 15.405026808377604
+          fp32-2x2+0: 15.77960384662136
+          fp32-2x2+16: 13.30228697816835
+          fp32-2x2+32: 11.039574843166669
+          fp32-2x2+64: 9.334753986083925
+          int8-full: 23.97281367806615
+          int8-2x2+0: 36.96229683771839
+          int8-2x2+16: 32.00379584798939
+          int8-2x2+32: 29.382256758906525
+          int8-2x2+64: 21.477269910611263
+          int8-2x2@480x352: 36.352100042493426
+          tflite-2x2@480x352: 39.73794959411638
+          dis-fast: 149.85951670638843
+          dis-medium: 69.51740177593898
         int8_vs_fp32_rel:
-          full: -0.027612853024344675
-          2x2+0: -0.01954112666401516
-          2x2+16: -0.02091951751173468
-          2x2+32: -0.024033131948525518
-          2x2+64: -0.027616100585662887
+          full: 0.017827545861109854
+          2x2+0: 0.011178262211478688
+          2x2+16: 0.01620455023356117
+          2x2+32: 0.016657851445693535
+          2x2+64: 0.017612026061379724
         ratio_to_dis_medium:
-          fp32-full: 1.2184311229263
-          fp32-2x2+0: 1.3109133324552131
-          fp32-2x2+16: 1.2549462988978195
-          fp32-2x2+32: 1.227506186022704
-          fp32-2x2+64: 1.220209065282546
-          int8-full: 1.1847867634086489
-          int8-2x2+0: 1.2852966089801596
-          int8-2x2+16: 1.2286934278217398
-          int8-2x2+32: 1.198005367886389
-          int8-2x2+64: 1.1865116490001655
-          int8-2x2@480x352: 1.245427411810443
-          tflite-2x2@480x352: 1.2363741286305538
+          fp32-full: 0.9871084595365857
+          fp32-2x2+0: 1.0459911227466747
+          fp32-2x2+16: 1.0119830472177345
+          fp32-2x2+32: 1.0075626265886026
+          fp32-2x2+64: 0.9877159337092107
+          int8-full: 1.0047061808688635
+          int8-2x2+0: 1.057683485787616
+          int8-2x2+16: 1.0283817773418866
+          int8-2x2+32: 1.0243464551445483
+          int8-2x2+64: 1.0051116124749373
+          int8-2x2@480x352: 1.0461124199075085
+          tflite-2x2@480x352: 1.0401085219971749
           dis-fast: 1.1001919920052736
           dis-medium: 1.0
       Middlebury:
         pairs: 4
         epe:
-          fp32-full: 4.7796894907951355
-          fp32-2x2+0: 5.115774095058441
-          fp32-2x2+16: 4.905466973781586
-          fp32-2x2+32: 4.84134966135025
-          fp32-2x2+64: 4.793610155582428
-          int8-full: 4.7220582365989685
-          int8-2x2+0: 5.047505259513855
-          int8-2x2+16: 4.846084833145142
-          int8-2x2+32: 4.780779242515564
-          int8-2x2+64: 4.7385170459747314
-          int8-2x2@480x352: 5.145552158355713
-          tflite-2x2@480x352: 4.989656567573547
+          fp32-full: 2.4072108566761017
+          fp32-2x2+0: 2.5388336777687073
+          fp32-2x2+16: 2.5094752311706543
+          fp32-2x2+32: 2.4726920425891876
+          fp32-2x2+64: 2.409439980983734
+          int8-full: 2.533115893602371
+          int8-2x2+0: 2.638056516647339
+          int8-2x2+16: 2.6307707130908966
+          int8-2x2+32: 2.586952656507492
+          int8-2x2+64: 2.5339626371860504
+          int8-2x2@480x352: 2.6324561536312103
+          tflite-2x2@480x352: 2.6827786564826965
           dis-fast: 1.0679696425795555
           dis-medium: 0.9537476524710655
         fps:
-          fp32-full: 9.438184716555474
-          fp32-2x2+0: 9.053483779056956
-          fp32-2x2+16: 7.990853541192822
-          fp32-2x2+32: 6.924239261835618
-          fp32-2x2+64: 5.624704627424558
-          int8-full: 18.809422963783753
-          int8-2x2+0: 19.158001614446977
-          int8-2x2+16: 17.240075381196114
-          int8-2x2+32: 17.636454282857404
-          int8-2x2+64: 11.70785933547798
-          int8-2x2@480x352: 31.860979078333767
-          tflite-2x2@480x352: 44.68774588370949
-          dis-fast: 91.18718903947544
-          dis-medium: 39.4907782630643
+          fp32-full: 10.286546382364385
+          fp32-2x2+0: 10.01947011007509
+          fp32-2x2+16: 8.558839478309288
+          fp32-2x2+32: 7.817685324212257
+          fp32-2x2+64: 5.96815459853797
+          int8-full: 18.01732483848942
+          int8-2x2+0: 21.930696258381282
+          int8-2x2+16: 19.858194224224448
+          int8-2x2+32: 18.856322909055596
+          int8-2x2+64: 15.694997419877485
+          int8-2x2@480x352: 37.52522175564901
+          tflite-2x2@480x352: 42.76434956183287
+          dis-fast: 95.70515689490988
+          dis-medium: 45.265782004581546
         int8_vs_fp32_rel:
-          full: -0.01205753099801879
-          2x2+0: -0.013344771343701465
-          2x2+16: -0.012105298222131718
-          2x2+32: -0.012511060566072233
-          2x2+64: -0.011493030893122903
+          full: 0.05230328559589513
+          2x2+0: 0.03908205557042835
+          2x2+16: 0.04833499865374592
+          2x2+32: 0.046208994872916194
+          2x2+64: 0.051681161259503866
         ratio_to_dis_medium:
-          fp32-full: 5.011482312340622
-          fp32-2x2+0: 5.36386546462681
-          fp32-2x2+16: 5.143359421197009
-          fp32-2x2+32: 5.076132715825611
-          fp32-2x2+64: 5.0260780649500525
-          int8-full: 4.951056209013553
-          int8-2x2+0: 5.292285906482988
-          int8-2x2+16: 5.081097521539808
-          int8-2x2+32: 5.012624911976496
-          int8-2x2+64: 4.968313194478334
-          int8-2x2@480x352: 5.39508762619137
-          tflite-2x2@480x352: 5.231631820687414
+          fp32-full: 2.523949443481467
+          fp32-2x2+0: 2.661955362291945
+          fp32-2x2+16: 2.631173166894674
+          fp32-2x2+32: 2.5926061638869444
+          fp32-2x2+64: 2.5262866700023996
+          int8-full: 2.655960292053479
+          int8-2x2+0: 2.7659900496870384
+          int8-2x2+16: 2.7583509183743002
+          int8-2x2+32: 2.712407888821487
+          int8-2x2+64: 2.656848098782529
+          int8-2x2@480x352: 2.7601180949811805
+          tflite-2x2@480x352: 2.8128810063457386
           dis-fast: 1.11976122804869
           dis-medium: 1.0
       Yosemite:
         pairs: 1
         epe:
-          fp32-full: 2.514739751815796
-          fp32-2x2+0: 2.6853950023651123
-          fp32-2x2+16: 2.623605251312256
-          fp32-2x2+32: 2.6275346279144287
-          fp32-2x2+64: 2.532137632369995
-          int8-full: 2.6104466915130615
-          int8-2x2+0: 2.7636287212371826
-          int8-2x2+16: 2.670487642288208
-          int8-2x2+32: 2.7509665489196777
-          int8-2x2+64: 2.638683557510376
-          int8-2x2@480x352: 2.176017999649048
-          tflite-2x2@480x352: 1.991139531135559
+          fp32-full: 0.7827984094619751
+          fp32-2x2+0: 0.8944892883300781
+          fp32-2x2+16: 0.8231877088546753
+          fp32-2x2+32: 0.8092138767242432
+          fp32-2x2+64: 0.7872314453125
+          int8-full: 0.7199828028678894
+          int8-2x2+0: 0.8835502862930298
+          int8-2x2+16: 0.7725722193717957
+          int8-2x2+32: 0.7383374571800232
+          int8-2x2+64: 0.7222672700881958
+          int8-2x2@480x352: 0.5302945375442505
+          tflite-2x2@480x352: 0.5031278133392334
           dis-fast: 0.6123946309089661
           dis-medium: 0.5637086629867554
         fps:
-          fp32-full: 30.07670401512682
-          fp32-2x2+0: 33.32668799158348
-          fp32-2x2+16: 27.861962696754162
-          fp32-2x2+32: 22.694732091617112
-          fp32-2x2+64: 17.65503588860271
-          int8-full: 70.75852358895465
-          int8-2x2+0: 73.07783375349636
-          int8-2x2+16: 64.8955376638372
-          int8-2x2+32: 56.94530250094179
-          int8-2x2+64: 38.192386429429
-          int8-2x2@480x352: 37.71923693566216
-          tflite-2x2@480x352: 61.32676908326094
-          dis-fast: 299.06425776449777
-          dis-medium: 165.81770764857905
+          fp32-full: 39.919826619506914
+          fp32-2x2+0: 34.81444059429336
+          fp32-2x2+16: 30.304764101743835
+          fp32-2x2+32: 24.684046060564437
+          fp32-2x2+64: 15.925079762010668
+          int8-full: 74.94914700481013
+          int8-2x2+0: 82.40493869173073
+          int8-2x2+16: 69.39143707861898
+          int8-2x2+32: 58.8117601493559
+          int8-2x2+64: 44.132994955532006
+          int8-2x2@480x352: 40.83563428796048
+          tflite-2x2@480x352: 64.46975655144249
+          dis-fast: 359.87028806113005
+          dis-medium: 174.20288678486432
         int8_vs_fp32_rel:
-          full: 0.038058387404962826
-          2x2+0: 0.029133039572639186
-          2x2+16: 0.017869453094173697
-          2x2+32: 0.04697632514294264
-          2x2+64: 0.04207746205353675
+          full: -0.0802449338614005
+          2x2+0: -0.01222932703584451
+          2x2+16: -0.06148717836579754
+          2x2+32: -0.08758675744802213
+          2x2+64: -0.08252233267754691
         ratio_to_dis_medium:
-          fp32-full: 4.461062809451415
-          fp32-2x2+0: 4.763799421028602
-          fp32-2x2+16: 4.6541865037364145
-          fp32-2x2+32: 4.661157084215617
-          fp32-2x2+64: 4.491926057963543
-          int8-full: 4.630843666091389
-          int8-2x2+0: 4.902583378077543
-          int8-2x2+16: 4.737354271156469
-          int8-2x2+32: 4.880121114946061
-          int8-2x2+64: 4.680934906214796
-          int8-2x2@480x352: 3.860181938875356
-          tflite-2x2@480x352: 3.5322138222707107
+          fp32-full: 1.3886577604012578
+          fp32-2x2+0: 1.5867935816184089
+          fp32-2x2+16: 1.4603070041412802
+          fp32-2x2+32: 1.435517901102854
+          fp32-2x2+64: 1.396521815260796
+          int8-full: 1.2772250102617384
+          int8-2x2+0: 1.5673881639704184
+          int8-2x2+16: 1.3705168469088218
+          int8-2x2+32: 1.3097855428866645
+          int8-2x2+64: 1.281277577430393
+          int8-2x2@480x352: 0.9407244776664183
+          tflite-2x2@480x352: 0.8925316326938454
           dis-fast: 1.086367251594561
           dis-medium: 1.0

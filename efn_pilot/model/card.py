@@ -26,8 +26,8 @@ EDGETPU_COMMAND = "edgetpu_compiler -s -o models models/edgeflownet-int8.tflite"
 TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (0, "procedural FlyingChairs-style pairs (efn_pilot/model/generator.py, seeded), curriculum of crop size and "
         "motion caps (params/train.yaml stages); batch 8, AdamW, bf16 autocast, lr 2e-4 until 132k samples"),
-    (104_000, "rendered 3D parallax pairs of the simulator's scenes mixed in (efn_pilot/sim/training_pairs.py via "
-              "the seeded cache of efn_pilot/model/parallax_cache.py; parallax_fraction 0.3)"),
+    (102_000, "rendered 3D parallax pairs of the simulator's scenes mixed in (efn_pilot/sim/training_pairs.py via "
+              "the seeded cache of efn_pilot/model/parallax_cache.py; parallax_fraction 0.15, 0.3 from 104k)"),
     (132_000, "lr 1e-4"),
     (220_000, "lr 5e-5"),
     (272_000, "30% of the generator's textures are crops of real video frames (photo_dirs / photo_fraction; "
