@@ -11,10 +11,15 @@ the centre of the true gap's deepest plateau (input px).
 Usage: python results/sim/gap_shadow.py MODEL_B.onnx OUT.json --scenario gap --trials 8 --seed 1 \
            --backend tflite --width 240 --height 176 [--set ...]    (after OUT.json: `efn-pilot sim`'s arguments;
            model A is perception.model_path, default the shipped one)
+Env SHADOW_B_SET="key=value;key=value" changes B's perception params only (e.g. "backend=onnx;chunks=1x1": B runs
+full frame, to separate the network from the chunk seams); B's backend must accept the work size then.
 """
 import dataclasses
 import json
+import os
 import sys
+
+import yaml
 
 import cv2
 import numpy as np
@@ -41,7 +46,9 @@ _update = G.GapBehaviour.update
 
 def make_perception(backend, cfg):
     a = _make(backend, cfg)
-    b_params = dataclasses.replace(cfg.perception, model_path=MODEL_B)
+    extra = dict(kv.split("=", 1) for kv in os.environ.get("SHADOW_B_SET", "").split(";") if kv.strip())
+    b_params = dataclasses.replace(cfg.perception, model_path=MODEL_B,
+                                   **{k.strip(): yaml.safe_load(v) for k, v in extra.items()})
     shared["B"] = _make(backend, cfg.replace(perception=b_params))
     return a
 
@@ -125,4 +132,4 @@ for k, rows in score.items():
     }
     print(f"{k}: frames {n} hit {summary[k]['hit']:.2f} false {summary[k]['false']:.2f} safe-point error mean "
           f"{summary[k]['safe_err_mean_px']} px, median |e| {summary[k]['safe_err_median_abs_px']}")
-json.dump({"model_b": MODEL_B, "sim_args": SIM_ARGS, "summary": summary, "frames": score}, open(OUT, "w"), indent=1)
+json.dump({"model_b": MODEL_B, "b_set": os.environ.get("SHADOW_B_SET", ""), "sim_args": SIM_ARGS, "summary": summary, "frames": score}, open(OUT, "w"), indent=1)
