@@ -98,9 +98,9 @@ class TfliteBackend:
         self._in_scale, self._in_zp, _ = _quant(self._in, path, "input")
         self._out_scale, self._out_zp, axis = _quant(self._out, path, "output")
         if self._pool_out is not None:  # decoded with the full output's table, so it must be quantised like it
-            pq, oq = _quant(self._pool_out, path, "pooled output"), _quant(self._out, path, "output")
+            pscale, pzp, _ = _quant(self._pool_out, path, "pooled output")
             if (np.dtype(self._pool_out["dtype"]) != np.dtype(self._out["dtype"])
-                    or not np.array_equal(pq[0], oq[0]) or not np.array_equal(pq[1], oq[1])):
+                    or not np.array_equal(pscale, self._out_scale) or not np.array_equal(pzp, self._out_zp)):
                 self._pool_out, self._pool_factor = None, 0  # a narrower range would clip first: pool on the host
         if self._out_scale.size > 1:  # per-channel output: broadcast along its axis
             shape = [1, 1, 1, 1]

@@ -86,8 +86,9 @@ def card_dict(measured: Mapping[str, Any], training: Mapping[str, Any]) -> dict:
             "onnx": "flow_unc float32 (B,4,H,W) = [flow x px, flow y px, S_x, S_y] from frame1 to frame2",
             "tflite": "int8 (4,176,240,4) NHWC, dequantise with the output tensor's scale/zero point; plus int8 "
                       "(4,44,60,4): the same tensor box-averaged over 4x4 cells in the graph (depthwise conv, "
-                      "weights 1/16, quantised like the full output so it cannot clip sooner), which the hot path decodes for an exact 2x2 tiling "
-                      "at 480x352 (the behaviours' 120x88 grid) instead of pooling 676 KB on the host",
+                      "weights 1/16, quantised like the full output so it cannot clip sooner), which the hot path "
+                      "decodes for an exact 2x2 tiling at 480x352 (the behaviours' 120x88 grid) instead of pooling "
+                      "676 KB on the host",
             "uncertainty": "unc px = softplus(S + 1e-3) (the loss's scale term)",
         },
         "operating_point": {

@@ -62,20 +62,11 @@ class TrainConfig:
 
         Called on construction and again after --set, since setattr bypasses __post_init__.
         """
-        f = self.parallax_fraction
-        if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 <= float(f) <= 1.0:
-            raise ValueError(f"parallax_fraction: {f!r} is not a share in [0, 1] (0 = generated pairs only)")
-        self.parallax_fraction = float(f)
+        self.parallax_fraction = _share("parallax_fraction", self.parallax_fraction, "0 = generated pairs only")
         if not isinstance(self.parallax_cache, str):
             raise ValueError(f"parallax_cache: {self.parallax_cache!r} is not a folder path (string)")
-        f = self.photo_fraction
-        if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 <= float(f) <= 1.0:
-            raise ValueError(f"photo_fraction: {f!r} is not a share in [0, 1] (0 = procedural textures only)")
-        self.photo_fraction = float(f)
-        f = self.flat_fraction
-        if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 <= float(f) <= 1.0:
-            raise ValueError(f"flat_fraction: {f!r} is not a share in [0, 1] (0 = no textureless surfaces)")
-        self.flat_fraction = float(f)
+        self.photo_fraction = _share("photo_fraction", self.photo_fraction, "0 = procedural textures only")
+        self.flat_fraction = _share("flat_fraction", self.flat_fraction, "0 = no textureless surfaces")
         f = self.ema_decay
         if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 <= float(f) < 1.0:
             raise ValueError(f"ema_decay: {f!r} is not in [0, 1) (0 = no weight averaging)")
@@ -88,6 +79,13 @@ class TrainConfig:
     def stage_list(self) -> list[Stage]:
         """The curriculum as Stage values; one full-size stage when the config has none."""
         return [Stage(**s) for s in self.stages] or [Stage(10**12, 256, 320, 40.0, 15.0)]
+
+
+def _share(key: str, value: object, zero_means: str) -> float:
+    """value as a float share in [0, 1]; a ValueError naming the key, its range and what 0 means otherwise."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0.0 <= float(value) <= 1.0:
+        raise ValueError(f"{key}: {value!r} is not a share in [0, 1] ({zero_means})")
+    return float(value)
 
 
 def load_train_config(path: str | Path) -> TrainConfig:
@@ -219,12 +217,12 @@ class WeightAverage:
             p.requires_grad_(False)
         if state is not None:
             load_matching(self.net, state)
-        self._avg = [p for p in self.net.parameters()]
-        self._src = [p for p in net.parameters()]
+        self._avg = list(self.net.parameters())
+        self._src = [p.detach() for p in net.parameters()]  # share storage: they follow the optimiser's updates
 
     @torch.no_grad()
     def update(self) -> None:
-        torch._foreach_lerp_(self._avg, [p.detach() for p in self._src], 1.0 - self.decay)
+        torch._foreach_lerp_(self._avg, self._src, 1.0 - self.decay)
 
 
 def _progress(step: int, samples: int, total: int, rate: float, parts: dict, train_epe: float) -> str:
@@ -266,6 +264,11 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
         print(f"weight average: decay {cfg.ema_decay} ({'resumed' if 'ema' in blob else 'from the current weights'})",
               flush=True)
     judged = ema.net if ema is not None else net  # the weights that are evaluated, kept as best and shipped
+
+    def checkpoint() -> None:
+        save_checkpoint(local, net, opt, step, samples, ema=ema.net if ema is not None else None)
+        save_checkpoint(shipped, judged, None, step, samples, half=True)
+
     data = GeneratedBatches(cfg.stage_list(), cfg.batch_size, cfg.seed, start_samples=samples,
                             parallax_cache_dir=cfg.parallax_cache, parallax_fraction=cfg.parallax_fraction,
                             photo_dirs=tuple(cfg.photo_dirs), photo_fraction=cfg.photo_fraction,
@@ -304,8 +307,7 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
             log.write(json.dumps({"t": time.time(), **metrics}) + "\n")
             log.flush()
         if step % cfg.checkpoint_every == 0:
-            save_checkpoint(local, net, opt, step, samples, ema=ema.net if ema is not None else None)
-            save_checkpoint(shipped, judged, None, step, samples, half=True)
+            checkpoint()
         if step % cfg.eval_every == 0:
             dev = dev_epe(judged, cfg.dev_pairs, cfg.dev_datasets, device)
             print(f"eval step {step}: " + " ".join(f"{k} {v:.3f}" for k, v in dev.items()), flush=True)
@@ -315,8 +317,7 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
                 print(f"best so far (sum of dev EPE {sum(dev.values()):.3f}): {run / BEST_NAME}", flush=True)
         if samples >= cfg.total_samples or (deadline and time.time() > deadline):
             break
-    save_checkpoint(local, net, opt, step, samples, ema=ema.net if ema is not None else None)
-    save_checkpoint(shipped, judged, None, step, samples, half=True)
+    checkpoint()
     return metrics
 
 
