@@ -2,11 +2,12 @@
 # Resumes from runs/train/ckpt.pt, else from models/checkpoint-fp16.pt (committed), else starts fresh.
 seed: 1                 # RNG seed of weights init and the data stream (int)
 batch_size: 8           # samples per step (1-64)
-lr: 5.0e-5              # Adam learning rate after warm-up (1e-6 - 1e-3); 2e-4 until 132k samples, 1e-4 (the paper's) until 220k, then 5e-5: the summed dev EPE had not improved on step 17000's in 80k samples at 1e-4 and swung +-40% between evals
+lr: 1.0e-4              # Adam learning rate after warm-up (1e-6 - 1e-3); 2e-4 until 132k samples, 1e-4 (the paper's) until 220k, 5e-5 until 462k: the summed dev EPE had not improved on step 17000's in 80k samples at 1e-4 and swung +-40% between evals; 1e-4 again from 462k: with the weight average filtering that noise, dev FlyingChairs sat at 3.60-3.64 for 110k samples at 5e-5
 lr_warmup_steps: 300    # linear warm-up, steps (0-10000)
 weight_decay: 0.0       # AdamW decoupled weight decay (0-0.1)
 grad_clip: 10.0         # gradient L2-norm clip (0.1-1000)
 ema_decay: 0.999        # weight average: after each step avg = decay*avg + (1-decay)*weights ([0, 1); 0 = off). The average (over ~1/(1-decay) steps) is what is evaluated, kept as best and written to shipped_checkpoint; the raw weights train on in run_dir. 0.999 from 331k samples: raw dev FlyingChairs EPE swung 3.48-3.93 between evals 500 steps apart
+label_clip_px: 120.0     # each gt flow component is clamped to +-this in the loss, px (1-1000). 50 until 464k samples; 120 with the large-motion tail (stages), which moves layers up to 90 px plus rotation/zoom
 total_samples: 3000000  # stop after this many samples in total, across resumes (int)
 threads: 2              # torch intra-op threads (1-64)
 workers: 1              # generator worker processes (0-8)
@@ -33,4 +34,9 @@ stages:
   # from 96k samples: large background motion. Dev FlyingChairs error was dominated by the two pairs whose whole
   # background moves 25-30 px on average (EPE 11-18 there vs 2-6 elsewhere); the 10-15 px caps never showed that.
   - {until_samples: 140000, height: 256, width: 320, max_fg_shift_px: 40.0, max_bg_shift_px: 25.0}
-  - {until_samples: 1000000000, height: 256, width: 320, max_fg_shift_px: 50.0, max_bg_shift_px: 40.0}
+  - {until_samples: 464000, height: 256, width: 320, max_fg_shift_px: 50.0, max_bg_shift_px: 40.0}
+  # from 464k samples: a large-motion tail (large_shift_fraction 0-1: share of layers whose translation is uniform
+  # between the layer's cap and max_large_shift_px, px). Dev FlyingChairs pixels moving over 40 px (2% of them) had
+  # an error about as large as their motion and made ~1 px of the 3.6 px EPE: training labels stopped at 50 px.
+  - {until_samples: 1000000000, height: 256, width: 320, max_fg_shift_px: 50.0, max_bg_shift_px: 40.0,
+     large_shift_fraction: 0.1, max_large_shift_px: 90.0}

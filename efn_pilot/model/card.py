@@ -36,6 +36,9 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (330_000, "8% of the generator's textures are textureless surfaces (flat_fraction 0.08)"),
     (334_000, "the weights are an exponential average of the trained ones (ema_decay 0.999): that average is "
               "evaluated, kept as best and shipped"),
+    (462_000, "lr 1e-4 again (the average filters the step-to-step noise)"),
+    (464_000, "a large-motion tail: 10% of layers translate uniformly between their cap and 90 px; labels "
+              "clamped at 120 px (was 50)"),
 )
 
 

@@ -27,6 +27,8 @@ class GeneratorParams:
     max_objects: int = 8
     noise_max: float = 4.0  # gaussian noise sigma, 0-255 units
     photometric: float = 0.08  # brightness/contrast change between frames (fraction)
+    large_shift_fraction: float = 0.0  # share of layers whose translation is drawn from the large-motion tail
+    max_large_shift_px: float = 0.0  # that tail: magnitude uniform between the layer's cap and this
 
 
 @dataclass
@@ -53,9 +55,19 @@ def _compose(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return (a3 @ b3)[:2]
 
 
-def _heavy_tail_shift(rng: np.random.Generator, cap: float) -> tuple[float, float]:
-    """Random direction, magnitude mostly small with a long tail (like FlyingChairs), capped."""
-    mag = min(cap, abs(rng.standard_normal()) * cap * rng.choice([0.15, 0.35, 0.6]))
+def _heavy_tail_shift(rng: np.random.Generator, cap: float, p: GeneratorParams | None = None) -> tuple[float, float]:
+    """Random direction, magnitude mostly small with a long tail (like FlyingChairs), capped.
+
+    With p.large_shift_fraction > 0, that share of draws instead takes a magnitude uniform in
+    [cap, p.max_large_shift_px]: FlyingChairs moves whole backgrounds 20-40 px and chairs up to ~110 px, which
+    the capped tail never showed (dev pixels over 40 px had an error about as large as their motion). The extra
+    random number is drawn only when the tail is on, so streams without it are unchanged.
+    """
+    if p is not None and p.large_shift_fraction > 0 and p.max_large_shift_px > cap \
+            and rng.random() < p.large_shift_fraction:
+        mag = rng.uniform(cap, p.max_large_shift_px)
+    else:
+        mag = min(cap, abs(rng.standard_normal()) * cap * rng.choice([0.15, 0.35, 0.6]))
     ang = rng.uniform(0, 2 * np.pi)
     return mag * np.cos(ang), mag * np.sin(ang)
 
@@ -114,7 +126,7 @@ def generate_pair(
     tex = bank.draw()
     ts = tex.shape[0]
     place = _affine_about(ts / 2, ts / 2, rng.uniform(0, 360), rng.uniform(0.8, 1.6), w / 2 - ts / 2, h / 2 - ts / 2)
-    bx, by = _heavy_tail_shift(rng, p.max_bg_shift_px)
+    bx, by = _heavy_tail_shift(rng, p.max_bg_shift_px, p)
     motion = _affine_about(
         w / 2, h / 2, rng.uniform(-p.max_bg_rot_deg, p.max_bg_rot_deg),
         1 + rng.uniform(-p.max_bg_scale, p.max_bg_scale), bx, by,
@@ -132,7 +144,7 @@ def generate_pair(
         mask = _random_mask(rng, size)
         cx, cy = rng.uniform(-0.1, 1.1) * w, rng.uniform(-0.1, 1.1) * h
         place = _affine_about(size / 2, size / 2, rng.uniform(0, 360), rng.uniform(0.6, 1.3), cx - size / 2, cy - size / 2)
-        tx, ty = _heavy_tail_shift(rng, p.max_fg_shift_px)
+        tx, ty = _heavy_tail_shift(rng, p.max_fg_shift_px, p)
         motion = _affine_about(
             cx, cy, rng.uniform(-p.max_fg_rot_deg, p.max_fg_rot_deg),
             1 + rng.uniform(-p.max_fg_scale, p.max_fg_scale), tx, ty,

@@ -5,7 +5,7 @@ import torch
 import torch.nn.functional as F
 
 SCALE_WEIGHTS = (0.125, 0.25, 0.5)  # for scales 1/4, 1/2, 1
-LABEL_CLIP_PX = 50.0
+LABEL_CLIP_PX = 50.0  # default label clamp, px per component (train.yaml label_clip_px)
 
 
 def _resize_like(gt: torch.Tensor, ref: torch.Tensor) -> torch.Tensor:
@@ -20,13 +20,15 @@ def multiscale_loss(
     gt_flow: torch.Tensor,
     valid: torch.Tensor | None = None,
     weights: tuple[float, ...] = SCALE_WEIGHTS,
+    label_clip_px: float = LABEL_CLIP_PX,
 ) -> tuple[torch.Tensor, dict[str, float]]:
     """Multi-scale L1 + self-supervised uncertainty term.
 
     outputs: per scale (B,4,h,w) [flow x, flow y, unc x, unc y]; gt_flow (B,2,H,W) px; valid (B,1,H,W) 0/1.
+    label_clip_px: each gt component is clamped to +-this (keeps rare huge labels from dominating the L1).
     Returns the scalar loss (fp32) and a dict of its parts for logging.
     """
-    gt = gt_flow.float().clamp(-LABEL_CLIP_PX, LABEL_CLIP_PX)
+    gt = gt_flow.float().clamp(-label_clip_px, label_clip_px)
     total_l1 = gt.new_zeros(())
     total_unc = gt.new_zeros(())
     for w, out in zip(weights, outputs):

@@ -24,6 +24,8 @@ class Stage:
     width: int
     max_fg_shift_px: float
     max_bg_shift_px: float
+    large_shift_fraction: float = 0.0  # share of layers moved by the large-motion tail (GeneratorParams)
+    max_large_shift_px: float = 0.0  # upper end of that tail, px
 
 
 def stage_for(stages: list[Stage], samples_seen: int) -> Stage:
@@ -125,7 +127,8 @@ class GeneratedBatches(IterableDataset):
         seen = self.start_samples
         while True:
             st = stage_for(self.stages, seen)
-            params = replace(self.base, max_fg_shift_px=st.max_fg_shift_px, max_bg_shift_px=st.max_bg_shift_px)
+            params = replace(self.base, max_fg_shift_px=st.max_fg_shift_px, max_bg_shift_px=st.max_bg_shift_px,
+                             large_shift_fraction=st.large_shift_fraction, max_large_shift_px=st.max_large_shift_px)
             mix = cache is not None and cache.height >= st.height and cache.width >= st.width
             if cache is not None and not mix and (st.height, st.width) not in told and wid == 0:
                 told.add((st.height, st.width))

@@ -53,6 +53,7 @@ class TrainConfig:
     photo_fraction: float = 0.0
     flat_fraction: float = 0.0
     ema_decay: float = 0.0
+    label_clip_px: float = 50.0
 
     def __post_init__(self) -> None:
         self.validate()
@@ -71,14 +72,36 @@ class TrainConfig:
         if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 <= float(f) < 1.0:
             raise ValueError(f"ema_decay: {f!r} is not in [0, 1) (0 = no weight averaging)")
         self.ema_decay = float(f)
+        c = self.label_clip_px
+        if isinstance(c, bool) or not isinstance(c, (int, float)) or not 1.0 <= float(c) <= 1000.0:
+            raise ValueError(f"label_clip_px: {c!r} is not in [1, 1000] px")
+        self.label_clip_px = float(c)
         if isinstance(self.photo_dirs, str):
             self.photo_dirs = [self.photo_dirs]
         if not isinstance(self.photo_dirs, list) or not all(isinstance(d, str) for d in self.photo_dirs):
             raise ValueError(f"photo_dirs: {self.photo_dirs!r} is not a list of folder paths")
 
     def stage_list(self) -> list[Stage]:
-        """The curriculum as Stage values; one full-size stage when the config has none."""
-        return [Stage(**s) for s in self.stages] or [Stage(10**12, 256, 320, 40.0, 15.0)]
+        """The curriculum as Stage values; one full-size stage when the config has none.
+
+        A ValueError names the stage (by position) and the bad key or value.
+        """
+        out = []
+        known = set(Stage.__dataclass_fields__)
+        for i, s in enumerate(self.stages):
+            if not isinstance(s, dict) or set(s) - known or not {"until_samples", "height", "width",
+                                                                 "max_fg_shift_px", "max_bg_shift_px"} <= set(s):
+                raise ValueError(f"stages[{i}]: {s!r} needs until_samples, height, width, max_fg_shift_px, "
+                                 f"max_bg_shift_px (optional large_shift_fraction, max_large_shift_px); "
+                                 f"allowed keys: {', '.join(sorted(known))}")
+            st = Stage(**s)
+            if st.height % 16 or st.width % 16 or st.height <= 0 or st.width <= 0:
+                raise ValueError(f"stages[{i}]: height/width {st.height}x{st.width} px must be positive multiples of 16")
+            _share(f"stages[{i}].large_shift_fraction", st.large_shift_fraction, "0 = no large-motion tail")
+            if not 0.0 <= st.max_large_shift_px <= 500.0:
+                raise ValueError(f"stages[{i}].max_large_shift_px: {st.max_large_shift_px!r} is not in [0, 500] px")
+            out.append(st)
+        return out or [Stage(10**12, 256, 320, 40.0, 15.0)]
 
 
 def _share(key: str, value: object, zero_means: str) -> float:
@@ -288,7 +311,7 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
             g["lr"] = lr
         with torch.autocast(device_type=device, dtype=torch.bfloat16, enabled=cfg.bf16):
             outs = net(x)
-        loss, parts = multiscale_loss(outs, gt, valid)
+        loss, parts = multiscale_loss(outs, gt, valid, label_clip_px=cfg.label_clip_px)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(net.parameters(), cfg.grad_clip)
