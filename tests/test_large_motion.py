@@ -85,3 +85,35 @@ def test_stream_passes_the_tail_to_the_generator():
 
     assert max_flow(Stage(10**9, H, W, 3.0, 2.0)) < 12.0  # caps 3/2 px (+ rotation/zoom of small layers)
     assert max_flow(Stage(10**9, H, W, 3.0, 2.0, large_shift_fraction=1.0, max_large_shift_px=60.0)) > 25.0
+
+
+def test_layers_are_warped_only_inside_their_footprint_with_the_same_result():
+    """The generator warps each layer inside the box its patch can touch; the full-frame warp has nothing outside
+    that box and the same pixels inside it (OpenCV's fixed-point taps may differ by a grey level)."""
+    import cv2
+
+    from efn_pilot.model.generator import _affine_about, _footprint, _random_mask, _warp, _warp_box
+
+    rng = np.random.default_rng(8)
+    h, w = 96, 128
+    for _ in range(40):
+        size = int(rng.integers(16, 90))
+        mask = _random_mask(rng, size)
+        patch = rng.integers(0, 256, (size, size, 3), dtype=np.uint8)
+        cx, cy = rng.uniform(-0.2, 1.2) * w, rng.uniform(-0.2, 1.2) * h
+        m = _affine_about(size / 2, size / 2, rng.uniform(0, 360), rng.uniform(0.6, 1.3), cx - size / 2, cy - size / 2)
+        full_a = _warp(mask, m, w, h, cv2.BORDER_CONSTANT)
+        box = _footprint(m, size, w, h)
+        if box is None:
+            assert full_a.max() == 0.0
+            continue
+        x0, y0, x1, y1 = box
+        outside = full_a.copy()
+        outside[y0:y1, x0:x1] = 0.0
+        assert outside.max() == 0.0  # the box holds the whole silhouette
+        a, c = _warp_box(mask, patch, m, box)
+        full_c = _warp(patch, m, w, h, cv2.BORDER_REFLECT).astype(np.float32)
+        assert np.abs(a - full_a[y0:y1, x0:x1]).max() < 2e-2
+        inside = a > 0.01
+        if inside.any():
+            assert np.abs(c - full_c[y0:y1, x0:x1])[inside].max() <= 1.0
