@@ -111,7 +111,8 @@ def test_layers_are_warped_only_inside_their_footprint_with_the_same_result():
         outside = full_a.copy()
         outside[y0:y1, x0:x1] = 0.0
         assert outside.max() == 0.0  # the box holds the whole silhouette
-        a, c = _warp_box(mask, patch, m, box)
+        a = _warp_box(mask, m, box, cv2.BORDER_CONSTANT)
+        c = _warp_box(patch, m, box, cv2.BORDER_REFLECT).astype(np.float32)
         full_c = _warp(patch, m, w, h, cv2.BORDER_REFLECT).astype(np.float32)
         assert np.abs(a - full_a[y0:y1, x0:x1]).max() < 2e-2
         inside = a > 0.01

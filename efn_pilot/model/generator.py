@@ -102,7 +102,7 @@ def _warp(img: np.ndarray, m: np.ndarray, w: int, h: int, border: int) -> np.nda
 def _footprint(m: np.ndarray, size: int, w: int, h: int) -> tuple[int, int, int, int] | None:
     """(x0, y0, x1, y1) px: the frame box that the (size,size) patch placed by m can touch (1 px margin for the
     bilinear taps), clipped to the frame; None when it misses the frame. Warping only this box instead of the
-    whole frame made a 256x320 pair ~2x cheaper (most layers cover a small part of the frame)."""
+    whole frame made a 256x320 pair ~1.5x cheaper (52 -> 34 ms: most layers cover a small part of the frame)."""
     corners = np.array([[0, 0, 1], [size, 0, 1], [0, size, 1], [size, size, 1]], np.float64) @ m.T
     x0, y0 = np.floor(corners.min(0)).astype(int) - 1
     x1, y1 = np.ceil(corners.max(0)).astype(int) + 2
@@ -110,14 +110,12 @@ def _footprint(m: np.ndarray, size: int, w: int, h: int) -> tuple[int, int, int,
     return (int(x0), int(y0), int(x1), int(y1)) if x1 > x0 and y1 > y0 else None
 
 
-def _warp_box(mask: np.ndarray, patch: np.ndarray, m: np.ndarray, box: tuple[int, int, int, int]):
-    """The mask (BORDER_CONSTANT 0) and the patch (float32, BORDER_REFLECT) placed by m, cut to box."""
+def _warp_box(img: np.ndarray, m: np.ndarray, box: tuple[int, int, int, int], border: int) -> np.ndarray:
+    """img placed by m, cut to box: the same pixels as the full-frame warp there."""
     x0, y0, x1, y1 = box
     mb = m.copy()
     mb[:, 2] -= (x0, y0)
-    a = _warp(mask, mb, x1 - x0, y1 - y0, cv2.BORDER_CONSTANT)
-    c = _warp(patch, mb, x1 - x0, y1 - y0, cv2.BORDER_REFLECT).astype(np.float32)
-    return a, c
+    return _warp(img, mb, x1 - x0, y1 - y0, border)
 
 
 def _layer_flow(m: np.ndarray, xx: np.ndarray, yy: np.ndarray) -> np.ndarray:
@@ -170,17 +168,20 @@ def generate_pair(
             cx, cy, rng.uniform(-p.max_fg_rot_deg, p.max_fg_rot_deg),
             1 + rng.uniform(-p.max_fg_scale, p.max_fg_scale), tx, ty,
         )
-        place2 = _compose(motion, place)
-        box1, box2 = _footprint(place, size, w, h), _footprint(place2, size, w, h)
+        box1 = _footprint(place, size, w, h)
         if box1 is None:
             continue
-        a1, c1 = _warp_box(mask, patch, place, box1)
+        a1 = _warp_box(mask, place, box1, cv2.BORDER_CONSTANT)
         if a1.max() < 0.5:
             continue
         x0, y0, x1, y1 = box1
+        c1 = _warp_box(patch, place, box1, cv2.BORDER_REFLECT).astype(np.float32)
         f1[y0:y1, x0:x1] = f1[y0:y1, x0:x1] * (1 - a1[..., None]) + c1 * a1[..., None]
+        place2 = _compose(motion, place)
+        box2 = _footprint(place2, size, w, h)
         if box2 is not None:
-            a2, c2 = _warp_box(mask, patch, place2, box2)
+            a2 = _warp_box(mask, place2, box2, cv2.BORDER_CONSTANT)
+            c2 = _warp_box(patch, place2, box2, cv2.BORDER_REFLECT).astype(np.float32)
             u0, v0, u1, v1 = box2
             f2[v0:v1, u0:u1] = f2[v0:v1, u0:u1] * (1 - a2[..., None]) + c2 * a2[..., None]
         on = a1 > 0.5

@@ -72,10 +72,7 @@ class TrainConfig:
         if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 <= float(f) < 1.0:
             raise ValueError(f"ema_decay: {f!r} is not in [0, 1) (0 = no weight averaging)")
         self.ema_decay = float(f)
-        c = self.label_clip_px
-        if isinstance(c, bool) or not isinstance(c, (int, float)) or not 1.0 <= float(c) <= 1000.0:
-            raise ValueError(f"label_clip_px: {c!r} is not in [1, 1000] px")
-        self.label_clip_px = float(c)
+        self.label_clip_px = _in_range("label_clip_px", self.label_clip_px, 1.0, 1000.0, "px")
         if isinstance(self.photo_dirs, str):
             self.photo_dirs = [self.photo_dirs]
         if not isinstance(self.photo_dirs, list) or not all(isinstance(d, str) for d in self.photo_dirs):
@@ -95,20 +92,30 @@ class TrainConfig:
                                  f"max_bg_shift_px (optional large_shift_fraction, max_large_shift_px); "
                                  f"allowed keys: {', '.join(sorted(known))}")
             st = Stage(**s)
-            if st.height % 16 or st.width % 16 or st.height <= 0 or st.width <= 0:
+            if not all(isinstance(v, int) and v > 0 and v % 16 == 0 for v in (st.height, st.width)):
                 raise ValueError(f"stages[{i}]: height/width {st.height}x{st.width} px must be positive multiples of 16")
             _share(f"stages[{i}].large_shift_fraction", st.large_shift_fraction, "0 = no large-motion tail")
-            if not 0.0 <= st.max_large_shift_px <= 500.0:
-                raise ValueError(f"stages[{i}].max_large_shift_px: {st.max_large_shift_px!r} is not in [0, 500] px")
+            _in_range(f"stages[{i}].max_large_shift_px", st.max_large_shift_px, 0.0, 500.0, "px")
             out.append(st)
         return out or [Stage(10**12, 256, 320, 40.0, 15.0)]
 
 
 def _share(key: str, value: object, zero_means: str) -> float:
     """value as a float share in [0, 1]; a ValueError naming the key, its range and what 0 means otherwise."""
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0.0 <= float(value) <= 1.0:
+    if not _is_number_in(value, 0.0, 1.0):
         raise ValueError(f"{key}: {value!r} is not a share in [0, 1] ({zero_means})")
     return float(value)
+
+
+def _in_range(key: str, value: object, lo: float, hi: float, unit: str) -> float:
+    """value as a float in [lo, hi]; a ValueError naming the key, its range and unit otherwise."""
+    if not _is_number_in(value, lo, hi):
+        raise ValueError(f"{key}: {value!r} is not in [{lo:g}, {hi:g}] {unit}")
+    return float(value)
+
+
+def _is_number_in(value: object, lo: float, hi: float) -> bool:
+    return not isinstance(value, bool) and isinstance(value, (int, float)) and lo <= float(value) <= hi
 
 
 def load_train_config(path: str | Path) -> TrainConfig:
