@@ -11,7 +11,7 @@ label_clip_px: 120.0     # each gt flow component is clamped to +-this in the lo
 total_samples: 3000000  # stop after this many samples in total, across resumes (int)
 threads: 2              # torch intra-op threads (1-64)
 workers: 1              # generator worker processes (0-8)
-bf16: true              # bf16 autocast for the forward pass (AMX on these CPUs; loss stays fp32)
+bf16: auto              # bf16 autocast for the forward pass: auto (bf16 where the CPU has AMX or AVX512-BF16, or on a bf16 GPU; else fp32), true, false. Emulated bf16 is ~10x slower
 log_every: 25           # steps between progress lines
 eval_every: 500         # steps between dev-set EPE evaluations (fp32, full frame)
 checkpoint_every: 250   # steps between checkpoints (runs/train/ckpt.pt and the fp16 shipped one)

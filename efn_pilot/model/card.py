@@ -39,6 +39,7 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (462_000, "lr 1e-4 again (the average filters the step-to-step noise)"),
     (464_000, "a large-motion tail: 10% of layers translate uniformly between their cap and 90 px; labels "
               "clamped at 120 px (was 50)"),
+    (660_000, "fp32 forward on CPUs without native bf16 (bf16: auto; emulated bf16 was 10x slower there)"),
 )
 
 

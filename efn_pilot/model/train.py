@@ -1,4 +1,4 @@
-"""`efn-pilot train`: resumable, seeded training on 2 CPU cores (bf16 autocast on AMX) or CUDA when present."""
+"""`efn-pilot train`: resumable, seeded training on 2 CPU cores (bf16 autocast where the CPU has it) or CUDA."""
 from __future__ import annotations
 
 import csv
@@ -36,7 +36,7 @@ class TrainConfig:
     total_samples: int = 2_000_000
     threads: int = 2
     workers: int = 1
-    bf16: bool = True
+    bf16: bool | str = "auto"
     stages: list[dict] = field(default_factory=list)
     log_every: int = 20
     eval_every: int = 500
@@ -73,6 +73,8 @@ class TrainConfig:
             raise ValueError(f"ema_decay: {f!r} is not in [0, 1) (0 = no weight averaging)")
         self.ema_decay = float(f)
         self.label_clip_px = _in_range("label_clip_px", self.label_clip_px, 1.0, 1000.0, "px")
+        if self.bf16 not in (True, False, "auto"):
+            raise ValueError(f"bf16: {self.bf16!r} is not one of auto, true, false")
         if isinstance(self.photo_dirs, str):
             self.photo_dirs = [self.photo_dirs]
         if not isinstance(self.photo_dirs, list) or not all(isinstance(d, str) for d in self.photo_dirs):
@@ -116,6 +118,43 @@ def _in_range(key: str, value: object, lo: float, hi: float, unit: str) -> float
 
 def _is_number_in(value: object, lo: float, hi: float) -> bool:
     return not isinstance(value, bool) and isinstance(value, (int, float)) and lo <= float(value) <= hi
+
+
+NATIVE_BF16_CPU_FLAGS = ("amx_bf16", "avx512_bf16")
+
+
+def cpu_flags(cpuinfo: str | Path = "/proc/cpuinfo") -> set[str]:
+    """The CPU feature flags Linux reports (empty where there is no /proc/cpuinfo)."""
+    try:
+        text = Path(cpuinfo).read_text()
+    except OSError:
+        return set()
+    for line in text.splitlines():
+        if line.startswith("flags"):
+            return set(line.split(":", 1)[1].split())
+    return set()
+
+
+def resolve_bf16(setting: bool | str, device: str, flags: set[str] | None = None) -> tuple[bool, str]:
+    """Whether to train under bf16 autocast, and why (printed at start).
+
+    bf16 pays only where the hardware computes it: on a CPU without AMX or AVX512-BF16, PyTorch emulates it, and a
+    training step took 10x longer than fp32 (25 s against 2.5 s per batch of 8 at 256x320 on a 2-core AVX2 EPYC,
+    measured). "auto" therefore picks bf16 on CUDA with bf16 support and on CPUs with one of those flags, else fp32.
+    """
+    if setting is False:
+        return False, "fp32 (bf16: false)"
+    if device == "cuda":
+        ok = torch.cuda.is_bf16_supported()
+        native = "the GPU supports bf16" if ok else "the GPU has no bf16"
+    else:
+        have = (cpu_flags() if flags is None else flags) & set(NATIVE_BF16_CPU_FLAGS)
+        ok = bool(have)
+        native = (f"CPU has {', '.join(sorted(have))}" if ok
+                  else f"CPU has none of {', '.join(NATIVE_BF16_CPU_FLAGS)}: bf16 would be emulated, ~10x slower")
+    if setting is True:
+        return True, f"bf16 autocast (bf16: true; {native})"
+    return ok, f"{'bf16 autocast' if ok else 'fp32'} (bf16: auto; {native})"
 
 
 def load_train_config(path: str | Path) -> TrainConfig:
@@ -271,7 +310,7 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
     run = Path(cfg.run_dir)
     run.mkdir(parents=True, exist_ok=True)
     net = EdgeFlowNet(NetworkSpec(width=cfg.width, flow_scale=cfg.flow_scale)).to(device)
-    net = net.to(memory_format=torch.channels_last)  # 1.45x faster bf16 training on these CPUs (measured)
+    net = net.to(memory_format=torch.channels_last)  # 1.45x faster bf16 training on AMX CPUs (measured)
     opt = torch.optim.AdamW(net.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     step = samples = 0
     local, shipped = run / "ckpt.pt", Path(cfg.shipped_checkpoint)
@@ -294,6 +333,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
         print(f"weight average: decay {cfg.ema_decay} ({'resumed' if 'ema' in blob else 'from the current weights'})",
               flush=True)
     judged = ema.net if ema is not None else net  # the weights that are evaluated, kept as best and shipped
+    use_bf16, why = resolve_bf16(cfg.bf16, device)
+    print(f"precision: {why}", flush=True)
 
     def checkpoint() -> None:
         save_checkpoint(local, net, opt, step, samples, ema=ema.net if ema is not None else None)
@@ -316,7 +357,7 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
         lr = cfg.lr * min(1.0, (step + 1) / max(cfg.lr_warmup_steps, 1))
         for g in opt.param_groups:
             g["lr"] = lr
-        with torch.autocast(device_type=device, dtype=torch.bfloat16, enabled=cfg.bf16):
+        with torch.autocast(device_type=device, dtype=torch.bfloat16, enabled=use_bf16):
             outs = net(x)
         loss, parts = multiscale_loss(outs, gt, valid, label_clip_px=cfg.label_clip_px)
         opt.zero_grad(set_to_none=True)
