@@ -15,6 +15,26 @@ import numpy as np
 from ..types import BackendError, ConfigError, ModelError
 
 OPT_LEVELS = {"basic": "ORT_ENABLE_BASIC", "extended": "ORT_ENABLE_EXTENDED", "all": "ORT_ENABLE_ALL"}
+# onnxruntime's u8 x s8 int8 kernels for x86 CPUs without VNNI (AVX2, AVX-512 before VNNI) add pairs of 8-bit
+# products in 16 bits, which saturate: on a 2-core AVX2 EPYC the shipped model's int8 2x2 FlyingChairs EPE was 4.78
+# px instead of 3.91 (one pair 10.8 against 3.3 in LiteRT). This entry makes them compute the products exactly
+# (u8 x u8 lowering); CPUs with VNNI are exact already and unaffected. Measured: with it, 3.91 on that CPU too.
+EXACT_INT8_ENTRY = ("session.x64quantprecision", "1")
+
+
+def exact_int8_options(threads: int, opt_level: str = "all"):
+    """onnxruntime SessionOptions for every session of this project: sequential, `threads` intra-op, int8
+    products exact on every x86 CPU (EXACT_INT8_ENTRY)."""
+    import onnxruntime as ort
+
+    opts = ort.SessionOptions()
+    opts.graph_optimization_level = getattr(ort.GraphOptimizationLevel, OPT_LEVELS[opt_level])
+    opts.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
+    opts.intra_op_num_threads = max(1, int(threads))
+    opts.inter_op_num_threads = 1
+    opts.log_severity_level = 3
+    opts.add_session_config_entry(*EXACT_INT8_ENTRY)
+    return opts
 UNC_EPS = 1e-3  # softplus(S + 1e-3): the loss's uncertainty parameterisation (reference.md sec. 2)
 
 
@@ -55,7 +75,8 @@ def _dim(d: Any) -> int:
 
 
 class OnnxBackend:
-    """Flow network on onnxruntime's CPU provider: graph optimisation on, sequential, `threads` intra-op."""
+    """Flow network on onnxruntime's CPU provider: graph optimisation on, sequential, `threads` intra-op, int8
+    products exact on CPUs without VNNI too (exact_int8_options)."""
 
     def __init__(self, model_path: str | Path, threads: int = 2, name: str | None = None,
                  opt_level: str = "all", allow_spinning: bool | None = None) -> None:
@@ -68,12 +89,7 @@ class OnnxBackend:
             raise ModelError(f"{path}: ONNX model file not found")
         if opt_level not in OPT_LEVELS:
             raise ConfigError(f"onnx opt_level {opt_level!r}: allowed {list(OPT_LEVELS)}")
-        opts = ort.SessionOptions()
-        opts.graph_optimization_level = getattr(ort.GraphOptimizationLevel, OPT_LEVELS[opt_level])
-        opts.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
-        opts.intra_op_num_threads = max(1, int(threads))
-        opts.inter_op_num_threads = 1
-        opts.log_severity_level = 3
+        opts = exact_int8_options(threads, opt_level)
         if allow_spinning is not None:
             opts.add_session_config_entry("session.intra_op.allow_spinning", "1" if allow_spinning else "0")
         try:

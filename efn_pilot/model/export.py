@@ -105,13 +105,13 @@ def graph_summary(path: Path) -> dict[str, int]:
 
 
 def ort_session(path: Path, threads: int = 2):
-    """onnxruntime CPU session with a fixed thread count (the 2-core budget)."""
+    """onnxruntime CPU session with a fixed thread count (the 2-core budget) and exact int8 products: the
+    calibration choice and the export report score the int8 model as every CPU runs it (exact_int8_options)."""
     import onnxruntime as ort
 
-    so = ort.SessionOptions()
-    so.intra_op_num_threads = threads
-    so.inter_op_num_threads = 1
-    return ort.InferenceSession(str(path), so, providers=["CPUExecutionProvider"])
+    from ..backends.onnx_backend import exact_int8_options
+
+    return ort.InferenceSession(str(path), exact_int8_options(threads), providers=["CPUExecutionProvider"])
 
 
 def run_onnx(session, frames_nchw: np.ndarray) -> np.ndarray:
