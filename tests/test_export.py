@@ -174,3 +174,60 @@ def test_tflite_only_reconverts_and_patches_the_card(tmp_path: Path) -> None:
     with pytest.raises(ModelError, match="card is of step 7, checkpoint is step 8"):
         export.main(["--checkpoint", str(other), "--out-dir", str(out), "--calib-frames", "4", "--tflite-only"])
     assert (out / export.TFLITE_NAME).read_bytes() == tfl_bytes  # refused before anything was written
+
+
+def test_calibration_method_names_parse_and_bad_ones_name_the_choices() -> None:
+    from efn_pilot.model.quantize import METHODS, parse_method
+
+    assert parse_method("minmax") == ("minmax", None)
+    assert parse_method("percentile") == ("percentile", 99.999)
+    assert parse_method("percentile-99.99") == ("percentile", 99.99)
+    assert all(parse_method(m) for m in METHODS)
+    for bad in ("percentile-100", "percentile-80", "percentile-x", "minmax-3", "kl", ""):
+        with pytest.raises(ModelError, match="allowed minmax, entropy, percentile"):
+            parse_method(bad)
+
+
+def test_a_lower_percentile_narrows_activation_ranges(exported, tmp_path: Path) -> None:
+    """percentile-P clips the calibrated activation ranges; minmax keeps the full ones."""
+    from onnx import numpy_helper
+
+    from efn_pilot.model.quantize import calibration_frames, quantize_int8
+
+    _, fp32, _, _ = exported
+    frames = calibration_frames(4, seed=3)
+
+    def ranges(path: Path) -> dict[str, float]:
+        m = onnx.load(str(path))
+        init = {i.name: numpy_helper.to_array(i) for i in m.graph.initializer}
+        return {n.input[0]: float(init[n.input[1]]) for n in m.graph.node
+                if n.op_type == "QuantizeLinear" and n.input[0] not in init and init[n.input[1]].size == 1}
+
+    full = ranges(quantize_int8(fp32, tmp_path / "mm.onnx", frames, "minmax"))
+    clipped = ranges(quantize_int8(fp32, tmp_path / "p90.onnx", frames, "percentile-90"))
+    assert full.keys() == clipped.keys()
+    assert all(clipped[k] <= full[k] * 1.0001 for k in full)
+    assert sum(clipped[k] < 0.9 * full[k] for k in full) >= len(full) // 2
+
+
+def test_held_out_video_pairs_never_repeat_calibration_pairs(tmp_path: Path) -> None:
+    import cv2
+
+    from efn_pilot.model.quantize import video_pairs
+
+    out = cv2.VideoWriter(str(tmp_path / "v.avi"), cv2.VideoWriter_fourcc(*"MJPG"), 10, (64, 48))
+    for i in range(30):
+        out.write(np.full((48, 64, 3), 8 * i, np.uint8))
+    out.release()
+    calib = video_pairs(10, (48, 64), video_dir=tmp_path)
+    held = video_pairs(10, (48, 64), video_dir=tmp_path, offset=3)
+    assert calib and held
+    levels = lambda pairs: {int(round(p[..., 3:].mean() / 8)) for p in pairs}  # second frame's index
+    assert levels(calib) == {7, 14, 21, 28} and levels(held) == {3, 10, 17, 24}
+
+
+def test_quantize_best_breaks_ties_on_the_video_deviation_when_videos_exist(exported) -> None:
+    info = exported[3]
+    key = "video_int8_vs_fp32_px" if info["video_pairs"] else "int8_vs_fp32_px"
+    assert info["tie_break"] == key
+    assert all(key in s for s in info["scores"].values())

@@ -18,6 +18,7 @@ import torch
 
 from ..types import ModelError
 from .network import EdgeFlowNet, ExportWrapper, count_parameters
+from .quantize import METHODS, parse_method
 
 INPUT_NAME = "frames"
 OUTPUT_NAME = "flow_unc"
@@ -150,7 +151,7 @@ def _test_frames(seed: int, n: int, hw: tuple[int, int]) -> np.ndarray:
 
 
 def export_all(checkpoint: Path, out_dir: Path, calib_frames: int = 64, tflite: bool = True, seed: int = 7,
-               methods: tuple[str, ...] = ("minmax", "percentile", "entropy"),
+               methods: tuple[str, ...] = METHODS,
                activations: str = "uint8") -> dict:
     """The whole export: fp32 ONNX, int8 QDQ ONNX (best calibration by EPE), TFLite; returns a report dict."""
     from .quantize import quantize_best
@@ -184,8 +185,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--checkpoint", type=Path, default=Path("models/checkpoint-fp16.pt"))
     ap.add_argument("--out-dir", type=Path, default=Path("models"))
     ap.add_argument("--calib-frames", type=int, default=64, help="calibration pairs (generator + video)")
-    ap.add_argument("--methods", default="minmax,percentile,entropy",
-                    help="int8 calibration methods to compare by EPE (comma list)")
+    ap.add_argument("--methods", default=",".join(METHODS),
+                    help="int8 calibration methods to compare by EPE (comma list): minmax, entropy, percentile "
+                         "(99.999) or percentile-P (90 <= P < 100)")
     ap.add_argument("--activations", choices=("uint8", "int8"), default="uint8",
                     help="ONNX activation type: uint8 (U8S8, fastest in onnxruntime on x86) or int8 (S8S8)")
     ap.add_argument("--no-tflite", action="store_true", help="skip the TFLite conversion (needs tensorflow-cpu)")
@@ -202,6 +204,8 @@ def main(argv: list[str] | None = None) -> int:
     if a.tflite_only:
         return _tflite_only(a, argv if argv is not None else sys.argv[1:])
     methods = tuple(m.strip() for m in a.methods.split(",") if m.strip())
+    for m in methods:
+        parse_method(m)  # a bad name is an error before the export starts
     report = export_all(a.checkpoint, a.out_dir, a.calib_frames, not a.no_tflite, a.seed, methods, a.activations)
     text = json.dumps(report, indent=2, default=float)
     if a.report:

@@ -6,7 +6,12 @@ s8s8 5.9, fp32 5.5 under load). `activations="int8"` gives S8S8 where a target p
 
 Calibration frames are seeded generator pairs plus consecutive frames of the shared videos (real-looking
 pairs; the dev flow set is never used, it is the evaluation data). Each calibration method (MinMax,
-Percentile, Entropy) is tried and the int8 model with the lowest EPE on held-out generator pairs is kept.
+Percentile at 99.999 and at 99.99, Entropy) is tried and the int8 model with the lowest EPE on held-out generator
+pairs is kept; near-ties go to the smallest int8-vs-fp32 deviation on held-out video pairs (real images need no
+ground truth for that). Why both: the weights trained with the large-motion tail have wider early-encoder
+activations, and on low-contrast real images (Yosemite) the coarser int8 steps there biased the flow (-0.4 px in
+y at step 82500, int8 +37% over fp32 in 2x2); a 99.99 percentile range had the best generator EPE too, and cut
+that to +18% (measured with runs of this module, flow-dev, onnxruntime 1.32).
 """
 from __future__ import annotations
 
@@ -25,7 +30,8 @@ from .textures import TextureBank
 INPUT_NAME = "frames"
 OUTPUT_NAME = "flow_unc"
 VIDEO_DIR = Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "video"
-METHODS = ("minmax", "percentile", "entropy")
+METHODS = ("minmax", "percentile", "percentile-99.99", "entropy")
+DEFAULT_PERCENTILE = 99.999  # "percentile" without a value
 ACTIVATIONS = ("uint8", "int8")
 
 
@@ -36,8 +42,12 @@ def generator_pairs(n: int, seed: int, hw: tuple[int, int], texture_count: int =
     return [generate_pair(rng, bank, hw[0], hw[1]) for _ in range(n)]
 
 
-def video_pairs(n: int, hw: tuple[int, int], video_dir: Path = VIDEO_DIR, stride: int = 7) -> list[np.ndarray]:
-    """Up to n (H,W,6) u8 pairs of consecutive frames from the shared videos, resized to hw; [] if absent."""
+def video_pairs(n: int, hw: tuple[int, int], video_dir: Path = VIDEO_DIR, stride: int = 7,
+                offset: int = 0) -> list[np.ndarray]:
+    """Up to n (H,W,6) u8 pairs of consecutive frames from the shared videos, resized to hw; [] if absent.
+
+    Pairs end at frame indices i with i % stride == offset: calibration takes offset 0, the held-out
+    check another offset, so the two never share a pair."""
     out: list[np.ndarray] = []
     videos = sorted(p for p in video_dir.glob("*") if p.suffix in (".mp4", ".avi")) if video_dir.is_dir() else []
     per_video = max(1, -(-n // max(len(videos), 1)))
@@ -49,7 +59,7 @@ def video_pairs(n: int, hw: tuple[int, int], video_dir: Path = VIDEO_DIR, stride
             if not ok:
                 break
             frame = cv2.resize(frame, (hw[1], hw[0]), interpolation=cv2.INTER_AREA)
-            if prev is not None and idx % stride == 0:
+            if prev is not None and idx % stride == offset:
                 out.append(np.concatenate([prev, frame], 2))
                 got += 1
             prev, idx = frame, idx + 1
@@ -80,14 +90,28 @@ class _Reader:
         self._it = iter(self._frames)
 
 
+def parse_method(name: str) -> tuple[str, float | None]:
+    """'minmax' | 'entropy' | 'percentile' | 'percentile-P' -> (kind, percentile or None); ModelError otherwise."""
+    allowed = "minmax, entropy, percentile (99.999), percentile-P with 90 <= P < 100"
+    kind, _, value = name.partition("-")
+    if kind in ("minmax", "entropy") and not value:
+        return kind, None
+    if kind == "percentile":
+        try:
+            pct = float(value) if value else DEFAULT_PERCENTILE
+        except ValueError:
+            pct = float("nan")
+        if 90.0 <= pct < 100.0:
+            return kind, pct
+    raise ModelError(f"calibration method {name!r}: allowed {allowed}")
+
+
 def _method(name: str):
     from onnxruntime.quantization import CalibrationMethod
 
     table = {"minmax": CalibrationMethod.MinMax, "percentile": CalibrationMethod.Percentile,
              "entropy": CalibrationMethod.Entropy}
-    if name not in table:
-        raise ModelError(f"calibration method {name!r}: allowed {', '.join(table)}")
-    return table[name]
+    return table[parse_method(name)[0]]
 
 
 def quantize_int8(fp32_path: Path, out_path: Path, frames: list[np.ndarray], method: str = "minmax",
@@ -98,14 +122,15 @@ def quantize_int8(fp32_path: Path, out_path: Path, frames: list[np.ndarray], met
 
     if activations not in ACTIVATIONS:
         raise ModelError(f"activation type {activations!r}: allowed {', '.join(ACTIVATIONS)}")
+    _, pct = parse_method(method)
     out_path.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
         pre = Path(tmp) / "pre.onnx"
         # dynamic H/W Resize: the symbolic shape pass fails on it (reference section 4)
         quant_pre_process(str(fp32_path), str(pre), skip_symbolic_shape=True)
         extra = {"ActivationSymmetric": False, "WeightSymmetric": True}
-        if method == "percentile":
-            extra["CalibPercentile"] = 99.999
+        if pct is not None:
+            extra["CalibPercentile"] = pct
         quantize_static(
             str(pre), str(out_path), _Reader(frames), quant_format=QuantFormat.QDQ, per_channel=True,
             activation_type=QuantType.QUInt8 if activations == "uint8" else QuantType.QInt8,
@@ -119,8 +144,10 @@ def _epe(pred_nchw: np.ndarray, gt_hw2: np.ndarray) -> float:
     return float(np.linalg.norm(pred_nchw[0, :2].transpose(1, 2, 0) - gt_hw2, axis=-1).mean())
 
 
-def score_int8(fp32_path: Path, int8_path: Path, pairs: list[FlowPair]) -> dict[str, float]:
-    """EPE of fp32 and int8 vs ground truth and the int8-vs-fp32 EPE on held-out pairs (px)."""
+def score_int8(fp32_path: Path, int8_path: Path, pairs: list[FlowPair],
+               videos: list[np.ndarray] | None = None) -> dict[str, float]:
+    """EPE of fp32 and int8 vs ground truth and the int8-vs-fp32 EPE on held-out pairs (px); with videos ((H,W,6)
+    u8 real pairs, no ground truth), also their mean int8-vs-fp32 EPE as video_int8_vs_fp32_px."""
     from .export import ort_session, run_onnx
 
     s32, s8 = ort_session(fp32_path), ort_session(int8_path)
@@ -131,28 +158,41 @@ def score_int8(fp32_path: Path, int8_path: Path, pairs: list[FlowPair]) -> dict[
         e32.append(_epe(y32, p.flow))
         e8.append(_epe(y8, p.flow))
         d.append(_epe(y8, y32[0, :2].transpose(1, 2, 0)))
-    return {"epe_fp32": float(np.mean(e32)), "epe_int8": float(np.mean(e8)), "int8_vs_fp32_px": float(np.mean(d))}
+    out = {"epe_fp32": float(np.mean(e32)), "epe_int8": float(np.mean(e8)), "int8_vs_fp32_px": float(np.mean(d))}
+    if videos:
+        dv = []
+        for v in videos:
+            x = v.transpose(2, 0, 1)[None].astype(np.float32)
+            y32, y8 = run_onnx(s32, x), run_onnx(s8, x)
+            dv.append(_epe(y8, y32[0, :2].transpose(1, 2, 0)))
+        out["video_int8_vs_fp32_px"] = float(np.mean(dv))
+    return out
 
 
 def quantize_best(fp32_path: Path, out_path: Path, calib_frames: int = 64, seed: int = 7,
                   methods: tuple[str, ...] = METHODS, eval_pairs: int = 8, activations: str = "uint8") -> dict:
     """Quantise with each method, keep the lowest-EPE one at out_path; returns scores per method and the choice.
 
-    Ties (EPE within 1%) go to the smaller int8-vs-fp32 deviation, which has far less noise.
+    Ties (EPE within 1%) go to the smaller int8-vs-fp32 deviation, which has far less noise: on held-out video
+    pairs (3 x eval_pairs, real images) where the shared videos exist, else on the generator pairs.
     """
     if not methods:
         raise ModelError("no calibration method given")
+    for m in methods:
+        parse_method(m)  # a bad name fails before minutes of calibration
     frames = calibration_frames(calib_frames, seed)
     held_out = generator_pairs(eval_pairs, seed + 1, (176, 240))
+    videos = video_pairs(3 * eval_pairs, (176, 240), offset=3)
+    tie_key = "video_int8_vs_fp32_px" if videos else "int8_vs_fp32_px"
     scores: dict[str, dict[str, float]] = {}
     with tempfile.TemporaryDirectory() as tmp:
         for m in methods:
             cand = Path(tmp) / f"{m}.onnx"
             quantize_int8(fp32_path, cand, frames, m, activations)
-            scores[m] = score_int8(fp32_path, cand, held_out)
+            scores[m] = score_int8(fp32_path, cand, held_out, videos)
         best_epe = min(s["epe_int8"] for s in scores.values())
         near = [m for m in methods if scores[m]["epe_int8"] <= best_epe * 1.01]
-        best = min(near, key=lambda m: scores[m]["int8_vs_fp32_px"])
+        best = min(near, key=lambda m: scores[m][tie_key])
         shutil.copyfile(Path(tmp) / f"{best}.onnx", out_path)
     return {"method": best, "activations": activations, "calib_frames": len(frames), "eval_pairs": eval_pairs,
-            "scores": scores, "size_bytes": out_path.stat().st_size}
+            "video_pairs": len(videos), "tie_break": tie_key, "scores": scores, "size_bytes": out_path.stat().st_size}
