@@ -140,6 +140,10 @@ def test_export_cli_writes_models_and_card(tmp_path: Path) -> None:
     assert any("PixelShuffle" in d for d in card["network_deviations"])
     assert card["training"]["data"] == training_history(96)  # a 96-sample checkpoint saw only the first recipe
     assert card["measured"]["fp32_onnx_vs_torch_max_abs_px"] < 1e-2  # fp16 checkpoint, fp32 graph
+    eq = card["quantisation"]["equalisation"]
+    assert eq["layers"] == "enc1 -> enc2" and eq["scale_max"] >= eq["scale_min"] >= 1.0 and "why" in eq
+    report = json.loads((tmp_path / "r.json").read_text())
+    assert report["equalisation"]["fp32_max_abs_change_px"] < 1e-2
     with pytest.raises(ModelError, match="checkpoint not found"):
         export.main(["--checkpoint", str(tmp_path / "nope.pt"), "--out-dir", str(out)])
 

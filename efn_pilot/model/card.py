@@ -108,8 +108,14 @@ def card_dict(measured: Mapping[str, Any], training: Mapping[str, Any]) -> dict:
                          "before its DepthToSpace (exact) so it fuses with the Conv",
             "calibration": {"method": int8.get("method"), "frames": int8.get("calib_frames"),
                             "data": "seeded procedural FlyingChairs-style pairs + consecutive frames of the "
-                                    "shared videos; method chosen by EPE on held-out generated pairs "
-                                    "(scores under measured.int8)"},
+                                    "shared videos; method chosen by EPE on held-out generated pairs, near-ties "
+                                    "by int8-vs-fp32 deviation on held-out video pairs (scores under "
+                                    "measured.int8)"},
+            "equalisation": dict(measured.get("equalisation") or {"layers": "none"}) | {
+                "why": "before both int8 exports, enc1's output channels are scaled to a common range on the "
+                       "calibration frames and enc2's input channels inversely (the same fp32 function, ReLU is "
+                       "positively homogeneous): int8 then keeps the small channels' resolution "
+                       "(efn_pilot/model/equalize.py)"},
             "tflite": "TFLiteConverter full-integer (TFLITE_BUILTINS_INT8) from a Keras NHWC rebuild of the "
                       "same weights, representative dataset from the same calibration frames",
         },

@@ -150,22 +150,39 @@ def _test_frames(seed: int, n: int, hw: tuple[int, int]) -> np.ndarray:
     return np.stack([np.concatenate([p.img1, p.img2], 2).transpose(2, 0, 1) for p in pairs]).astype(np.float32)
 
 
-def export_all(checkpoint: Path, out_dir: Path, calib_frames: int = 64, tflite: bool = True, seed: int = 7,
-               methods: tuple[str, ...] = METHODS,
-               activations: str = "uint8") -> dict:
-    """The whole export: fp32 ONNX, int8 QDQ ONNX (best calibration by EPE), TFLite; returns a report dict."""
-    from .quantize import quantize_best
+def load_for_export(checkpoint: Path, calib_frames: int, seed: int, equalise: bool) -> tuple[EdgeFlowNet, dict, dict]:
+    """The checkpoint's net in eval mode, activation-equalised (equalize.py) unless equalise is False.
+
+    Returns (net, checkpoint blob, equalisation report: what was done and the fp32 output change in px)."""
+    from .equalize import equalise_enc1
+    from .quantize import calibration_frames
     from .train import load_network
 
     if not checkpoint.exists():
         raise ModelError(f"{checkpoint}: checkpoint not found")
     net, blob = load_network(checkpoint)
-    net.eval()
+    net = net.float().eval()
+    if not equalise:
+        return net, blob, {"layers": "none (--no-equalise)"}
+    check = _test_frames(seed + 1002, 2, (176, 240))
+    before = torch_reference(net, check)
+    eq = equalise_enc1(net, np.concatenate(calibration_frames(calib_frames, seed)))
+    info = {**eq.as_dict(), "fp32_max_abs_change_px": float(np.abs(torch_reference(net, check) - before).max())}
+    return net, blob, info
+
+
+def export_all(checkpoint: Path, out_dir: Path, calib_frames: int = 64, tflite: bool = True, seed: int = 7,
+               methods: tuple[str, ...] = METHODS,
+               activations: str = "uint8", equalise: bool = True) -> dict:
+    """The whole export: fp32 ONNX, int8 QDQ ONNX (best calibration by EPE), TFLite; returns a report dict."""
+    from .quantize import quantize_best
+
+    net, blob, eq = load_for_export(checkpoint, calib_frames, seed, equalise)
     out_dir.mkdir(parents=True, exist_ok=True)
     fp32 = export_onnx(net, out_dir / FP32_NAME)
     report: dict = {"checkpoint": str(checkpoint), "step": int(blob.get("step", 0)),
                     "samples": int(blob.get("samples", 0)), "params": count_parameters(net),
-                    "width": net.spec.width, "fp32_ops": graph_summary(fp32)}
+                    "width": net.spec.width, "fp32_ops": graph_summary(fp32), "equalisation": eq}
     frames = _test_frames(seed + 1000, 2, (176, 240))
     report["fp32_max_abs_diff_px"] = verify_fp32(net, fp32, frames)
     report["fp32_max_abs_diff_px_480x352"] = verify_fp32(net, fp32, _test_frames(seed + 1001, 1, (352, 480)))
@@ -195,6 +212,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--report", type=Path, default=None, help="write the export report JSON here")
     ap.add_argument("--eval-report", type=Path, default=None,
                     help="an `efn-pilot eval --report` JSON whose per-dataset EPE/FPS go into the model card")
+    ap.add_argument("--no-equalise", action="store_true",
+                    help="skip the enc1 -> enc2 activation equalisation (model/equalize.py): the files of exports "
+                         "before it")
     ap.add_argument("--no-card", action="store_true", help="do not (re)write OUT_DIR/edgeflownet.yaml")
     ap.add_argument("--tflite-only", action="store_true",
                     help="re-convert only the TFLite file from the checkpoint (the ONNX files in OUT_DIR stay; its "
@@ -206,7 +226,8 @@ def main(argv: list[str] | None = None) -> int:
     methods = tuple(m.strip() for m in a.methods.split(",") if m.strip())
     for m in methods:
         parse_method(m)  # a bad name is an error before the export starts
-    report = export_all(a.checkpoint, a.out_dir, a.calib_frames, not a.no_tflite, a.seed, methods, a.activations)
+    report = export_all(a.checkpoint, a.out_dir, a.calib_frames, not a.no_tflite, a.seed, methods, a.activations,
+                        not a.no_equalise)
     text = json.dumps(report, indent=2, default=float)
     if a.report:
         a.report.write_text(text + "\n")
@@ -233,15 +254,13 @@ def _tflite_only(a: argparse.Namespace, argv: list[str]) -> int:
 
     from .card import training_history, write_card
     from .tflite_export import convert_tflite
-    from .train import load_network
 
     if not a.checkpoint.exists():
         raise ModelError(f"{a.checkpoint}: checkpoint not found")
     fp32 = a.out_dir / FP32_NAME
     if not fp32.is_file():
         raise ModelError(f"{fp32}: --tflite-only needs the fp32 ONNX of the same checkpoint in --out-dir")
-    net, blob = load_network(a.checkpoint)
-    net.eval()
+    net, blob, _ = load_for_export(a.checkpoint, a.calib_frames, a.seed, not a.no_equalise)
     step = int(blob.get("step", 0))
     # refuse a report or card of another checkpoint before anything is written
     full = json.loads(a.report.read_text()) if a.report and a.report.is_file() else {}
@@ -279,6 +298,8 @@ def _write_card(path: Path, report: dict, eval_report: Path | None, argv: list[s
     measured: dict = {"export_command": "efn-pilot export " + " ".join(argv),
                       "fp32_onnx_vs_torch_max_abs_px": report["fp32_max_abs_diff_px"],
                       "int8": report["int8"]}
+    if "equalisation" in report:
+        measured["equalisation"] = report["equalisation"]
     if "tflite" in report:
         measured["tflite"] = report["tflite"]
     if eval_report is not None:
