@@ -12,8 +12,10 @@ With s_c = (max_c' r_c' / r_c) ** alpha, r_c = channel c's maximum on the calibr
 channel the tensor's full range. enc2's weights are quantised per output channel, so scaling its input channels
 down costs them nothing at the per-channel scale.
 
-Measured at step 82500 (flow-dev, onnxruntime int8 2x2 against fp32 2x2): Yosemite +18.2% -> +5.3%,
-FlyingChairs +1.9% -> +1.9%, Middlebury -0.7% -> +0.2%. fp32 output change: 1.5e-5 px.
+Measured at step 82500 through `efn-pilot export` + `efn-pilot eval` (flow-dev, onnxruntime int8 against fp32,
+2x2 / full frame): Yosemite +18.2 / +15.3% with the percentile-99.99 calibration alone, +12.8 / +9.6% equalised;
+FlyingChairs +1.9 / +3.0% -> +1.6 / +2.8%; Middlebury -0.7 / -0.2% -> -0.7 / -0.5%. fp32 output change 4e-5 px.
+Yosemite is one pair and sensitive: scales from 32 instead of 64 calibration frames gave +5.3 / +6.5% there.
 """
 from __future__ import annotations
 
