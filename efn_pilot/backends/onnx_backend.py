@@ -15,6 +15,7 @@ import numpy as np
 from ..types import BackendError, ConfigError, ModelError
 
 OPT_LEVELS = {"basic": "ORT_ENABLE_BASIC", "extended": "ORT_ENABLE_EXTENDED", "all": "ORT_ENABLE_ALL"}
+UNC_EPS = 1e-3  # softplus(S + 1e-3): the loss's uncertainty parameterisation (reference.md sec. 2)
 # onnxruntime's u8 x s8 int8 kernels for x86 CPUs without VNNI (AVX2, AVX-512 before VNNI) add pairs of 8-bit
 # products in 16 bits, which saturate: on a 2-core AVX2 EPYC the shipped model's int8 2x2 FlyingChairs EPE was 4.78
 # px instead of 3.91 (one pair 10.8 against 3.3 in LiteRT). This entry makes them compute the products exactly
@@ -35,7 +36,7 @@ def exact_int8_options(threads: int, opt_level: str = "all"):
     opts.log_severity_level = 3
     opts.add_session_config_entry(*EXACT_INT8_ENTRY)
     return opts
-UNC_EPS = 1e-3  # softplus(S + 1e-3): the loss's uncertainty parameterisation (reference.md sec. 2)
+
 
 
 def softplus(x: np.ndarray) -> np.ndarray:

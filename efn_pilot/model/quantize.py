@@ -151,21 +151,22 @@ def score_int8(fp32_path: Path, int8_path: Path, pairs: list[FlowPair],
     from .export import ort_session, run_onnx
 
     s32, s8 = ort_session(fp32_path), ort_session(int8_path)
+
+    def both(stack_hw6: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
+        """fp32 and int8 outputs for one (H,W,6) pair, and their mean flow difference (px)."""
+        x = stack_hw6.transpose(2, 0, 1)[None].astype(np.float32)
+        y32, y8 = run_onnx(s32, x), run_onnx(s8, x)
+        return y32, y8, _epe(y8, y32[0, :2].transpose(1, 2, 0))
+
     e32, e8, d = [], [], []
     for p in pairs:
-        x = np.concatenate([p.img1, p.img2], 2).transpose(2, 0, 1)[None].astype(np.float32)
-        y32, y8 = run_onnx(s32, x), run_onnx(s8, x)
+        y32, y8, dev = both(np.concatenate([p.img1, p.img2], 2))
         e32.append(_epe(y32, p.flow))
         e8.append(_epe(y8, p.flow))
-        d.append(_epe(y8, y32[0, :2].transpose(1, 2, 0)))
+        d.append(dev)
     out = {"epe_fp32": float(np.mean(e32)), "epe_int8": float(np.mean(e8)), "int8_vs_fp32_px": float(np.mean(d))}
     if videos:
-        dv = []
-        for v in videos:
-            x = v.transpose(2, 0, 1)[None].astype(np.float32)
-            y32, y8 = run_onnx(s32, x), run_onnx(s8, x)
-            dv.append(_epe(y8, y32[0, :2].transpose(1, 2, 0)))
-        out["video_int8_vs_fp32_px"] = float(np.mean(dv))
+        out["video_int8_vs_fp32_px"] = float(np.mean([both(v)[2] for v in videos]))
     return out
 
 
