@@ -2,7 +2,7 @@
 # Resumes from runs/train/ckpt.pt, else from models/checkpoint-fp16.pt (committed), else starts fresh.
 seed: 1                 # RNG seed of weights init and the data stream (int)
 batch_size: 8           # samples per step (1-64)
-lr: 1.0e-4              # Adam learning rate after warm-up (1e-6 - 1e-3); 2e-4 until 132k samples, 1e-4 (the paper's) until 220k, 5e-5 until 462k: the summed dev EPE had not improved on step 17000's in 80k samples at 1e-4 and swung +-40% between evals; 1e-4 again from 462k: with the weight average filtering that noise, dev FlyingChairs sat at 3.60-3.64 for 110k samples at 5e-5
+lr: 3.0e-5              # Adam learning rate after warm-up (1e-6 - 1e-3); 2e-4 until 132k samples, 1e-4 (the paper's) until 220k, 5e-5 until 462k: the summed dev EPE had not improved on step 17000's in 80k samples at 1e-4 and swung +-40% between evals; 1e-4 again from 462k: with the weight average filtering that noise, dev FlyingChairs sat at 3.60-3.64 for 110k samples at 5e-5; 3e-5 from 670k: at 1e-4 the dev EPE had stopped falling (FlyingChairs 3.44-3.47, Middlebury 2.58-2.66 over the last 8k samples), a lower rate anneals the averaged weights
 lr_warmup_steps: 300    # linear warm-up, steps (0-10000)
 weight_decay: 0.0       # AdamW decoupled weight decay (0-0.1)
 grad_clip: 10.0         # gradient L2-norm clip (0.1-1000)

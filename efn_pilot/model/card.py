@@ -40,6 +40,7 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (464_000, "a large-motion tail: 10% of layers translate uniformly between their cap and 90 px; labels "
               "clamped at 120 px (was 50)"),
     (660_000, "fp32 forward on CPUs without native bf16 (bf16: auto; emulated bf16 was 10x slower there)"),
+    (670_000, "lr 3e-5 (at 1e-4 the dev EPE had been flat for the last 8k samples)"),
 )
 
 
