@@ -112,3 +112,19 @@ def test_cli_rejects_bad_arguments_and_a_missing_checkpoint(tmp_path, capsys):
     from efn_pilot.cli import main
     assert main(["qat", "--checkpoint", str(tmp_path / "missing.pt"), "--out", str(tmp_path / "o.pt")]) != 0
     assert "missing.pt: checkpoint not found" in capsys.readouterr().err
+
+
+def test_export_of_a_fine_tuned_checkpoint_puts_the_fine_tune_in_the_card(tmp_path):
+    import yaml
+
+    from efn_pilot.model import export
+
+    src, out = tmp_path / "src.pt", tmp_path / "qat.pt"
+    tr.save_checkpoint(src, _net(), None, step=7, samples=56, half=True)
+    qat_train.finetune(_cfg(tmp_path), src, out, steps=1, lr=1e-5, calib_frames=8, evaluate=False, calib_hw=(32, 48))
+    models = tmp_path / "models"
+    assert export.main(["--checkpoint", str(out), "--out-dir", str(models), "--calib-frames", "4",
+                        "--methods", "minmax", "--no-tflite"]) == 0
+    card = yaml.safe_load((models / export.CARD_NAME).read_text())
+    assert card["training"]["qat"]["run"]["steps"] == 1 and card["training"]["qat"]["run"]["lr"] == 1e-5
+    assert card["training"]["samples"] == 56 + 2

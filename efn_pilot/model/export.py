@@ -183,6 +183,8 @@ def export_all(checkpoint: Path, out_dir: Path, calib_frames: int = 64, tflite: 
     report: dict = {"checkpoint": str(checkpoint), "step": int(blob.get("step", 0)),
                     "samples": int(blob.get("samples", 0)), "params": count_parameters(net),
                     "width": net.spec.width, "fp32_ops": graph_summary(fp32), "equalisation": eq}
+    if "qat" in blob:  # a quantisation-aware fine-tune (efn-pilot qat) made these weights: the card says so
+        report["qat"] = blob["qat"]
     frames = _test_frames(seed + 1000, 2, (176, 240))
     report["fp32_max_abs_diff_px"] = verify_fp32(net, fp32, frames)
     report["fp32_max_abs_diff_px_480x352"] = verify_fp32(net, fp32, _test_frames(seed + 1001, 1, (352, 480)))
@@ -307,6 +309,8 @@ def _write_card(path: Path, report: dict, eval_report: Path | None, argv: list[s
     training = {"checkpoint": report["checkpoint"], "step": report["step"], "samples": report["samples"],
                 "params": report["params"], "width": report["width"],
                 "data": training_history(int(report["samples"]))}
+    if "qat" in report:
+        training["qat"] = report["qat"]
     write_card(path, measured, training)
 
 
