@@ -110,6 +110,8 @@ def test_tflite_full_integer_matches_the_onnx_graph(exported, tmp_path: Path) ->
     # in), so within half of its int8 step of the host's box average
     assert pool["quantization"] == out["quantization"]
     assert rep["pool_factor"] == 4 and rep["pooled_vs_host_pool_max_abs_px"] <= 0.5 * out["quantization"][0] + 1e-4
+    s_out, z_out = out["quantization"]
+    assert rep["flow_clip_px"] == pytest.approx(min((z_out + 128) * s_out, (127 - z_out) * s_out))
     batch = np.random.default_rng(2).integers(0, 256, (4, 176, 240, 6), dtype=np.uint8)
     y = run_tflite(path, batch)
     ref = export.run_onnx(export.ort_session(fp32), batch.transpose(0, 3, 1, 2).astype(np.float32))
@@ -235,3 +237,33 @@ def test_quantize_best_breaks_ties_on_the_video_deviation_when_videos_exist(expo
     key = "video_int8_vs_fp32_px" if info["video_pairs"] else "int8_vs_fp32_px"
     assert info["tie_break"] == key
     assert all(key in s for s in info["scores"].values())
+
+
+def test_a_fixed_flow_range_replaces_the_calibrated_one_on_every_flow_tensor(exported, tmp_path: Path) -> None:
+    from efn_pilot.model.quantize import FLOW_TENSORS, calibration_frames, flow_clip_px, quantize_int8
+
+    _, fp32, calibrated, info = exported
+    wide = quantize_int8(fp32, tmp_path / "wide.onnx", calibration_frames(4, 7), "minmax", "uint8", 64.0)
+    assert flow_clip_px(wide) == pytest.approx(64.0, abs=0.6)  # uint8: the zero point rounds the bound
+    assert info["flow_clip_px"] == pytest.approx(flow_clip_px(calibrated)) and info["flow_range_px"] == "calibrated"
+    assert flow_clip_px(calibrated) < 40.0  # the small test net's flow stays well inside +-64 px
+    model = onnx.load(str(wide))
+    quantised = {n.input[0] for n in model.graph.node if n.op_type == "QuantizeLinear"}
+    assert set(FLOW_TENSORS) <= quantised
+
+
+def test_flow_range_errors_name_the_problem(exported, tmp_path: Path) -> None:
+    from onnx import TensorProto, helper
+
+    from efn_pilot.model.quantize import flow_range_overrides
+
+    _, fp32, _, _ = exported
+    with pytest.raises(ModelError, match="allowed 1-1000"):
+        flow_range_overrides(fp32, 0.5)
+    node = helper.make_node("Relu", ["frames"], ["flow_unc"])
+    g = helper.make_graph([node], "g", [helper.make_tensor_value_info("frames", TensorProto.FLOAT, [1, 6, 4, 4])],
+                          [helper.make_tensor_value_info("flow_unc", TensorProto.FLOAT, [1, 6, 4, 4])])
+    onnx.save(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)]), str(tmp_path / "other.onnx"))
+    with pytest.raises(ModelError, match="flow tensors .* not in the graph"):
+        flow_range_overrides(tmp_path / "other.onnx", 64.0)
+    assert export.main(["--flow-range-px", "5000", "--out-dir", str(tmp_path)]) == 2

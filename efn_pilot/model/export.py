@@ -173,7 +173,7 @@ def load_for_export(checkpoint: Path, calib_frames: int, seed: int, equalise: bo
 
 def export_all(checkpoint: Path, out_dir: Path, calib_frames: int = 64, tflite: bool = True, seed: int = 7,
                methods: tuple[str, ...] = METHODS,
-               activations: str = "uint8", equalise: bool = True) -> dict:
+               activations: str = "uint8", equalise: bool = True, flow_range_px: float = 0.0) -> dict:
     """The whole export: fp32 ONNX, int8 QDQ ONNX (best calibration by EPE), TFLite; returns a report dict."""
     from .quantize import quantize_best
 
@@ -189,7 +189,7 @@ def export_all(checkpoint: Path, out_dir: Path, calib_frames: int = 64, tflite: 
     report["fp32_max_abs_diff_px"] = verify_fp32(net, fp32, frames)
     report["fp32_max_abs_diff_px_480x352"] = verify_fp32(net, fp32, _test_frames(seed + 1001, 1, (352, 480)))
     report["int8"] = quantize_best(fp32, out_dir / INT8_NAME, calib_frames=calib_frames, seed=seed, methods=methods,
-                                  activations=activations)
+                                  activations=activations, flow_range_px=flow_range_px)
     graph_summary(out_dir / INT8_NAME)
     if tflite:
         from .tflite_export import convert_tflite
@@ -209,6 +209,10 @@ def main(argv: list[str] | None = None) -> int:
                          "(99.999) or percentile-P (90 <= P < 100)")
     ap.add_argument("--activations", choices=("uint8", "int8"), default="uint8",
                     help="ONNX activation type: uint8 (U8S8, fastest in onnxruntime on x86) or int8 (S8S8)")
+    ap.add_argument("--flow-range-px", type=float, default=0.0,
+                    help="fixed int8 range +-PX for the flow tensors of the ONNX int8 file (1-1000; default 0 = "
+                         "calibrated, which clips at about +-34 px; 64 measured: FlyingChairs -0.1 to -0.3%%, "
+                         "Yosemite +1-2%% at step 82500)")
     ap.add_argument("--no-tflite", action="store_true", help="skip the TFLite conversion (needs tensorflow-cpu)")
     ap.add_argument("--seed", type=int, default=7)
     ap.add_argument("--report", type=Path, default=None, help="write the export report JSON here")
@@ -228,8 +232,11 @@ def main(argv: list[str] | None = None) -> int:
     methods = tuple(m.strip() for m in a.methods.split(",") if m.strip())
     for m in methods:
         parse_method(m)  # a bad name is an error before the export starts
+    if a.flow_range_px and not 1.0 <= a.flow_range_px <= 1000.0:
+        print(f"error: --flow-range-px {a.flow_range_px}: allowed 1-1000 px, or 0 for calibrated", file=sys.stderr)
+        return 2
     report = export_all(a.checkpoint, a.out_dir, a.calib_frames, not a.no_tflite, a.seed, methods, a.activations,
-                        not a.no_equalise)
+                        not a.no_equalise, a.flow_range_px)
     text = json.dumps(report, indent=2, default=float)
     if a.report:
         a.report.write_text(text + "\n")

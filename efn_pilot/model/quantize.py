@@ -33,6 +33,14 @@ VIDEO_DIR = Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "vi
 METHODS = ("minmax", "percentile", "percentile-99.99", "entropy")
 DEFAULT_PERCENTILE = 99.999  # "percentile" without a value
 ACTIVATIONS = ("uint8", "int8")
+# The tensors that carry the flow itself (px, full-resolution units) in the exported graph: scale 1's head output,
+# its upsampling, scale 2 (= up + increment), the fixed x2 upsampling of scale 2 and scale 3 before DepthToSpace.
+# Names are the ONNX exporter's for EdgeFlowNet's modules (network.py). Their calibrated ranges were +-30-33 px
+# (shipped step-47500 file): larger flow clipped there, while dev FlyingChairs moves up to 73 px and training
+# labels go to 120. The increments (head2, head3) are small and keep their calibrated ranges.
+FLOW_TENSORS = ("/net/head1/Conv_output_0", "/net/Resize_output_0", "/net/Add_output_0",
+                "/net/head3_up/Conv_output_0", "/net/Add_1_output_0")
+DEFAULT_FLOW_RANGE_PX = 64.0
 
 
 def generator_pairs(n: int, seed: int, hw: tuple[int, int], texture_count: int = 12) -> list[FlowPair]:
@@ -114,9 +122,48 @@ def _method(name: str):
     return table[parse_method(name)[0]]
 
 
+def flow_range_overrides(onnx_path: Path, flow_range_px: float) -> dict:
+    """onnxruntime TensorQuantOverrides giving every flow tensor (FLOW_TENSORS) the range +-flow_range_px.
+
+    Why not calibrate them: calibration frames rarely move more than ~35 px, so the calibrated flow range clipped
+    faster motion in int8 (a 73 px motion read as 33 px); a fixed range costs resolution instead (64 px: 0.5 px
+    steps in the int8 tensors, which the next layers average)."""
+    import onnx
+
+    if not 1.0 <= flow_range_px <= 1000.0:
+        raise ModelError(f"flow range {flow_range_px} px: allowed 1-1000 (0 = calibrated)")
+    names = {o for n in onnx.load(str(onnx_path)).graph.node for o in n.output}
+    missing = [t for t in FLOW_TENSORS if t not in names]
+    if missing:
+        raise ModelError(f"{onnx_path}: flow tensors {', '.join(missing)} not in the graph (not an EdgeFlowNet "
+                         "export of this version?)")
+    r = float(flow_range_px)
+    return {t: [{"rmin": np.float32(-r), "rmax": np.float32(r)}] for t in FLOW_TENSORS}
+
+
+def flow_clip_px(int8_path: Path) -> float:
+    """The largest flow component (px) every flow tensor of a QDQ int8 file can hold: beyond it int8 clips."""
+    import onnx
+    from onnx import numpy_helper
+
+    model = onnx.load(str(int8_path))
+    inits = {i.name: numpy_helper.to_array(i) for i in model.graph.initializer}
+    bounds = []
+    for n in model.graph.node:
+        if n.op_type == "QuantizeLinear" and n.input[0] in FLOW_TENSORS:
+            scale, zero = float(inits[n.input[1]]), int(inits[n.input[2]])
+            qmin, qmax = (0, 255) if inits[n.input[2]].dtype == np.uint8 else (-128, 127)
+            bounds.append(min((zero - qmin) * scale, (qmax - zero) * scale))
+    if not bounds:
+        raise ModelError(f"{int8_path}: no quantised flow tensor found")
+    return float(min(bounds))
+
+
 def quantize_int8(fp32_path: Path, out_path: Path, frames: list[np.ndarray], method: str = "minmax",
-                  activations: str = "uint8") -> Path:
-    """fp32 ONNX -> QDQ ONNX (per-channel symmetric int8 weights, asymmetric 8-bit activations) calibrated on frames."""
+                  activations: str = "uint8", flow_range_px: float = 0.0) -> Path:
+    """fp32 ONNX -> QDQ ONNX (per-channel symmetric int8 weights, asymmetric 8-bit activations) calibrated on frames.
+
+    flow_range_px > 0: the flow tensors get that fixed range instead of a calibrated one (flow_range_overrides)."""
     from onnxruntime.quantization import QuantFormat, QuantType, quantize_static
     from onnxruntime.quantization.shape_inference import quant_pre_process
 
@@ -131,6 +178,8 @@ def quantize_int8(fp32_path: Path, out_path: Path, frames: list[np.ndarray], met
         extra = {"ActivationSymmetric": False, "WeightSymmetric": True}
         if pct is not None:
             extra["CalibPercentile"] = pct
+        if flow_range_px:
+            extra["TensorQuantOverrides"] = flow_range_overrides(pre, flow_range_px)
         quantize_static(
             str(pre), str(out_path), _Reader(frames), quant_format=QuantFormat.QDQ, per_channel=True,
             activation_type=QuantType.QUInt8 if activations == "uint8" else QuantType.QInt8,
@@ -171,7 +220,8 @@ def score_int8(fp32_path: Path, int8_path: Path, pairs: list[FlowPair],
 
 
 def quantize_best(fp32_path: Path, out_path: Path, calib_frames: int = 64, seed: int = 7,
-                  methods: tuple[str, ...] = METHODS, eval_pairs: int = 8, activations: str = "uint8") -> dict:
+                  methods: tuple[str, ...] = METHODS, eval_pairs: int = 8, activations: str = "uint8",
+                  flow_range_px: float = 0.0) -> dict:
     """Quantise with each method, keep the lowest-EPE one at out_path; returns scores per method and the choice.
 
     Ties (EPE within 1%) go to the smaller int8-vs-fp32 deviation, which has far less noise: on held-out video
@@ -189,11 +239,13 @@ def quantize_best(fp32_path: Path, out_path: Path, calib_frames: int = 64, seed:
     with tempfile.TemporaryDirectory() as tmp:
         for m in methods:
             cand = Path(tmp) / f"{m}.onnx"
-            quantize_int8(fp32_path, cand, frames, m, activations)
+            quantize_int8(fp32_path, cand, frames, m, activations, flow_range_px)
             scores[m] = score_int8(fp32_path, cand, held_out, videos)
         best_epe = min(s["epe_int8"] for s in scores.values())
         near = [m for m in methods if scores[m]["epe_int8"] <= best_epe * 1.01]
         best = min(near, key=lambda m: scores[m][tie_key])
         shutil.copyfile(Path(tmp) / f"{best}.onnx", out_path)
-    return {"method": best, "activations": activations, "calib_frames": len(frames), "eval_pairs": eval_pairs,
+    return {"method": best, "activations": activations, "flow_range_px": flow_range_px or "calibrated",
+            "flow_clip_px": flow_clip_px(out_path),
+            "calib_frames": len(frames), "eval_pairs": eval_pairs,
             "video_pairs": len(videos), "tie_break": tie_key, "scores": scores, "size_bytes": out_path.stat().st_size}

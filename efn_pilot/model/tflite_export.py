@@ -156,6 +156,23 @@ def pin_pooled_quantisation(model: bytes) -> bytes:
     return bytes(builder.Output())
 
 
+def output_clip_px(path: Path) -> float:
+    """The largest flow component (px) the TFLite file's full-resolution int8 output can hold (beyond it: clipped).
+
+    Its range comes from the representative dataset (min/max): about +-34 px for the step-47500 file."""
+    try:
+        from ai_edge_litert.interpreter import Interpreter
+    except ModuleNotFoundError:
+        Interpreter = _tf().lite.Interpreter
+    it = Interpreter(model_path=str(path))
+    out = max(it.get_output_details(), key=lambda d: int(np.prod(d["shape"])))
+    scale, zero = out["quantization"]
+    if not scale:
+        raise ModelError(f"{path}: the output is not quantised")
+    info = np.iinfo(out["dtype"])
+    return float(min((zero - info.min) * scale, (info.max - zero) * scale))
+
+
 def run_tflite(path: Path, batch_nhwc_u8: np.ndarray, threads: int = 2, pooled: bool = False):
     """(4,176,240,6) u8 -> (4,176,240,4) float32 through the TFLite interpreter, dequantised with its params;
     pooled=True -> (full, in-graph pooled output or None)."""
@@ -215,5 +232,6 @@ def convert_tflite(weights: dict[str, np.ndarray], path: Path, calib_frames: int
     if fp32_onnx is not None:
         report["epe_fp32"] = float(np.linalg.norm(ref[..., :2] - gt, axis=-1).mean())
         report["int8_vs_fp32_px"] = float(np.linalg.norm(y[..., :2] - ref[..., :2], axis=-1).mean())
+    report["flow_clip_px"] = output_clip_px(path)
     report["size_bytes"] = path.stat().st_size
     return report
