@@ -11,6 +11,14 @@ What is simulated, as in the onnxruntime QDQ / LiteRT full-int8 graphs the expor
 activation per tensor in uint8 with an asymmetric range (min/max observed on calibration batches, then frozen), and
 every conv's weight per output channel, symmetric int8 (+-127). Adds, DepthToSpace and the head outputs stay float
 here (their int8 error was measured small: results/candidates/step-82500/README.md).
+
+Measured (session 8, step 83750, 250 steps at lr 1e-5, batch 8, 2-vCPU AMD EPYC, 1.5 samples/s): the simulated
+int8 full-frame dev EPE vs fp32 went from FlyingChairs +1.8 / Middlebury +1.2 / Yosemite +8.0% to +1.9 / +2.0 /
++8.9%, while fp32 moved by itself (Yosemite 0.932 -> 1.018, Middlebury 2.530 -> 2.478): no gain, not used for a
+shipped model. The simulation tracks the real export (Yosemite +8.0% here, +9.6% in onnxruntime at step 82500).
+Switching single quantisers off in it located Yosemite's loss: res2's input (enc2's output, shared by the residual
+skip, so it cannot be equalised like enc1's) takes it from +8.1% to +3.5%; no other single one moves it by more
+than 2.5 points.
 """
 from __future__ import annotations
 
