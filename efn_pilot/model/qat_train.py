@@ -107,10 +107,8 @@ def finetune(cfg: TrainConfig, checkpoint: Path, out: Path, steps: int, lr: floa
         report["dev_fp32_after"] = _dev(plain, cfg)
         print(f"fp32 after: {_fmt(report['dev_fp32_after'])}", flush=True)
     report["run"] = asdict(QatReport(steps=step, lr=lr, calib_batches=len(frames), start_samples=samples0))
-    save_checkpoint(out, plain, None, int(blob.get("step", 0)), samples0 + step * cfg.batch_size)
-    saved = torch.load(out, map_location="cpu", weights_only=False)
-    saved["qat"] = report
-    torch.save(saved, out)
+    save_checkpoint(out, plain, None, int(blob.get("step", 0)), samples0 + step * cfg.batch_size,
+                    extra={"qat": report})
     print(f"wrote {out}", flush=True)
     return report
 

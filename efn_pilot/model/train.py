@@ -210,10 +210,11 @@ def dev_epe(net: EdgeFlowNet, pairs_csv: str, datasets: list[str], device: str =
 
 
 def save_checkpoint(path: Path, net: EdgeFlowNet, opt: torch.optim.Optimizer | None, step: int, samples: int,
-                    half: bool = False, ema: EdgeFlowNet | None = None) -> None:
+                    half: bool = False, ema: EdgeFlowNet | None = None, extra: dict | None = None) -> None:
     """Atomic save: full fp32 state with optimizer (local resume) or fp16 weights only (committed).
 
-    ema: the averaged weights, stored beside the raw ones under "ema" (local resume)."""
+    ema: the averaged weights, stored beside the raw ones under "ema" (local resume); extra: more top-level
+    records (e.g. "qat" from efn-pilot qat)."""
     state = {k: (v.half() if half and v.is_floating_point() else v) for k, v in net.state_dict().items()}
     blob = {"model": state, "step": step, "samples": samples,
             "spec": {"width": net.spec.width, "flow_scale": net.spec.flow_scale}}
@@ -221,6 +222,7 @@ def save_checkpoint(path: Path, net: EdgeFlowNet, opt: torch.optim.Optimizer | N
         blob["optimizer"] = opt.state_dict()
     if ema is not None:
         blob["ema"] = ema.state_dict()
+    blob.update(extra or {})
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(".tmp")
     torch.save(blob, tmp)
