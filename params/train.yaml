@@ -38,5 +38,10 @@ stages:
   # from 464k samples: a large-motion tail (large_shift_fraction 0-1: share of layers whose translation is uniform
   # between the layer's cap and max_large_shift_px, px). Dev FlyingChairs pixels moving over 40 px (2% of them) had
   # an error about as large as their motion and made ~1 px of the 3.6 px EPE: training labels stopped at 50 px.
-  - {until_samples: 1000000000, height: 256, width: 320, max_fg_shift_px: 50.0, max_bg_shift_px: 40.0,
+  - {until_samples: 686000, height: 256, width: 320, max_fg_shift_px: 50.0, max_bg_shift_px: 40.0,
+     large_shift_fraction: 0.1, max_large_shift_px: 90.0}
+  # from 686k samples: 192x256 crops, the same motions. At the operating point the network sees 176x240 chunks
+  # (2x2 of the 480x352 work frame), so 192x256 still covers its whole input; a step costs 0.6x (pixels), i.e.
+  # ~1.6x the samples per CPU hour (1.5 vs 2.5 s per batch of 8, measured paused on the 2-core CPU).
+  - {until_samples: 1000000000, height: 192, width: 256, max_fg_shift_px: 50.0, max_bg_shift_px: 40.0,
      large_shift_fraction: 0.1, max_large_shift_px: 90.0}

@@ -41,6 +41,8 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
               "clamped at 120 px (was 50)"),
     (660_000, "fp32 forward on CPUs without native bf16 (bf16: auto; emulated bf16 was 10x slower there)"),
     (670_000, "lr 3e-5 (at 1e-4 the dev EPE had been flat for the last 8k samples)"),
+    (686_000, "192x256 crops instead of 256x320, same motions (the network's input is 176x240; 1.6x the samples "
+              "per CPU hour)"),
 )
 
 
