@@ -121,11 +121,19 @@ def load_photos(dirs: "list[str] | tuple[str, ...]", rng: np.random.Generator, m
 
 
 def photo_texture(rng: np.random.Generator, photo: np.ndarray, size: int) -> np.ndarray:
-    """(size,size,3) u8 from a random crop of a real photo: random scale 0.5-1.5x of the photo's own px (so
-    its texture stays at a natural scale), random flips; the crop is resized up when the photo is smaller."""
+    """(size,size,3) u8 from a random crop of a real photo at 0.5-1.5x the photo's own px, random flips.
+
+    Why mirror-extend instead of resizing up: the photos (video frames of 320x240 and 640x272 px here) are smaller
+    than the 512 px texture, and stretching the whole crop to size blurred every photo texture 1.9-4x, so the
+    network never saw real texture as sharp as Middlebury's or FlyingChairs'. The photo is mirrored at its
+    borders (np.pad symmetric) until the crop fits, which keeps its px scale; only the 0.5-1.5x zoom resamples.
+    """
     h, w = photo.shape[:2]
     scale = float(rng.uniform(0.5, 1.5))
-    side = int(min(h, w, max(32, round(size / scale))))
+    side = max(32, round(size / scale))
+    if side > h or side > w:
+        photo = np.pad(photo, ((0, max(0, side - h)), (0, max(0, side - w)), (0, 0)), mode="symmetric")
+        h, w = photo.shape[:2]
     y0, x0 = int(rng.integers(0, h - side + 1)), int(rng.integers(0, w - side + 1))
     crop = photo[y0:y0 + side, x0:x0 + side]
     interp = cv2.INTER_AREA if side > size else cv2.INTER_LINEAR
