@@ -43,7 +43,7 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (670_000, "lr 3e-5 (at 1e-4 the dev EPE had been flat for the last 8k samples)"),
     (686_000, "192x256 crops instead of 256x320, same motions (the network's input is 176x240; 1.6x the samples "
               "per CPU hour)"),
-    (702_000, "photo textures keep the photo's own px scale (mirror-extended; they had been stretched 1.9-4x to "
+    (702_000, "photo textures keep the photo's own px scale (mirror-extended; they had been stretched 1.9-2.1x to "
               "the 512 px texture, with 0.54 of the photo's fine detail, now 0.94)"),
 )
 

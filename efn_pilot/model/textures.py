@@ -124,7 +124,7 @@ def photo_texture(rng: np.random.Generator, photo: np.ndarray, size: int) -> np.
     """(size,size,3) u8 from a random crop of a real photo at 0.5-1.5x the photo's own px, random flips.
 
     Why mirror-extend instead of resizing up: the photos (video frames of 320x240 and 640x272 px here) are smaller
-    than the 512 px texture, and stretching the whole crop to size blurred every photo texture 1.9-4x, so the
+    than the 512 px texture, and stretching the whole crop to size magnified every photo texture 1.9-2.1x, so the
     network never saw real texture as sharp as Middlebury's or FlyingChairs'. The photo is mirrored at its
     borders (np.pad symmetric) until the crop fits, which keeps its px scale; only the 0.5-1.5x zoom resamples.
     """
