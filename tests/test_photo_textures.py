@@ -7,7 +7,7 @@ import cv2
 import numpy as np
 import pytest
 
-from efn_pilot.model.textures import TextureBank, load_photos, make_texture, photo_texture
+from efn_pilot.model.textures import TextureBank, load_photos, photo_texture
 
 
 def _photo_dir(tmp_path: Path) -> Path:
@@ -42,21 +42,6 @@ def test_photo_texture_is_a_resized_crop():
     tex = photo_texture(np.random.default_rng(3), photo, 128)
     assert tex.shape == (128, 128, 3) and tex.dtype == np.uint8 and tex.flags.c_contiguous
     assert abs(float(tex.mean()) - float(photo.mean())) < 20  # made of the photo's pixels
-
-
-def test_photo_smaller_than_the_texture_keeps_its_sharpness():
-    """A 60x80 photo in a 128 px texture is mirror-extended, not stretched 2x: its fine detail survives."""
-    photo = np.ascontiguousarray(make_texture(np.random.default_rng(5), 128)[:60, :80])  # natural-image statistics
-
-    def detail(img: np.ndarray) -> float:
-        return float(np.abs(np.diff(img.astype(np.float32).mean(2), axis=1)).mean())
-
-    rng = np.random.default_rng(6)
-    ratios = [detail(photo_texture(rng, photo, 128)) / detail(photo) for _ in range(40)]
-    stretched = cv2.resize(photo[:, :60], (128, 128), interpolation=cv2.INTER_LINEAR)  # what resizing up gives
-    assert np.mean(ratios) > 0.8 and detail(stretched) / detail(photo) < 0.6
-    same = [photo_texture(np.random.default_rng(6), photo, 128) for _ in range(2)]
-    assert np.array_equal(same[0], same[1])  # seeded
 
 
 def test_bank_draws_photos_at_the_fraction_and_never_without_photos():

@@ -121,19 +121,17 @@ def load_photos(dirs: "list[str] | tuple[str, ...]", rng: np.random.Generator, m
 
 
 def photo_texture(rng: np.random.Generator, photo: np.ndarray, size: int) -> np.ndarray:
-    """(size,size,3) u8 from a random crop of a real photo at 0.5-1.5x the photo's own px, random flips.
+    """(size,size,3) u8 from a random crop of a real photo, random flips; the crop is resized to size.
 
-    Why mirror-extend instead of resizing up: the photos (video frames of 320x240 and 640x272 px here) are smaller
-    than the 512 px texture, and stretching the whole crop to size magnified every photo texture 1.9-2.1x, so the
-    network never saw real texture as sharp as Middlebury's or FlyingChairs'. The photo is mirrored at its
-    borders (np.pad symmetric) until the crop fits, which keeps its px scale; only the 0.5-1.5x zoom resamples.
+    The crop is 1/(0.5-1.5) of size, capped at the photo's short side, so the video frames here (320x240 and
+    640x272 px) are magnified 1.9-2.1x into the 512 px texture. Why not keep their px scale: from 702k to 718k
+    samples the photo was instead mirror-extended to the crop (np.pad symmetric: sharp, but repeated mirrored
+    copies of the same frame), and dev Middlebury (fp32, weight average) rose from 2.56-2.61 to 2.88 and 3.30
+    in 14k samples while FlyingChairs stayed at 3.47-3.49; the magnified textures were restored.
     """
     h, w = photo.shape[:2]
     scale = float(rng.uniform(0.5, 1.5))
-    side = max(32, round(size / scale))
-    if side > h or side > w:
-        photo = np.pad(photo, ((0, max(0, side - h)), (0, max(0, side - w)), (0, 0)), mode="symmetric")
-        h, w = photo.shape[:2]
+    side = int(min(h, w, max(32, round(size / scale))))
     y0, x0 = int(rng.integers(0, h - side + 1)), int(rng.integers(0, w - side + 1))
     crop = photo[y0:y0 + side, x0:x0 + side]
     interp = cv2.INTER_AREA if side > size else cv2.INTER_LINEAR
