@@ -43,10 +43,6 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (670_000, "lr 3e-5 (at 1e-4 the dev EPE had been flat for the last 8k samples)"),
     (686_000, "192x256 crops instead of 256x320, same motions (the network's input is 176x240; 1.6x the samples "
               "per CPU hour)"),
-    (702_000, "photo textures keep the photo's own px scale (mirror-extended; they had been stretched 1.9-2.1x to "
-              "the 512 px texture, with 0.54 of the photo's fine detail, now 0.94)"),
-    (718_000, "photo textures magnified 1.9-2.1x again, as before 702k (with the mirror-extended ones dev "
-              "Middlebury rose from 2.56-2.61 to 2.88 and 3.30 in 14k samples, FlyingChairs flat)"),
 )
 
 

@@ -124,10 +124,11 @@ def photo_texture(rng: np.random.Generator, photo: np.ndarray, size: int) -> np.
     """(size,size,3) u8 from a random crop of a real photo, random flips; the crop is resized to size.
 
     The crop is 1/(0.5-1.5) of size, capped at the photo's short side, so the video frames here (320x240 and
-    640x272 px) are magnified 1.9-2.1x into the 512 px texture. Why not keep their px scale: from 702k to 718k
-    samples the photo was instead mirror-extended to the crop (np.pad symmetric: sharp, but repeated mirrored
-    copies of the same frame), and dev Middlebury (fp32, weight average) rose from 2.56-2.61 to 2.88 and 3.30
-    in 14k samples while FlyingChairs stayed at 3.47-3.49; the magnified textures were restored.
+    640x272 px) are magnified 1.9-2.1x into the 512 px texture. Why not keep their px scale: a training branch
+    from 702k samples mirror-extended the photo to the crop instead (np.pad symmetric: sharp, but repeated
+    mirrored copies of one frame), and dev Middlebury (fp32, weight average) rose from 2.56-2.61 to 2.88, 3.30
+    and 3.51 in 18k samples (Urban2 3.5 -> 5.3 px) while FlyingChairs went 3.47 -> 3.51; that branch was
+    discarded and training resumed from the 702k checkpoint with these magnified textures.
     """
     h, w = photo.shape[:2]
     scale = float(rng.uniform(0.5, 1.5))
