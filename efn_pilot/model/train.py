@@ -188,12 +188,16 @@ def predict_torch(net: EdgeFlowNet, img1: np.ndarray, img2: np.ndarray, device: 
     return out.permute(1, 2, 0).cpu().numpy()
 
 
-def dev_epe(net: EdgeFlowNet, pairs_csv: str, datasets: list[str], device: str = "cpu") -> dict[str, float]:
-    """EPE per dataset on the dev pairs (full frame, fp32); empty when the csv is absent."""
+def dev_epe_per_pair(net: EdgeFlowNet, pairs_csv: str, datasets: list[str],
+                     device: str = "cpu") -> list[tuple[str, str, float]]:
+    """(pair id, dataset, EPE px) of each dev pair in `datasets` (full frame, fp32); empty when the csv is absent.
+
+    Why per pair: the dev sets have 1-9 pairs each, and which pair moved is what tells a data change apart from noise.
+    """
     path = Path(pairs_csv)
     if not path.exists():
-        return {}
-    sums: dict[str, list[float]] = {}
+        return []
+    out: list[tuple[str, str, float]] = []
     net.eval()
     with open(path) as f:
         for row in csv.DictReader(f):
@@ -204,8 +208,17 @@ def dev_epe(net: EdgeFlowNet, pairs_csv: str, datasets: list[str], device: str =
             gt = read_flo(path.parent / row["flow"])
             pred = predict_torch(net, a, b, device)
             ok = np.isfinite(gt).all(-1)
-            sums.setdefault(row["dataset"], []).append(float(np.linalg.norm(pred - np.nan_to_num(gt), axis=-1)[ok].mean()))
+            out.append((row["id"], row["dataset"],
+                        float(np.linalg.norm(pred - np.nan_to_num(gt), axis=-1)[ok].mean())))
     net.train()
+    return out
+
+
+def dev_epe(net: EdgeFlowNet, pairs_csv: str, datasets: list[str], device: str = "cpu") -> dict[str, float]:
+    """Mean EPE per dataset on the dev pairs (full frame, fp32); empty when the csv is absent."""
+    sums: dict[str, list[float]] = {}
+    for _, dataset, epe in dev_epe_per_pair(net, pairs_csv, datasets, device):
+        sums.setdefault(dataset, []).append(epe)
     return {k: float(np.mean(v)) for k, v in sums.items()}
 
 
