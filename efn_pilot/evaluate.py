@@ -3,7 +3,8 @@
 One run covers the paper's tables IV-V: full frame and 2x2 chunks with overlap 0/16/32/64 px, for the fp32 and
 int8 models, plus DIS fast/medium on grey images. Inputs stay at their native resolution (the chunker pads to
 the chunk grid, flow comes back at the input size). Output: a table on stdout and a JSON report with per-pair
-and per-dataset numbers, the int8-vs-fp32 relative EPE difference and the ratio to DIS medium.
+and per-dataset numbers, the int8-vs-fp32 relative EPE difference, the ratio to DIS medium, and the EPE in
+MPI-Sintel's ground-truth speed bands (s0-10, s10-40, s40+ px), which show where the error comes from.
 No torch: runs on the flight computer with the runtime dependencies only.
 """
 from __future__ import annotations
@@ -21,7 +22,7 @@ import numpy as np
 from .backends import litert_available, make_backend
 from .chunker import ChunkLayout
 from .estimator import FlowEstimator
-from .flow import endpoint_error
+from .flow import SPEED_BANDS_PX, endpoint_error, endpoint_error_sums_by_speed
 from .model.datasets import FlowDataset, detect_datasets
 from .types import ConfigError
 
@@ -32,6 +33,8 @@ TFLITE_FILE = "edgeflownet-int8.tflite"
 WORK_HW = (352, 480)  # the daemon's operating point: frames resized to 480x352, 2x2 chunks of 240x176
 DIS_PRESETS = ("fast", "medium")
 REFERENCE = "dis-medium"
+SPEED_TABLE_CONFIGS = ("fp32-full", "int8-full", "int8-2x2+0", "int8-2x2@480x352", "tflite-2x2@480x352",
+                       "dis-fast", "dis-medium")  # rows of the printed speed-band table, where present
 
 Timer = Callable[[], float]  # monotonic seconds, for the FPS numbers only
 
@@ -109,11 +112,16 @@ def evaluate(datasets: list[FlowDataset], configs: list[EvalConfig], max_pairs: 
     for ds in datasets:
         samples = ds.samples[:max_pairs] if max_pairs else ds.samples
         epes: dict[str, list[float]] = {c.name: [] for c in configs}
+        band_sums = {c.name: {b: [0.0, 0] for b, _, _ in SPEED_BANDS_PX} for c in configs}
+        band_pixels = {b: 0 for b, _, _ in SPEED_BANDS_PX}
         secs: dict[str, float] = {c.name: 0.0 for c in configs}
         for i, s in enumerate(samples):
             pair = s.load()
             row: dict = {"dataset": ds.name, "id": s.id, "height": int(pair.img1.shape[0]),
-                         "width": int(pair.img1.shape[1]), "epe": {}}
+                         "width": int(pair.img1.shape[1]), "epe": {}, "epe_by_speed": {}}
+            zero = np.zeros(pair.flow.shape[:2] + (2,), np.float32)
+            for b, (_, n_px) in endpoint_error_sums_by_speed(zero, pair.flow, pair.valid).items():
+                band_pixels[b] += n_px
             for r in runners:
                 try:
                     if i == 0:
@@ -122,16 +130,26 @@ def evaluate(datasets: list[FlowDataset], configs: list[EvalConfig], max_pairs: 
                     flow = r(pair.img1, pair.img2)
                     secs[r.cfg.name] += timer() - t0
                     e = endpoint_error(flow, pair.flow, pair.valid)
+                    bands = endpoint_error_sums_by_speed(flow, pair.flow, pair.valid)
                 except ConfigError as exc:  # e.g. an overlap too large for a small image: NaN, not a crash
                     row.setdefault("unsupported", {})[r.cfg.name] = str(exc)
                     e = float("nan")
+                    bands = {}
+                for b, (total, n_px) in bands.items():
+                    band_sums[r.cfg.name][b][0] += total
+                    band_sums[r.cfg.name][b][1] += n_px
+                row["epe_by_speed"][r.cfg.name] = {b: (t / n if n else float("nan")) for b, (t, n) in bands.items()}
                 epes[r.cfg.name].append(e)
                 row["epe"][r.cfg.name] = e
             pairs.append(row)
             log(f"{ds.name} {s.id}: " + " ".join(f"{k} {v:.3f}" for k, v in row["epe"].items()))
         n = len(samples)
+        all_px = sum(band_pixels.values())
         per_ds[ds.name] = {"pairs": n, "epe": {k: _nanmean(v) for k, v in epes.items()},
-                           "fps": {k: (n / secs[k] if secs[k] > 0 else float("nan")) for k in secs}}
+                           "fps": {k: (n / secs[k] if secs[k] > 0 else float("nan")) for k in secs},
+                           "epe_by_speed": {k: {b: (t / c if c else float("nan")) for b, (t, c) in v.items()}
+                                            for k, v in band_sums.items()},
+                           "speed_share": {b: (c / all_px if all_px else float("nan")) for b, c in band_pixels.items()}}
     for d in per_ds.values():
         d["int8_vs_fp32_rel"] = _int8_vs_fp32(d["epe"])
         ref = d["epe"].get(REFERENCE, float("nan"))
@@ -183,7 +201,24 @@ def format_table(report: dict) -> str:
         rel = report["datasets"][d]["int8_vs_fp32_rel"]
         if rel:
             lines.append(f"{d}: int8 vs fp32 EPE " + ", ".join(f"{k} {100 * v:+.1f}%" for k, v in rel.items()))
-    return "\n".join(lines)
+    return "\n".join(lines + format_speed_table(report))
+
+
+def format_speed_table(report: dict) -> list[str]:
+    """EPE per ground-truth speed band (pixels pooled over a dataset's pairs) for the main configs."""
+    bands = [b for b, _, _ in SPEED_BANDS_PX]
+    names = [c["name"] for c in report["configs"] if c["name"] in SPEED_TABLE_CONFIGS]
+    lines = []
+    for d, rep in report["datasets"].items():
+        if "epe_by_speed" not in rep or not names:
+            continue
+        share = rep["speed_share"]
+        lines.append(f"{d}: EPE px by ground-truth speed (share of pixels: "
+                     + ", ".join(f"{b} {100 * share[b]:.1f}%" for b in bands) + ")")
+        lines.append(f"  {'config':<20}" + "".join(f"{b:>10}" for b in bands))
+        for n in names:
+            lines.append(f"  {n:<20}" + "".join(f"{rep['epe_by_speed'][n][b]:>10.2f}" for b in bands))
+    return lines
 
 
 def _datasets_from_args(data: Path, pairs: Optional[Path]) -> list[FlowDataset]:

@@ -162,3 +162,28 @@ def endpoint_error(pred: np.ndarray, gt: np.ndarray, valid: np.ndarray | None = 
         ok &= valid.astype(bool)
     d = np.linalg.norm(pred[..., :2] - np.nan_to_num(gt), axis=-1)
     return float(d[ok].mean()) if ok.any() else float("nan")
+
+
+SPEED_BANDS_PX = (("s0-10", 0.0, 10.0), ("s10-40", 10.0, 40.0), ("s40+", 40.0, float("inf")))
+"""MPI-Sintel's speed bands: (name, lower px, upper px) of the ground-truth flow magnitude, lower <= |gt| < upper."""
+
+
+def endpoint_error_sums_by_speed(pred: np.ndarray, gt: np.ndarray,
+                                 valid: np.ndarray | None = None) -> dict[str, tuple[float, int]]:
+    """{band: (sum of EPE px, pixel count)} over known (and valid) pixels, banded by ground-truth speed.
+
+    Why sums, not means: a dataset's band EPE pools pixels over all its pairs (as Sintel's s0-10/s10-40/s40+ do),
+    and a pair may have no pixel in a band. Why bands at all: one mean hides where a network fails; large
+    displacements (s40+) are a few percent of pixels and can carry a third of the EPE.
+    """
+    ok = np.isfinite(gt).all(axis=-1)
+    if valid is not None:
+        ok &= valid.astype(bool)
+    g = np.nan_to_num(gt)
+    d = np.linalg.norm(pred[..., :2] - g, axis=-1)
+    speed = np.linalg.norm(g, axis=-1)
+    out: dict[str, tuple[float, int]] = {}
+    for name, lo, hi in SPEED_BANDS_PX:
+        m = ok & (speed >= lo) & (speed < hi)
+        out[name] = (float(d[m].sum()), int(m.sum()))
+    return out

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from efn_pilot import cli, evaluate
-from efn_pilot.flow import endpoint_error
+from efn_pilot.flow import endpoint_error, endpoint_error_sums_by_speed
 from efn_pilot.model.datasets import detect_datasets, write_kitti_flow
 
 DEV = Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "flow-dev"
@@ -71,6 +71,56 @@ def test_eval_on_a_kitti_tree_scores_dis_and_network_configs(tmp_path: Path, mod
     assert d["epe"]["int8-2x2@480x352"] != d["epe"]["int8-2x2+0"]  # resized to the work size, flow scaled back
     table = evaluate.format_table(rep)
     assert "int8-2x2+64" in table and "KITTI-2015" in table
+
+
+def test_speed_bands_split_the_error_by_ground_truth_magnitude() -> None:
+    gt = np.zeros((4, 4, 2), np.float32)
+    gt[0] = (3.0, 4.0)  # speed 5: s0-10
+    gt[1] = (0.0, 10.0)  # speed exactly 10: s10-40 (lower bound inclusive)
+    gt[2] = (30.0, 40.0)  # speed 50: s40+
+    gt[3] = (6.0, 8.0)  # speed 10 too
+    gt[3, 0] = np.nan  # unknown ground truth: in no band
+    pred = gt.copy()
+    pred[0, :, 0] += 1.0  # EPE 1 in s0-10
+    pred[1, :, 1] -= 2.0  # EPE 2 in s10-40
+    pred[2, :, 0] += 3.0  # EPE 3 in s40+
+    pred = np.nan_to_num(pred)
+    valid = np.ones((4, 4), bool)
+    valid[2, 3] = False
+    sums = endpoint_error_sums_by_speed(pred, gt, valid)
+    assert sums["s0-10"] == pytest.approx((4.0, 4))
+    assert sums["s10-40"] == pytest.approx((8.0, 4 + 3))  # row 3 has EPE 0 on its 3 known pixels
+    assert sums["s40+"] == pytest.approx((9.0, 3))
+    assert sum(t for t, _ in sums.values()) / sum(n for _, n in sums.values()) == pytest.approx(
+        endpoint_error(pred, gt, valid))
+
+
+def test_dataset_speed_bands_pool_pixels_over_pairs(tmp_path: Path) -> None:
+    """Two KITTI pairs, one moving 3.6 px and one 15 px: each band's EPE is that pair's, the shares are 1/2."""
+    root = tmp_path / "kitti"
+    rng = np.random.default_rng(4)
+    h, w = 160, 224
+    base = root / "training"
+    (base / "image_2").mkdir(parents=True)
+    (base / "flow_occ").mkdir()
+    for i, (dx, dy) in enumerate([(3, -2), (15, 0)]):
+        big = cv2.GaussianBlur(rng.integers(0, 256, (h + 40, w + 40, 3)).astype(np.float32), (0, 0), 2.0)
+        big = cv2.normalize(big, None, 0, 255, cv2.NORM_MINMAX).astype(np.uint8)
+        cv2.imwrite(str(base / "image_2" / f"{i:06d}_10.png"), big[20 : 20 + h, 20 : 20 + w])
+        cv2.imwrite(str(base / "image_2" / f"{i:06d}_11.png"), big[20 - dy : 20 - dy + h, 20 - dx : 20 - dx + w])
+        write_kitti_flow(base / "flow_occ" / f"{i:06d}_10.png",
+                         np.broadcast_to(np.array([dx, dy], np.float32), (h, w, 2)), np.ones((h, w), bool))
+    cfgs = [evaluate.EvalConfig("dis-medium", "dis", "medium")]
+    rep = evaluate.evaluate(detect_datasets(root), cfgs, log=lambda s: None)
+    d = rep["datasets"]["KITTI-2015"]
+    slow, fast = (p["epe"]["dis-medium"] for p in rep["pairs"])
+    assert d["epe_by_speed"]["dis-medium"]["s0-10"] == pytest.approx(slow)
+    assert d["epe_by_speed"]["dis-medium"]["s10-40"] == pytest.approx(fast)
+    assert np.isnan(d["epe_by_speed"]["dis-medium"]["s40+"])
+    assert d["speed_share"] == pytest.approx({"s0-10": 0.5, "s10-40": 0.5, "s40+": 0.0})
+    assert rep["pairs"][1]["epe_by_speed"]["dis-medium"]["s10-40"] == pytest.approx(fast)
+    table = evaluate.format_table(rep)
+    assert "by ground-truth speed" in table and "s10-40 50.0%" in table
 
 
 def test_overlap_too_large_for_a_small_image_gives_nan_not_a_crash(tmp_path: Path, models_dir: Path) -> None:
