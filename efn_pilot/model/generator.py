@@ -29,6 +29,7 @@ class GeneratorParams:
     photometric: float = 0.08  # brightness/contrast change between frames (fraction)
     large_shift_fraction: float = 0.0  # share of layers whose translation is drawn from the large-motion tail
     max_large_shift_px: float = 0.0  # that tail: magnitude uniform between the layer's cap and this
+    clean_fraction: float = 0.0  # share of pairs with no blur, no noise and no brightness/contrast change (0-1)
 
 
 @dataclass
@@ -188,6 +189,10 @@ def generate_pair(
         px, py = xx[y0:y1, x0:x1][on], yy[y0:y1, x0:x1][on]
         flow[y0:y1, x0:x1][on] = np.stack([(motion[0, 0] - 1) * px + motion[0, 1] * py + motion[0, 2],
                                            motion[1, 0] * px + (motion[1, 1] - 1) * py + motion[1, 2]], -1)
+    # clean pairs: drawn only when the share is on, so streams without it are unchanged
+    if p.clean_fraction > 0 and rng.random() < p.clean_fraction:
+        return FlowPair(np.clip(f1, 0, 255).astype(np.uint8), np.clip(f2, 0, 255).astype(np.uint8),
+                        flow.astype(np.float32))
     if rng.random() < 0.2:
         k = int(rng.choice([3, 5]))
         f1 = cv2.GaussianBlur(f1, (k, k), 0)

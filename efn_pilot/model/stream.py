@@ -54,7 +54,8 @@ class GeneratedBatches(IterableDataset):
     cache contents; with parallax off (fraction 0 or no cache) the stream is the same as before the mix existed.
     With photo_fraction > 0 that share of the generator's textures are crops of real images from photo_dirs
     (videos or image files; TextureBank), the same images for a given seed and folder contents. With
-    flat_fraction > 0 that share of them are textureless surfaces (textures.flat_texture).
+    flat_fraction > 0 that share of them are textureless surfaces (textures.flat_texture). base.clean_fraction > 0
+    leaves that share of the generated pairs without blur, noise and brightness/contrast change.
     """
 
     def __init__(self, stages: list[Stage], batch_size: int, seed: int, start_samples: int = 0,
@@ -117,6 +118,9 @@ class GeneratedBatches(IterableDataset):
             print(f"photo textures: {len(photos)} real images from {', '.join(self.photo_dirs) or '(none)'}, "
                   f"fraction {self.photo_fraction}" + ("" if photos else ": none found, procedural only"),
                   file=sys.stderr, flush=True)
+        if self.base.clean_fraction and wid == 0:
+            print(f"clean pairs: fraction {self.base.clean_fraction} of the generated pairs (no blur, noise or "
+                  f"photometric change)", file=sys.stderr, flush=True)
         if self.flat_fraction and wid == 0:
             print(f"textureless surfaces: fraction {self.flat_fraction} of the generator's textures", file=sys.stderr,
                   flush=True)

@@ -7,7 +7,7 @@ import math
 import os
 import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import cv2
@@ -20,6 +20,7 @@ from ..flow import read_flo
 from .loss import epe, multiscale_loss
 from .network import EdgeFlowNet, NetworkSpec, count_parameters
 from .parallax_cache import build_cache
+from .generator import GeneratorParams
 from .stream import GeneratedBatches, Stage
 
 
@@ -52,6 +53,7 @@ class TrainConfig:
     photo_dirs: list[str] = field(default_factory=list)
     photo_fraction: float = 0.0
     flat_fraction: float = 0.0
+    clean_fraction: float = 0.0
     ema_decay: float = 0.0
     label_clip_px: float = 50.0
 
@@ -68,6 +70,7 @@ class TrainConfig:
             raise ValueError(f"parallax_cache: {self.parallax_cache!r} is not a folder path (string)")
         self.photo_fraction = _share("photo_fraction", self.photo_fraction, "0 = procedural textures only")
         self.flat_fraction = _share("flat_fraction", self.flat_fraction, "0 = no textureless surfaces")
+        self.clean_fraction = _share("clean_fraction", self.clean_fraction, "0 = every pair degraded")
         f = self.ema_decay
         if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 <= float(f) < 1.0:
             raise ValueError(f"ema_decay: {f!r} is not in [0, 1) (0 = no weight averaging)")
@@ -358,7 +361,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
     data = GeneratedBatches(cfg.stage_list(), cfg.batch_size, cfg.seed, start_samples=samples,
                             parallax_cache_dir=cfg.parallax_cache, parallax_fraction=cfg.parallax_fraction,
                             photo_dirs=tuple(cfg.photo_dirs), photo_fraction=cfg.photo_fraction,
-                            flat_fraction=cfg.flat_fraction)
+                            flat_fraction=cfg.flat_fraction,
+                            base=replace(GeneratorParams(), clean_fraction=cfg.clean_fraction))
     loader = torch.utils.data.DataLoader(data, batch_size=None, num_workers=cfg.workers,
                                          prefetch_factor=4 if cfg.workers else None, persistent_workers=False)
     log = open(run / "log.jsonl", "a")
