@@ -43,6 +43,9 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (670_000, "lr 3e-5 (at 1e-4 the dev EPE had been flat for the last 8k samples)"),
     (686_000, "192x256 crops instead of 256x320, same motions (the network's input is 176x240; 1.6x the samples "
               "per CPU hour)"),
+    (742_000, "half of the generated pairs clean: no blur, noise or brightness/contrast change (the degraded "
+              "pairs were much harder than real ones: DIS medium's median error at 10-40 px 2.5 px on them, "
+              "0.5 px on dev FlyingChairs)"),
 )
 
 
