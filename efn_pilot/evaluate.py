@@ -22,7 +22,7 @@ import numpy as np
 from .backends import litert_available, make_backend
 from .chunker import ChunkLayout
 from .estimator import FlowEstimator
-from .flow import SPEED_BANDS_PX, endpoint_error, endpoint_error_sums_by_speed
+from .flow import SPEED_BANDS_PX, endpoint_error, endpoint_error_sums_by_speed, speed_band_masks
 from .model.datasets import FlowDataset, detect_datasets
 from .types import ConfigError
 
@@ -119,9 +119,8 @@ def evaluate(datasets: list[FlowDataset], configs: list[EvalConfig], max_pairs: 
             pair = s.load()
             row: dict = {"dataset": ds.name, "id": s.id, "height": int(pair.img1.shape[0]),
                          "width": int(pair.img1.shape[1]), "epe": {}, "epe_by_speed": {}}
-            zero = np.zeros(pair.flow.shape[:2] + (2,), np.float32)
-            for b, (_, n_px) in endpoint_error_sums_by_speed(zero, pair.flow, pair.valid).items():
-                band_pixels[b] += n_px
+            for b, m in speed_band_masks(pair.flow, pair.valid).items():
+                band_pixels[b] += int(m.sum())
             for r in runners:
                 try:
                     if i == 0:

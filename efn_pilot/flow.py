@@ -157,11 +157,17 @@ def flow_to_colour(flow: np.ndarray, max_px: float | None = None) -> np.ndarray:
 
 def endpoint_error(pred: np.ndarray, gt: np.ndarray, valid: np.ndarray | None = None) -> float:
     """Mean EPE in px over pixels where gt is known (and valid, if given)."""
+    ok = _known(gt, valid)
+    d = np.linalg.norm(pred[..., :2] - np.nan_to_num(gt), axis=-1)
+    return float(d[ok].mean()) if ok.any() else float("nan")
+
+
+def _known(gt: np.ndarray, valid: np.ndarray | None) -> np.ndarray:
+    """(H,W) bool: ground truth finite in both components, and valid where a mask is given."""
     ok = np.isfinite(gt).all(axis=-1)
     if valid is not None:
         ok &= valid.astype(bool)
-    d = np.linalg.norm(pred[..., :2] - np.nan_to_num(gt), axis=-1)
-    return float(d[ok].mean()) if ok.any() else float("nan")
+    return ok
 
 
 SPEED_BANDS_PX = (("s0-10", 0.0, 10.0), ("s10-40", 10.0, 40.0), ("s40+", 40.0, float("inf")))
@@ -176,14 +182,12 @@ def endpoint_error_sums_by_speed(pred: np.ndarray, gt: np.ndarray,
     and a pair may have no pixel in a band. Why bands at all: one mean hides where a network fails; large
     displacements (s40+) are a few percent of pixels and can carry a third of the EPE.
     """
-    ok = np.isfinite(gt).all(axis=-1)
-    if valid is not None:
-        ok &= valid.astype(bool)
-    g = np.nan_to_num(gt)
-    d = np.linalg.norm(pred[..., :2] - g, axis=-1)
-    speed = np.linalg.norm(g, axis=-1)
-    out: dict[str, tuple[float, int]] = {}
-    for name, lo, hi in SPEED_BANDS_PX:
-        m = ok & (speed >= lo) & (speed < hi)
-        out[name] = (float(d[m].sum()), int(m.sum()))
-    return out
+    d = np.linalg.norm(pred[..., :2] - np.nan_to_num(gt), axis=-1)
+    return {name: (float(d[m].sum()), int(m.sum())) for name, m in speed_band_masks(gt, valid).items()}
+
+
+def speed_band_masks(gt: np.ndarray, valid: np.ndarray | None = None) -> dict[str, np.ndarray]:
+    """{band: (H,W) bool} of the known (and valid) pixels whose ground-truth speed lies in each SPEED_BANDS_PX band."""
+    ok = _known(gt, valid)
+    speed = np.linalg.norm(np.nan_to_num(gt), axis=-1)
+    return {name: ok & (speed >= lo) & (speed < hi) for name, lo, hi in SPEED_BANDS_PX}

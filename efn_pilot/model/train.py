@@ -17,10 +17,10 @@ import torch.nn.functional as F
 import yaml
 
 from ..flow import read_flo
+from .generator import GeneratorParams
 from .loss import epe, multiscale_loss
 from .network import EdgeFlowNet, NetworkSpec, count_parameters
 from .parallax_cache import build_cache
-from .generator import GeneratorParams
 from .stream import GeneratedBatches, Stage
 
 
