@@ -46,6 +46,10 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (742_000, "half of the generated pairs clean: no blur, noise or brightness/contrast change (the degraded "
               "pairs were much harder than real ones: DIS medium's median error at 10-40 px 2.5 px on them, "
               "0.5 px on dev FlyingChairs)"),
+    (810_000, "lr 1e-5 instead of 3e-5 (dev EPE flat at 3e-5 for 66k samples)"),
+    (816_000, "15% of samples are real frame pairs of the two clips in shared/data/video, labelled by OpenCV DIS "
+              "(finer than its medium preset) forward and backward, pixels where the two disagree masked out "
+              "(efn_pilot/model/video_pairs.py)"),
 )
 
 

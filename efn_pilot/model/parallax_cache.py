@@ -26,12 +26,17 @@ from .textures import TextureBank
 SHARD_KEYS = ("img1", "img2", "flow", "valid")
 FLOW_STORE_LIMIT_PX = 1024.0  # stored flow is clipped to this: float16 overflows past 65504 (only invalid px get there)
 ZIP_TIMESTAMP = (1980, 1, 1, 0, 0, 0)  # fixed member time stamp: byte-identical rebuilds
-_SHARD_RE = re.compile(r"^parallax-(\d+)x(\d+)-s(-?\d+)-(\d{4,})\.npz$")
+PARALLAX_PREFIX = "parallax"  # shard-name prefix of rendered parallax pairs; video_pairs.py writes "video" shards
 
 
-def shard_name(height: int, width: int, seed: int, index: int) -> str:
+def _shard_re(prefix: str) -> "re.Pattern[str]":
+    """Shard file names of one kind: PREFIX-HxW-sSEED-INDEX.npz."""
+    return re.compile(rf"^{re.escape(prefix)}-(\d+)x(\d+)-s(-?\d+)-(\d{{4,}})\.npz$")
+
+
+def shard_name(height: int, width: int, seed: int, index: int, prefix: str = PARALLAX_PREFIX) -> str:
     """File name of one shard; height/width px are in it so caches of several sizes can share one folder."""
-    return f"parallax-{height}x{width}-s{seed}-{index:04d}.npz"
+    return f"{prefix}-{height}x{width}-s{seed}-{index:04d}.npz"
 
 
 def _member_shapes(path: Path) -> dict[str, tuple[tuple[int, ...], np.dtype]]:
@@ -89,6 +94,12 @@ def _save_atomic(path: Path, arrays: dict[str, np.ndarray]) -> None:
     tmp.replace(path)
 
 
+def empty_shard(n: int, height: int, width: int) -> dict[str, np.ndarray]:
+    """Uninitialised arrays of one shard of n pairs in the layout of SHARD_KEYS (see the module docstring)."""
+    return {"img1": np.empty((n, height, width, 3), np.uint8), "img2": np.empty((n, height, width, 3), np.uint8),
+            "flow": np.empty((n, height, width, 2), np.float16), "valid": np.empty((n, height, width), bool)}
+
+
 def _render_shard(seed: int, index: int, n: int, height: int, width: int, texture_count: int,
                   texture_size: int, on_pair) -> dict[str, np.ndarray]:
     """n rendered pairs from rng [seed, index]: each shard is independent, so any one can be rebuilt alone."""
@@ -96,8 +107,7 @@ def _render_shard(seed: int, index: int, n: int, height: int, width: int, textur
 
     rng = np.random.default_rng([seed, index])
     bank = TextureBank(rng, count=texture_count, size=texture_size)
-    out = {"img1": np.empty((n, height, width, 3), np.uint8), "img2": np.empty((n, height, width, 3), np.uint8),
-           "flow": np.empty((n, height, width, 2), np.float16), "valid": np.empty((n, height, width), bool)}
+    out = empty_shard(n, height, width)
     for i in range(n):
         pair = generate_parallax_pair(rng, height, width, bank)
         flow = np.nan_to_num(pair.flow, nan=0.0, posinf=0.0, neginf=0.0)
@@ -203,34 +213,37 @@ class ParallaxCache:
         return sum(int(a.nbytes) for a in (self.img1, self.img2, self.flow, self.valid))
 
 
-def cache_sizes(cache_dir: str | Path) -> list[tuple[int, int]]:
+def cache_sizes(cache_dir: str | Path, prefix: str = PARALLAX_PREFIX) -> list[tuple[int, int]]:
     """(height, width) px of every cache size present in cache_dir, smallest area first; [] when none."""
     d = Path(cache_dir)
     if not d.is_dir():
         return []
-    found = {(int(m.group(1)), int(m.group(2))) for p in d.iterdir() if (m := _SHARD_RE.match(p.name))}
+    pattern = _shard_re(prefix)
+    found = {(int(m.group(1)), int(m.group(2))) for p in d.iterdir() if (m := pattern.match(p.name))}
     return sorted(found, key=lambda hw: (hw[0] * hw[1], hw))
 
 
-def load_cache(cache_dir: str | Path, height: int, width: int, verbose: bool = True) -> ParallaxCache | None:
+def load_cache(cache_dir: str | Path, height: int, width: int, verbose: bool = True,
+               prefix: str = PARALLAX_PREFIX) -> ParallaxCache | None:
     """Every shard of height x width px in cache_dir (any seed) stacked in memory; None when there is none.
 
     The arrays are filled shard by shard into preallocated buffers, so peak memory is the cache plus one shard.
     A malformed shard is an error naming the file (delete it and rerun the build: it resumes).
     """
     d = Path(cache_dir)
-    files = sorted(p for p in d.glob(f"parallax-{height}x{width}-s*-*.npz") if _SHARD_RE.match(p.name)) if d.is_dir() else []
+    pattern = _shard_re(prefix)
+    files = sorted(p for p in d.glob(f"{prefix}-{height}x{width}-s*-*.npz") if pattern.match(p.name)) if d.is_dir() else []
     if not files:
         if verbose:
-            print(f"parallax cache: no {height}x{width} shards in {d} "
-                  f"(make them with: efn-pilot train --config params/train.yaml --build-parallax-cache N)",
+            print(f"{prefix} cache: no {height}x{width} shards in {d} "
+                  f"(make them with: efn-pilot train --config params/train.yaml --build-{prefix}-cache N)",
                   file=sys.stderr, flush=True)
         return None
     counts = []
     for p in files:
         problem = _shard_problem(p, height, width)
         if problem:
-            raise ValueError(f"{p}: bad parallax shard: {problem}; delete it and rerun --build-parallax-cache")
+            raise ValueError(f"{p}: bad {prefix} shard: {problem}; delete it and rerun --build-{prefix}-cache")
         counts.append(_member_shapes(p)["valid"][0][0])
     total = int(sum(counts))
     cache = ParallaxCache(np.empty((total, height, width, 3), np.uint8), np.empty((total, height, width, 3), np.uint8),

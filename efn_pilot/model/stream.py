@@ -1,5 +1,5 @@
 """Training batches streamed from the procedural generator in a worker process, with a size/motion curriculum,
-optionally mixed with rendered 3D parallax pairs from a pre-built cache."""
+optionally mixed with rendered 3D parallax pairs and teacher-labelled real video pairs from pre-built caches."""
 from __future__ import annotations
 
 import sys
@@ -11,7 +11,7 @@ import torch
 from torch.utils.data import IterableDataset
 
 from .generator import GeneratorParams, generate_pair
-from .parallax_cache import ParallaxCache, cache_sizes, load_cache, sample_parallax
+from .parallax_cache import PARALLAX_PREFIX, ParallaxCache, cache_sizes, load_cache, sample_parallax
 from .textures import TextureBank, load_photos
 
 
@@ -55,20 +55,29 @@ class GeneratedBatches(IterableDataset):
     With photo_fraction > 0 that share of the generator's textures are crops of real images from photo_dirs
     (videos or image files; TextureBank), the same images for a given seed and folder contents. With
     flat_fraction > 0 that share of them are textureless surfaces (textures.flat_texture). base.clean_fraction > 0
-    leaves that share of the generated pairs without blur, noise and brightness/contrast change.
+    leaves that share of the generated pairs without blur, noise and brightness/contrast change. With
+    video_fraction > 0 that share of the samples are real video frame pairs labelled by a teacher flow
+    (video_pairs.py; valid = its forward-backward check) from the cache in video_cache_dir; one random number
+    picks parallax, video or generated, drawn only when a cache is in use, so without the video cache the
+    stream is the same as before it existed.
     """
 
     def __init__(self, stages: list[Stage], batch_size: int, seed: int, start_samples: int = 0,
                  base: GeneratorParams = GeneratorParams(), texture_count: int = 96,
                  parallax_cache_dir: str = "", parallax_fraction: float = 0.0,
                  photo_dirs: tuple[str, ...] = (), photo_fraction: float = 0.0,
-                 flat_fraction: float = 0.0) -> None:
+                 flat_fraction: float = 0.0, video_cache_dir: str = "", video_fraction: float = 0.0) -> None:
         if not 0.0 <= flat_fraction <= 1.0:
             raise ValueError(f"flat_fraction must be in [0, 1], got {flat_fraction}")
         if not 0.0 <= photo_fraction <= 1.0:
             raise ValueError(f"photo_fraction must be in [0, 1], got {photo_fraction}")
         if not 0.0 <= parallax_fraction <= 1.0:
             raise ValueError(f"parallax_fraction must be in [0, 1], got {parallax_fraction}")
+        if not 0.0 <= video_fraction <= 1.0:
+            raise ValueError(f"video_fraction must be in [0, 1], got {video_fraction}")
+        if parallax_fraction + video_fraction > 1.0:
+            raise ValueError(f"parallax_fraction + video_fraction must be at most 1, got "
+                             f"{parallax_fraction} + {video_fraction}")
         self.stages = stages
         self.batch_size = batch_size
         self.seed = seed
@@ -80,30 +89,43 @@ class GeneratedBatches(IterableDataset):
         self.photo_dirs = tuple(photo_dirs)
         self.photo_fraction = photo_fraction
         self.flat_fraction = flat_fraction
+        self.video_cache_dir = video_cache_dir
+        self.video_fraction = video_fraction
 
     def _load_parallax(self, announce: bool) -> ParallaxCache | None:
-        """The cache to draw from, loaded once per worker; None (after one warning line) when there is none.
+        """The rendered parallax cache, loaded once per worker; None (after one warning line) when there is none."""
+        return self._load_cache(self.parallax_cache_dir, self.parallax_fraction, PARALLAX_PREFIX,
+                                "parallax", announce)
+
+    def _load_video(self, announce: bool) -> ParallaxCache | None:
+        """The teacher-labelled video pair cache, loaded once per worker; None (after a warning) when absent."""
+        from .video_pairs import VIDEO_PREFIX
+
+        return self._load_cache(self.video_cache_dir, self.video_fraction, VIDEO_PREFIX, "video", announce)
+
+    def _load_cache(self, cache_dir: str, fraction: float, prefix: str, kind: str,
+                    announce: bool) -> ParallaxCache | None:
+        """A pair cache of one kind; None when its fraction is 0 or it has no shards (with one warning line).
 
         Of the sizes present, the smallest one that covers the largest stage is taken (stages smaller than it
         get a centre crop); failing that, the largest one, which then serves only the stages it covers.
         """
-        if self.parallax_fraction <= 0.0:
+        if fraction <= 0.0:
             return None
-        sizes = cache_sizes(self.parallax_cache_dir) if self.parallax_cache_dir else []
+        sizes = cache_sizes(cache_dir, prefix) if cache_dir else []
         if not sizes:
             if announce:
-                print(f"warning: parallax_fraction {self.parallax_fraction} but no parallax cache in "
-                      f"'{self.parallax_cache_dir}'; training on generated pairs only "
-                      f"(build it: efn-pilot train --config params/train.yaml --build-parallax-cache N)",
+                print(f"warning: {kind}_fraction {fraction} but no {kind} cache in '{cache_dir}'; training "
+                      f"without it (build it: efn-pilot train --config params/train.yaml --build-{kind}-cache N)",
                       file=sys.stderr, flush=True)
             return None
         need_h, need_w = max(st.height for st in self.stages), max(st.width for st in self.stages)
         covering = [hw for hw in sizes if hw[0] >= need_h and hw[1] >= need_w]
         h, w = covering[0] if covering else sizes[-1]
-        cache = load_cache(self.parallax_cache_dir, h, w, verbose=announce)
+        cache = load_cache(cache_dir, h, w, verbose=announce, prefix=prefix)
         if cache is not None and announce:
-            print(f"parallax mix: {len(cache)} pairs of {h}x{w} px from {self.parallax_cache_dir} "
-                  f"({len(cache.files)} shards, {cache.nbytes / 2**30:.1f} GiB), fraction {self.parallax_fraction}",
+            print(f"{kind} mix: {len(cache)} pairs of {h}x{w} px from {cache_dir} "
+                  f"({len(cache.files)} shards, {cache.nbytes / 2**30:.1f} GiB), fraction {fraction}",
                   file=sys.stderr, flush=True)
         return cache
 
@@ -127,6 +149,7 @@ class GeneratedBatches(IterableDataset):
         bank = TextureBank(rng, count=self.texture_count, photos=photos, photo_fraction=self.photo_fraction,
                            flat_fraction=self.flat_fraction)
         cache = self._load_parallax(announce=wid == 0)
+        video = self._load_video(announce=wid == 0)
         told: set[tuple[int, int]] = set()
         seen = self.start_samples
         while True:
@@ -138,10 +161,14 @@ class GeneratedBatches(IterableDataset):
                 told.add((st.height, st.width))
                 print(f"parallax mix: cache is {cache.height}x{cache.width} px, smaller than the "
                       f"{st.height}x{st.width} px stage; generated pairs only in this stage", file=sys.stderr, flush=True)
+            video_mix = video is not None and video.height >= st.height and video.width >= st.width
             ims, flows, valids = [], [], []
             for _ in range(self.batch_size):
-                if mix and rng.random() < self.parallax_fraction:
-                    pair = sample_parallax(rng, cache, st.height, st.width)
+                u = rng.random() if (mix or video_mix) else 1.0
+                source = cache if mix and u < self.parallax_fraction else video if (
+                    video_mix and self.parallax_fraction <= u < self.parallax_fraction + self.video_fraction) else None
+                if source is not None:
+                    pair = sample_parallax(rng, source, st.height, st.width)
                     a, b, f, v = pair.img1, pair.img2, pair.flow, pair.valid.astype(np.float32)
                 else:
                     pair = generate_pair(rng, bank, st.height, st.width, params)

@@ -21,6 +21,7 @@ from .generator import GeneratorParams
 from .loss import epe, multiscale_loss
 from .network import EdgeFlowNet, NetworkSpec, count_parameters
 from .parallax_cache import build_cache
+from .video_pairs import build_video_cache
 from .stream import GeneratedBatches, Stage
 
 
@@ -50,6 +51,9 @@ class TrainConfig:
     flow_scale: float = 4.0
     parallax_cache: str = "runs/parallax-cache"
     parallax_fraction: float = 0.0
+    video_dirs: list[str] = field(default_factory=list)
+    video_cache: str = "runs/video-cache"
+    video_fraction: float = 0.0
     photo_dirs: list[str] = field(default_factory=list)
     photo_fraction: float = 0.0
     flat_fraction: float = 0.0
@@ -68,6 +72,12 @@ class TrainConfig:
         self.parallax_fraction = _share("parallax_fraction", self.parallax_fraction, "0 = generated pairs only")
         if not isinstance(self.parallax_cache, str):
             raise ValueError(f"parallax_cache: {self.parallax_cache!r} is not a folder path (string)")
+        self.video_fraction = _share("video_fraction", self.video_fraction, "0 = no real video pairs")
+        if self.parallax_fraction + self.video_fraction > 1.0:
+            raise ValueError(f"parallax_fraction + video_fraction: {self.parallax_fraction} + {self.video_fraction} "
+                             f"is over 1 (the rest of the samples are generated pairs)")
+        if not isinstance(self.video_cache, str):
+            raise ValueError(f"video_cache: {self.video_cache!r} is not a folder path (string)")
         self.photo_fraction = _share("photo_fraction", self.photo_fraction, "0 = procedural textures only")
         self.flat_fraction = _share("flat_fraction", self.flat_fraction, "0 = no textureless surfaces")
         self.clean_fraction = _share("clean_fraction", self.clean_fraction, "0 = every pair degraded")
@@ -82,6 +92,10 @@ class TrainConfig:
             self.photo_dirs = [self.photo_dirs]
         if not isinstance(self.photo_dirs, list) or not all(isinstance(d, str) for d in self.photo_dirs):
             raise ValueError(f"photo_dirs: {self.photo_dirs!r} is not a list of folder paths")
+        if isinstance(self.video_dirs, str):
+            self.video_dirs = [self.video_dirs]
+        if not isinstance(self.video_dirs, list) or not all(isinstance(d, str) for d in self.video_dirs):
+            raise ValueError(f"video_dirs: {self.video_dirs!r} is not a list of folder paths")
 
     def stage_list(self) -> list[Stage]:
         """The curriculum as Stage values; one full-size stage when the config has none.
@@ -361,7 +375,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
     data = GeneratedBatches(cfg.stage_list(), cfg.batch_size, cfg.seed, start_samples=samples,
                             parallax_cache_dir=cfg.parallax_cache, parallax_fraction=cfg.parallax_fraction,
                             photo_dirs=tuple(cfg.photo_dirs), photo_fraction=cfg.photo_fraction,
-                            flat_fraction=cfg.flat_fraction,
+                            flat_fraction=cfg.flat_fraction, video_cache_dir=cfg.video_cache,
+                            video_fraction=cfg.video_fraction,
                             base=replace(GeneratorParams(), clean_fraction=cfg.clean_fraction))
     loader = torch.utils.data.DataLoader(data, batch_size=None, num_workers=cfg.workers,
                                          prefetch_factor=4 if cfg.workers else None, persistent_workers=False)
@@ -422,6 +437,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--build-parallax-cache", type=int, default=None, metavar="N",
                     help="render N 3D parallax pairs at the last stage's size into parallax_cache, then exit")
+    ap.add_argument("--build-video-cache", type=int, default=None, metavar="N",
+                    help="label N real frame pairs from the videos in video_dirs (DIS teacher, forward-backward "
+                         "checked) at the last stage's size into video_cache, then exit")
     a = ap.parse_args(argv)
     try:
         cfg = load_train_config(a.config)
@@ -437,6 +455,8 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     if a.build_parallax_cache is not None:
         return build_parallax_cache(cfg, a.build_parallax_cache)
+    if a.build_video_cache is not None:
+        return build_video_pair_cache(cfg, a.build_video_cache)
     train(cfg, resume=not a.no_resume, max_minutes=a.max_minutes)
     return 0
 
@@ -455,6 +475,28 @@ def build_parallax_cache(cfg: TrainConfig, count: int) -> int:
     t0 = time.time()
     paths = build_cache(cfg.parallax_cache, count, last.height, last.width, cfg.seed)
     print(f"parallax cache ready: {len(paths)} shards in {cfg.parallax_cache} ({(time.time() - t0) / 60:.1f} min)",
+          file=sys.stderr, flush=True)
+    return 0
+
+
+def build_video_pair_cache(cfg: TrainConfig, count: int) -> int:
+    """`--build-video-cache N`: N teacher-labelled real frame pairs at the last curriculum stage's size.
+
+    Resumable like the parallax cache. A one-line error when N < 1 or no video in video_dirs is usable.
+    """
+    if count < 1:
+        print(f"error: --build-video-cache {count}: need at least 1 pair", file=sys.stderr)
+        return 2
+    last = cfg.stage_list()[-1]
+    print(f"labelling {count} video pairs of {last.height}x{last.width} px (seed {cfg.seed}) from "
+          f"{', '.join(cfg.video_dirs) or '(no video_dirs)'} into {cfg.video_cache}", file=sys.stderr, flush=True)
+    t0 = time.time()
+    try:
+        paths = build_video_cache(cfg.video_cache, cfg.video_dirs, count, last.height, last.width, cfg.seed)
+    except ValueError as exc:
+        print(f"error: video_dirs: {exc}", file=sys.stderr)
+        return 2
+    print(f"video cache ready: {len(paths)} shards in {cfg.video_cache} ({(time.time() - t0) / 60:.1f} min)",
           file=sys.stderr, flush=True)
     return 0
 
