@@ -8,6 +8,7 @@ weight_decay: 0.0       # AdamW decoupled weight decay (0-0.1)
 grad_clip: 10.0         # gradient L2-norm clip (0.1-1000)
 ema_decay: 0.999        # weight average: after each step avg = decay*avg + (1-decay)*weights ([0, 1); 0 = off). The average (over ~1/(1-decay) steps) is what is evaluated, kept as best and written to shipped_checkpoint; the raw weights train on in run_dir. 0.999 from 331k samples: raw dev FlyingChairs EPE swung 3.48-3.93 between evals 500 steps apart
 label_clip_px: 120.0     # each gt flow component is clamped to +-this in the loss, px (1-1000). 50 until 464k samples; 120 with the large-motion tail (stages), which moves layers up to 90 px plus rotation/zoom
+uncertainty_stop_grad: true  # true: the loss's uncertainty term (|F-G|/sigma) trains sigma only, the flow gets the plain L1 weight (true/false; false = the paper's loss). true from 856k samples: with the paper's term the flow weight 1 + 1/sigma was 2.96 on dev FlyingChairs pixels under 10 px and 1.61 / 1.27 at 10-40 / over 40 px, where the error is (efn_pilot/model/loss.py)
 total_samples: 3000000  # stop after this many samples in total, across resumes (int)
 threads: 2              # torch intra-op threads (1-64)
 workers: 1              # generator worker processes (0-8)

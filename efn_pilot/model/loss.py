@@ -21,11 +21,17 @@ def multiscale_loss(
     valid: torch.Tensor | None = None,
     weights: tuple[float, ...] = SCALE_WEIGHTS,
     label_clip_px: float = LABEL_CLIP_PX,
+    uncertainty_stop_grad: bool = False,
 ) -> tuple[torch.Tensor, dict[str, float]]:
     """Multi-scale L1 + self-supervised uncertainty term.
 
     outputs: per scale (B,4,h,w) [flow x, flow y, unc x, unc y]; gt_flow (B,2,H,W) px; valid (B,1,H,W) 0/1.
     label_clip_px: each gt component is clamped to +-this (keeps rare huge labels from dominating the L1).
+    uncertainty_stop_grad: the paper's term |F - G| / sigma also pushes the flow, with weight 1/sigma, so pixels
+    the network already gets right (small sigma) pull harder than the fast ones it gets wrong (measured on dev
+    FlyingChairs at step 107000: per-pixel flow weight 1 + 1/sigma 2.96 under 10 px, 1.61 at 10-40 px, 1.27 over
+    40 px; the pitfall of heteroscedastic losses that Seitzer et al. 2022 describe). True detaches the error in
+    that term: sigma still learns the error, the flow gets the plain L1 weight everywhere. False is the paper's.
     Returns the scalar loss (fp32) and a dict of its parts for logging.
     """
     gt = gt_flow.float().clamp(-label_clip_px, label_clip_px)
@@ -36,7 +42,7 @@ def multiscale_loss(
         g = _resize_like(gt, out)
         err = (out[:, :2] - g).abs()
         sigma = F.softplus(out[:, 2:] + 1e-3)
-        unc_term = err / sigma + F.softplus(out[:, 2:])
+        unc_term = (err.detach() if uncertainty_stop_grad else err) / sigma + F.softplus(out[:, 2:])
         if valid is not None:
             m = _resize_like(valid.float(), out)
             m = (m > 0.99).float()

@@ -81,7 +81,8 @@ def finetune(cfg: TrainConfig, checkpoint: Path, out: Path, steps: int, lr: floa
     step = 0
     while step < steps:
         x, gt, valid = next(batches)
-        loss, parts = multiscale_loss(net(x), gt, valid, label_clip_px=cfg.label_clip_px)
+        loss, parts = multiscale_loss(net(x), gt, valid, label_clip_px=cfg.label_clip_px,
+                                      uncertainty_stop_grad=cfg.uncertainty_stop_grad)
         if not math.isfinite(parts["loss"]):
             raise RuntimeError(f"QAT loss became {parts['loss']} at step {step}")
         opt.zero_grad(set_to_none=True)

@@ -60,6 +60,7 @@ class TrainConfig:
     clean_fraction: float = 0.0
     ema_decay: float = 0.0
     label_clip_px: float = 50.0
+    uncertainty_stop_grad: bool = False
 
     def __post_init__(self) -> None:
         self.validate()
@@ -86,6 +87,8 @@ class TrainConfig:
             raise ValueError(f"ema_decay: {f!r} is not in [0, 1) (0 = no weight averaging)")
         self.ema_decay = float(f)
         self.label_clip_px = _in_range("label_clip_px", self.label_clip_px, 1.0, 1000.0, "px")
+        if not isinstance(self.uncertainty_stop_grad, bool):
+            raise ValueError(f"uncertainty_stop_grad: {self.uncertainty_stop_grad!r} is not true or false")
         if self.bf16 not in (True, False, "auto"):
             raise ValueError(f"bf16: {self.bf16!r} is not one of auto, true, false")
         if isinstance(self.photo_dirs, str):
@@ -393,7 +396,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
             g["lr"] = lr
         with torch.autocast(device_type=device, dtype=torch.bfloat16, enabled=use_bf16):
             outs = net(x)
-        loss, parts = multiscale_loss(outs, gt, valid, label_clip_px=cfg.label_clip_px)
+        loss, parts = multiscale_loss(outs, gt, valid, label_clip_px=cfg.label_clip_px,
+                                      uncertainty_stop_grad=cfg.uncertainty_stop_grad)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(net.parameters(), cfg.grad_clip)
