@@ -50,9 +50,6 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (816_000, "15% of samples are real frame pairs of the two clips in shared/data/video, labelled by OpenCV DIS "
               "(finer than its medium preset) forward and backward, pixels where the two disagree masked out "
               "(efn_pilot/model/video_pairs.py)"),
-    (856_000, "the uncertainty term trains sigma only (uncertainty_stop_grad): in the paper's loss it also weights "
-              "the flow by 1/sigma, which gave dev FlyingChairs pixels under 10 px 1.8x the weight of those at "
-              "10-40 px, where the error is"),
 )
 
 
