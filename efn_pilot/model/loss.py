@@ -32,8 +32,8 @@ def multiscale_loss(
     FlyingChairs at step 107000: per-pixel flow weight 1 + 1/sigma 2.96 under 10 px, 1.61 at 10-40 px, 1.27 over
     40 px; the pitfall of heteroscedastic losses that Seitzer et al. 2022 describe). True detaches the error in
     that term: sigma still learns the error, the flow gets the plain L1 weight everywhere. False is the paper's,
-    and what training uses: 3000 steps with True (856k-880k samples) moved dev FlyingChairs 3.47 -> 3.43 px and
-    Middlebury 2.32 -> 2.48 px (results/train/unc-weight-*.json, results/train/unc_weight_probe.py).
+    and what training uses: from the same checkpoint and data stream, 2000 steps with True gave dev FlyingChairs
+    3.448 / Middlebury 2.427 px, with False 3.441 / 2.394 (results/train/curve.json, unc_weight_probe.py).
     Returns the scalar loss (fp32) and a dict of its parts for logging.
     """
     gt = gt_flow.float().clamp(-label_clip_px, label_clip_px)
