@@ -465,22 +465,39 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
+def _build_cache_command(flag: str, kind: str, count: int, out_dir: str, height: int, width: int,
+                         verb: str, source: str, build, input_key: str | None = None) -> int:
+    """The shared body of --build-parallax-cache / --build-video-cache: progress lines, one-line errors, time taken.
+
+    build() -> shard paths. With input_key, a ValueError from it is about that config key (e.g. video_dirs with
+    no usable video) and becomes 'error: KEY: ...' with exit code 2. Both builds resume: finished shards are skipped.
+    """
+    if count < 1:
+        print(f"error: {flag} {count}: need at least 1 pair", file=sys.stderr)
+        return 2
+    print(f"{verb} {count} {kind} pairs of {height}x{width} px ({source}) into {out_dir}", file=sys.stderr, flush=True)
+    t0 = time.time()
+    try:
+        paths = build()
+    except ValueError as exc:
+        if input_key is None:
+            raise
+        print(f"error: {input_key}: {exc}", file=sys.stderr)
+        return 2
+    print(f"{kind} cache ready: {len(paths)} shards in {out_dir} ({(time.time() - t0) / 60:.1f} min)",
+          file=sys.stderr, flush=True)
+    return 0
+
+
 def build_parallax_cache(cfg: TrainConfig, count: int) -> int:
-    """`--build-parallax-cache N`: N pairs at the last curriculum stage's size (the one most samples see).
+    """`--build-parallax-cache N`: N rendered pairs at the last curriculum stage's size (the one most samples see).
 
     Earlier, smaller stages are served by centre crops of it. Resumable: rerunning skips finished shards.
     """
-    if count < 1:
-        print(f"error: --build-parallax-cache {count}: need at least 1 pair", file=sys.stderr)
-        return 2
     last = cfg.stage_list()[-1]
-    print(f"building {count} parallax pairs of {last.height}x{last.width} px (seed {cfg.seed}) "
-          f"into {cfg.parallax_cache}", file=sys.stderr, flush=True)
-    t0 = time.time()
-    paths = build_cache(cfg.parallax_cache, count, last.height, last.width, cfg.seed)
-    print(f"parallax cache ready: {len(paths)} shards in {cfg.parallax_cache} ({(time.time() - t0) / 60:.1f} min)",
-          file=sys.stderr, flush=True)
-    return 0
+    return _build_cache_command("--build-parallax-cache", "parallax", count, cfg.parallax_cache, last.height,
+                                last.width, "building", f"seed {cfg.seed}",
+                                lambda: build_cache(cfg.parallax_cache, count, last.height, last.width, cfg.seed))
 
 
 def build_video_pair_cache(cfg: TrainConfig, count: int) -> int:
@@ -488,21 +505,11 @@ def build_video_pair_cache(cfg: TrainConfig, count: int) -> int:
 
     Resumable like the parallax cache. A one-line error when N < 1 or no video in video_dirs is usable.
     """
-    if count < 1:
-        print(f"error: --build-video-cache {count}: need at least 1 pair", file=sys.stderr)
-        return 2
     last = cfg.stage_list()[-1]
-    print(f"labelling {count} video pairs of {last.height}x{last.width} px (seed {cfg.seed}) from "
-          f"{', '.join(cfg.video_dirs) or '(no video_dirs)'} into {cfg.video_cache}", file=sys.stderr, flush=True)
-    t0 = time.time()
-    try:
-        paths = build_video_cache(cfg.video_cache, cfg.video_dirs, count, last.height, last.width, cfg.seed)
-    except ValueError as exc:
-        print(f"error: video_dirs: {exc}", file=sys.stderr)
-        return 2
-    print(f"video cache ready: {len(paths)} shards in {cfg.video_cache} ({(time.time() - t0) / 60:.1f} min)",
-          file=sys.stderr, flush=True)
-    return 0
+    return _build_cache_command("--build-video-cache", "video", count, cfg.video_cache, last.height, last.width,
+                                "labelling", f"seed {cfg.seed}, from {', '.join(cfg.video_dirs) or 'no video_dirs'}",
+                                lambda: build_video_cache(cfg.video_cache, cfg.video_dirs, count, last.height,
+                                                          last.width, cfg.seed), input_key="video_dirs")
 
 
 if __name__ == "__main__":
