@@ -267,3 +267,38 @@ def test_flow_range_errors_name_the_problem(exported, tmp_path: Path) -> None:
     with pytest.raises(ModelError, match="flow tensors .* not in the graph"):
         flow_range_overrides(tmp_path / "other.onnx", 64.0)
     assert export.main(["--flow-range-px", "5000", "--out-dir", str(tmp_path)]) == 2
+
+
+def test_a_float_flow_tail_leaves_the_flow_unquantised_and_tracks_fp32_closer(exported, tmp_path: Path) -> None:
+    """The float tail quantises the trunk and the head increments but no flow tensor, and its flow is nearer the
+    fp32 flow than the all-int8 file's (the point of it: 0.27 px int8 steps rounded five times)."""
+    from efn_pilot.model.quantize import (FLOW_TAIL_PRODUCERS, FLOW_TENSORS, calibration_frames, flow_clip_px,
+                                          quantize_int8)
+
+    _, fp32, _, _ = exported
+    frames = calibration_frames(4, 7)
+    all_int8 = quantize_int8(fp32, tmp_path / "int8-tail.onnx", frames, "minmax", flow_tail="int8")
+    float_tail = quantize_int8(fp32, tmp_path / "float-tail.onnx", frames, "minmax", flow_tail="float")
+    model = onnx.load(str(float_tail))
+    quantised = {n.input[0] for n in model.graph.node if n.op_type == "QuantizeLinear"}
+    assert not quantised & set(FLOW_TENSORS)
+    assert {"/net/head2/Conv_output_0", "/net/head3/Conv_output_0"} <= quantised  # increments stay int8
+    assert {n.name for n in model.graph.node if n.op_type in ("Conv", "Add", "Resize")} >= set(FLOW_TAIL_PRODUCERS)
+    assert flow_clip_px(float_tail) is None and flow_clip_px(all_int8) > 0
+    batch = np.random.default_rng(9).integers(0, 256, (4, 176, 240, 6), dtype=np.uint8)
+    ref, _ = OnnxBackend(fp32, threads=1).infer(batch)
+    dev = {name: float(np.linalg.norm(OnnxBackend(p, threads=1).infer(batch)[0] - ref, axis=-1).mean())
+           for name, p in (("int8", all_int8), ("float", float_tail))}
+    assert dev["float"] < dev["int8"], dev
+
+
+def test_flow_tail_errors_name_the_problem(exported, tmp_path: Path) -> None:
+    from efn_pilot.model.quantize import calibration_frames, quantize_int8
+
+    _, fp32, _, _ = exported
+    with pytest.raises(ModelError, match="flow tail 'half': allowed float, int8"):
+        quantize_int8(fp32, tmp_path / "x.onnx", calibration_frames(4, 7), "minmax", flow_tail="half")
+    with pytest.raises(ModelError, match="fixed flow range applies to an int8 flow tail only"):
+        quantize_int8(fp32, tmp_path / "x.onnx", calibration_frames(4, 7), "minmax", flow_range_px=64.0,
+                      flow_tail="float")
+    assert export.main(["--flow-range-px", "64", "--out-dir", str(tmp_path)]) == 2  # default tail is float

@@ -79,6 +79,17 @@ def network_deviations(path: Path = NETWORK_PY) -> list[str]:
     return items
 
 
+def _flow_tail_text(tail: str) -> str:
+    """The card's line on the ONNX int8 file's flow tail (efn_pilot/model/quantize.py FLOW_TAIL_PRODUCERS)."""
+    if tail == "float":
+        return ("float: the coarse flow head (head1), both upsamplings and both adds stay fp32 in the QDQ file "
+                "(4-16 channel tensors, under 1% of the multiply-adds); 8-bit flow tensors over the calibrated "
+                "+-35 px have 0.27 px steps and the chain rounded to them five times (int8-vs-fp32 flow on "
+                "held-out video pairs 0.225 -> 0.161 px, measured at step 111000). The TFLite file stays "
+                "all-integer for the EdgeTPU")
+    return "int8: every op quantised, the flow tensors at the calibrated (or --flow-range-px) range"
+
+
 def card_dict(measured: Mapping[str, Any], training: Mapping[str, Any]) -> dict:
     """The card as a plain dict (what write_card dumps)."""
     int8 = dict(measured.get("int8", {}))
@@ -116,6 +127,7 @@ def card_dict(measured: Mapping[str, Any], training: Mapping[str, Any]) -> dict:
                          f"{int8.get('activations', 'uint8')} activations (uint8 = U8S8, ~3x faster than S8S8 in "
                          "onnxruntime on x86); quant_pre_process(skip_symbolic_shape=True); every ReLU moved "
                          "before its DepthToSpace (exact) so it fuses with the Conv",
+            "onnx_flow_tail": _flow_tail_text(int8.get("flow_tail", "int8")),
             "calibration": {"method": int8.get("method"), "frames": int8.get("calib_frames"),
                             "data": "seeded procedural FlyingChairs-style pairs + consecutive frames of the "
                                     "shared videos; method chosen by EPE on held-out generated pairs, near-ties "

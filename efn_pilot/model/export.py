@@ -18,7 +18,7 @@ import torch
 
 from ..types import ModelError
 from .network import EdgeFlowNet, ExportWrapper, count_parameters
-from .quantize import METHODS, parse_method
+from .quantize import FLOW_TAILS, METHODS, parse_method
 
 INPUT_NAME = "frames"
 OUTPUT_NAME = "flow_unc"
@@ -173,7 +173,8 @@ def load_for_export(checkpoint: Path, calib_frames: int, seed: int, equalise: bo
 
 def export_all(checkpoint: Path, out_dir: Path, calib_frames: int = 64, tflite: bool = True, seed: int = 7,
                methods: tuple[str, ...] = METHODS,
-               activations: str = "uint8", equalise: bool = True, flow_range_px: float = 0.0) -> dict:
+               activations: str = "uint8", equalise: bool = True, flow_range_px: float = 0.0,
+               flow_tail: str = "float") -> dict:
     """The whole export: fp32 ONNX, int8 QDQ ONNX (best calibration by EPE), TFLite; returns a report dict."""
     from .quantize import quantize_best
 
@@ -189,7 +190,7 @@ def export_all(checkpoint: Path, out_dir: Path, calib_frames: int = 64, tflite: 
     report["fp32_max_abs_diff_px"] = verify_fp32(net, fp32, frames)
     report["fp32_max_abs_diff_px_480x352"] = verify_fp32(net, fp32, _test_frames(seed + 1001, 1, (352, 480)))
     report["int8"] = quantize_best(fp32, out_dir / INT8_NAME, calib_frames=calib_frames, seed=seed, methods=methods,
-                                  activations=activations, flow_range_px=flow_range_px)
+                                  activations=activations, flow_range_px=flow_range_px, flow_tail=flow_tail)
     graph_summary(out_dir / INT8_NAME)
     if tflite:
         from .tflite_export import convert_tflite
@@ -213,6 +214,10 @@ def main(argv: list[str] | None = None) -> int:
                     help="fixed int8 range +-PX for the flow tensors of the ONNX int8 file (1-1000; default 0 = "
                          "calibrated, which clips at about +-34 px; 64 measured: FlyingChairs -0.1 to -0.3%%, "
                          "Yosemite +1-2%% at step 82500)")
+    ap.add_argument("--flow-tail", choices=FLOW_TAILS, default="float",
+                    help="the ONNX int8 file's flow tail (coarse head, upsamplings, adds): float (default; int8 "
+                         "flow deviation from fp32 -28%%, efn_pilot/model/quantize.py) or int8 (all-integer, the "
+                         "files before it; needed with --flow-range-px)")
     ap.add_argument("--no-tflite", action="store_true", help="skip the TFLite conversion (needs tensorflow-cpu)")
     ap.add_argument("--seed", type=int, default=7)
     ap.add_argument("--report", type=Path, default=None, help="write the export report JSON here")
@@ -235,8 +240,12 @@ def main(argv: list[str] | None = None) -> int:
     if a.flow_range_px and not 1.0 <= a.flow_range_px <= 1000.0:
         print(f"error: --flow-range-px {a.flow_range_px}: allowed 1-1000 px, or 0 for calibrated", file=sys.stderr)
         return 2
+    if a.flow_range_px and a.flow_tail == "float":
+        print(f"error: --flow-range-px {a.flow_range_px} needs --flow-tail int8 (a float tail quantises no flow "
+              "tensor)", file=sys.stderr)
+        return 2
     report = export_all(a.checkpoint, a.out_dir, a.calib_frames, not a.no_tflite, a.seed, methods, a.activations,
-                        not a.no_equalise, a.flow_range_px)
+                        not a.no_equalise, a.flow_range_px, a.flow_tail)
     text = json.dumps(report, indent=2, default=float)
     if a.report:
         a.report.write_text(text + "\n")

@@ -41,6 +41,17 @@ ACTIVATIONS = ("uint8", "int8")
 FLOW_TENSORS = ("/net/head1/Conv_output_0", "/net/Resize_output_0", "/net/Add_output_0",
                 "/net/head3_up/Conv_output_0", "/net/Add_1_output_0")
 DEFAULT_FLOW_RANGE_PX = 64.0
+FLOW_TAILS = ("float", "int8")
+# The flow tail: the ops that make and combine the flow tensors above (the coarse head, both upsamplings, both
+# adds). "float" leaves them unquantised in the ONNX int8 file, so onnxruntime runs them in fp32 on 4-16 channel
+# tensors (about 12M multiply-adds per 176x240 chunk against 1.8G in the int8 trunk). Why: an 8-bit flow tensor
+# spanning the calibrated +-35 px has 0.27 px steps, and the chain rounds to them five times. Measured at step
+# 111000 (runs of this module, onnxruntime 1.32, percentile-99.99): int8-vs-fp32 flow deviation on 24 held-out
+# video pairs 0.225 px all-int8 -> 0.161 px with the tail in float (pixels under 2 px: 0.167 -> 0.099); with the
+# head increments (head2, head3) in float too, 0.161 (no gain: they are small and keep fine steps); with only the
+# head1 conv int8, 0.189. "int8": the all-integer graph of earlier exports (and of the TFLite file, which the
+# EdgeTPU needs whole-integer).
+FLOW_TAIL_PRODUCERS = ("/net/head1/Conv", "/net/Resize", "/net/Add", "/net/head3_up/Conv", "/net/Add_1")
 
 
 def generator_pairs(n: int, seed: int, hw: tuple[int, int], texture_count: int = 12) -> list[FlowPair]:
@@ -141,8 +152,11 @@ def flow_range_overrides(onnx_path: Path, flow_range_px: float) -> dict:
     return {t: [{"rmin": np.float32(-r), "rmax": np.float32(r)}] for t in FLOW_TENSORS}
 
 
-def flow_clip_px(int8_path: Path) -> float:
-    """The largest flow component (px) every flow tensor of a QDQ int8 file can hold: beyond it int8 clips."""
+def flow_clip_px(int8_path: Path) -> float | None:
+    """The largest flow component (px) every flow tensor of a QDQ int8 file can hold: beyond it int8 clips.
+
+    None for a float flow tail (no flow tensor is quantised, so int8 clips no flow; the head increments keep their
+    calibrated ranges)."""
     import onnx
     from onnx import numpy_helper
 
@@ -155,20 +169,26 @@ def flow_clip_px(int8_path: Path) -> float:
             qmin, qmax = (0, 255) if inits[n.input[2]].dtype == np.uint8 else (-128, 127)
             bounds.append(min((zero - qmin) * scale, (qmax - zero) * scale))
     if not bounds:
-        raise ModelError(f"{int8_path}: no quantised flow tensor found")
+        outputs = {o for n in model.graph.node for o in n.output}
+        if all(t in outputs for t in FLOW_TENSORS):
+            return None
+        raise ModelError(f"{int8_path}: no flow tensor of an EdgeFlowNet export found")
     return float(min(bounds))
 
 
 def quantize_int8(fp32_path: Path, out_path: Path, frames: list[np.ndarray], method: str = "minmax",
-                  activations: str = "uint8", flow_range_px: float = 0.0) -> Path:
+                  activations: str = "uint8", flow_range_px: float = 0.0, flow_tail: str = "int8") -> Path:
     """fp32 ONNX -> QDQ ONNX (per-channel symmetric int8 weights, asymmetric 8-bit activations) calibrated on frames.
 
-    flow_range_px > 0: the flow tensors get that fixed range instead of a calibrated one (flow_range_overrides)."""
+    flow_tail "float": the flow tail (FLOW_TAIL_PRODUCERS) stays fp32; "int8": every op is quantised.
+    flow_range_px > 0 (int8 tail only): the flow tensors get that fixed range instead of a calibrated one
+    (flow_range_overrides)."""
     from onnxruntime.quantization import QuantFormat, QuantType, quantize_static
     from onnxruntime.quantization.shape_inference import quant_pre_process
 
     if activations not in ACTIVATIONS:
         raise ModelError(f"activation type {activations!r}: allowed {', '.join(ACTIVATIONS)}")
+    check_flow_tail(flow_tail, flow_range_px)
     _, pct = parse_method(method)
     out_path.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
@@ -184,8 +204,30 @@ def quantize_int8(fp32_path: Path, out_path: Path, frames: list[np.ndarray], met
             str(pre), str(out_path), _Reader(frames), quant_format=QuantFormat.QDQ, per_channel=True,
             activation_type=QuantType.QUInt8 if activations == "uint8" else QuantType.QInt8,
             weight_type=QuantType.QInt8, calibrate_method=_method(method), extra_options=extra,
+            nodes_to_exclude=flow_tail_nodes(pre) if flow_tail == "float" else [],
         )
     return out_path
+
+
+def check_flow_tail(flow_tail: str, flow_range_px: float = 0.0) -> None:
+    """ModelError naming the problem for an unknown tail or a fixed flow range on a float tail (nothing to range)."""
+    if flow_tail not in FLOW_TAILS:
+        raise ModelError(f"flow tail {flow_tail!r}: allowed {', '.join(FLOW_TAILS)}")
+    if flow_tail == "float" and flow_range_px:
+        raise ModelError("a fixed flow range applies to an int8 flow tail only (the float tail quantises no flow "
+                         "tensor): use flow tail int8 with it")
+
+
+def flow_tail_nodes(onnx_path: Path) -> list[str]:
+    """Names of the flow tail's nodes in an EdgeFlowNet graph; ModelError when one is missing (another graph)."""
+    import onnx
+
+    names = {n.name for n in onnx.load(str(onnx_path)).graph.node}
+    missing = [n for n in FLOW_TAIL_PRODUCERS if n not in names]
+    if missing:
+        raise ModelError(f"{onnx_path}: flow tail nodes {', '.join(missing)} not in the graph (not an EdgeFlowNet "
+                         "export of this version?)")
+    return list(FLOW_TAIL_PRODUCERS)
 
 
 def _epe(pred_nchw: np.ndarray, gt_hw2: np.ndarray) -> float:
@@ -221,7 +263,7 @@ def score_int8(fp32_path: Path, int8_path: Path, pairs: list[FlowPair],
 
 def quantize_best(fp32_path: Path, out_path: Path, calib_frames: int = 64, seed: int = 7,
                   methods: tuple[str, ...] = METHODS, eval_pairs: int = 8, activations: str = "uint8",
-                  flow_range_px: float = 0.0) -> dict:
+                  flow_range_px: float = 0.0, flow_tail: str = "int8") -> dict:
     """Quantise with each method, keep the lowest-EPE one at out_path; returns scores per method and the choice.
 
     Ties (EPE within 1%) go to the smaller int8-vs-fp32 deviation, which has far less noise: on held-out video
@@ -231,6 +273,7 @@ def quantize_best(fp32_path: Path, out_path: Path, calib_frames: int = 64, seed:
         raise ModelError("no calibration method given")
     for m in methods:
         parse_method(m)  # a bad name fails before minutes of calibration
+    check_flow_tail(flow_tail, flow_range_px)
     frames = calibration_frames(calib_frames, seed)
     held_out = generator_pairs(eval_pairs, seed + 1, (176, 240))
     videos = video_pairs(3 * eval_pairs, (176, 240), offset=3)
@@ -239,13 +282,14 @@ def quantize_best(fp32_path: Path, out_path: Path, calib_frames: int = 64, seed:
     with tempfile.TemporaryDirectory() as tmp:
         for m in methods:
             cand = Path(tmp) / f"{m}.onnx"
-            quantize_int8(fp32_path, cand, frames, m, activations, flow_range_px)
+            quantize_int8(fp32_path, cand, frames, m, activations, flow_range_px, flow_tail)
             scores[m] = score_int8(fp32_path, cand, held_out, videos)
         best_epe = min(s["epe_int8"] for s in scores.values())
         near = [m for m in methods if scores[m]["epe_int8"] <= best_epe * 1.01]
         best = min(near, key=lambda m: scores[m][tie_key])
         shutil.copyfile(Path(tmp) / f"{best}.onnx", out_path)
-    return {"method": best, "activations": activations, "flow_range_px": flow_range_px or "calibrated",
+    return {"method": best, "activations": activations, "flow_tail": flow_tail,
+            "flow_range_px": flow_range_px or ("none (float tail)" if flow_tail == "float" else "calibrated"),
             "flow_clip_px": flow_clip_px(out_path),
             "calib_frames": len(frames), "eval_pairs": eval_pairs,
             "video_pairs": len(videos), "tie_break": tie_key, "scores": scores, "size_bytes": out_path.stat().st_size}
