@@ -302,3 +302,20 @@ def test_flow_tail_errors_name_the_problem(exported, tmp_path: Path) -> None:
         quantize_int8(fp32, tmp_path / "x.onnx", calibration_frames(4, 7), "minmax", flow_range_px=64.0,
                       flow_tail="float")
     assert export.main(["--flow-range-px", "64", "--out-dir", str(tmp_path)]) == 2  # default tail is float
+
+
+def test_calibration_is_chosen_by_the_worst_held_out_domain(exported) -> None:
+    """Each method is scored on generator and rendered parallax pairs; the kept one has the smallest worst
+    int8/fp32 ratio (within the 0.01 tie band), so a method that only suits one domain loses."""
+    from efn_pilot.model.quantize import worst_ratio
+
+    info = exported[3]
+    assert info["parallax_pairs"] == 6
+    for s in info["scores"].values():
+        assert s["parallax_epe_fp32"] > 0 and s["parallax_epe_int8"] > 0
+        assert s["worst_ratio"] == pytest.approx(max(s["epe_int8"] / s["epe_fp32"],
+                                                     s["parallax_epe_int8"] / s["parallax_epe_fp32"]))
+    assert info["scores"][info["method"]]["worst_ratio"] <= min(s["worst_ratio"] for s in info["scores"].values()) + 0.01
+    assert worst_ratio({"epe_fp32": 2.0, "epe_int8": 2.02, "parallax_epe_fp32": 1.0, "parallax_epe_int8": 1.18}) \
+        == pytest.approx(1.18)
+    assert worst_ratio({"epe_fp32": 2.0, "epe_int8": 2.2}) == pytest.approx(1.1)  # no parallax scored

@@ -130,7 +130,8 @@ def card_dict(measured: Mapping[str, Any], training: Mapping[str, Any]) -> dict:
             "onnx_flow_tail": _flow_tail_text(int8.get("flow_tail", "int8")),
             "calibration": {"method": int8.get("method"), "frames": int8.get("calib_frames"),
                             "data": "seeded procedural FlyingChairs-style pairs + consecutive frames of the "
-                                    "shared videos; method chosen by EPE on held-out generated pairs, near-ties "
+                                    "shared videos; method chosen by its worst int8/fp32 EPE ratio over held-out "
+                                    "generated pairs and rendered 3D parallax pairs (the sim domain), near-ties "
                                     "by int8-vs-fp32 deviation on held-out video pairs (scores under "
                                     "measured.int8)"},
             "equalisation": dict(measured.get("equalisation") or {"layers": "none"}) | {

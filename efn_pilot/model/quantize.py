@@ -6,12 +6,16 @@ s8s8 5.9, fp32 5.5 under load). `activations="int8"` gives S8S8 where a target p
 
 Calibration frames are seeded generator pairs plus consecutive frames of the shared videos (real-looking
 pairs; the dev flow set is never used, it is the evaluation data). Each calibration method (MinMax,
-Percentile at 99.999 and at 99.99, Entropy) is tried and the int8 model with the lowest EPE on held-out generator
-pairs is kept; near-ties go to the smallest int8-vs-fp32 deviation on held-out video pairs (real images need no
-ground truth for that). Why both: the weights trained with the large-motion tail have wider early-encoder
-activations, and on low-contrast real images (Yosemite) the coarser int8 steps there biased the flow (-0.4 px in
-y at step 82500, int8 +37% over fp32 in 2x2); a 99.99 percentile range had the best generator EPE too, and cut
-that to +18% (measured with runs of this module, flow-dev, onnxruntime 1.32).
+Percentile at 99.999 and at 99.99, Entropy) is tried and kept by its worst relative int8 error over two held-out
+domains with exact flow: FlyingChairs-style generator pairs and rendered 3D parallax pairs (the simulator's
+renderer, the scenes the drone flies in), each as int8 EPE / fp32 EPE. Near-ties (within 0.01 of the best) go to
+the smallest int8-vs-fp32 deviation on held-out video pairs (real images need no ground truth for that).
+Why the parallax domain: at step 111250 with the float flow tail, the generator pairs ranked all four methods
+within 1% (2.666-2.688 px) while on 60 held-out parallax pairs percentile-99.99 was +18% over fp32 (1.254 vs
+1.064 px; pixels over 5 px +22%) and MinMax +2.3%: the clipped activation ranges cost large sim-domain motion.
+History: percentile-99.99 was chosen by generator EPE from step 82500 on, when the all-integer flow tail biased
+low-contrast real images (Yosemite -0.4 px in y, int8 +37% over fp32 in 2x2); with the float tail MinMax has
+Yosemite int8 2x2 +0.5% over fp32 (measured with runs of this module, flow-dev, onnxruntime 1.32).
 """
 from __future__ import annotations
 
@@ -59,6 +63,16 @@ def generator_pairs(n: int, seed: int, hw: tuple[int, int], texture_count: int =
     rng = np.random.default_rng(seed)
     bank = TextureBank(rng, count=texture_count, size=256, refresh_every=0)
     return [generate_pair(rng, bank, hw[0], hw[1]) for _ in range(n)]
+
+
+def parallax_pairs(n: int, seed: int, hw: tuple[int, int], texture_count: int = 12) -> list[FlowPair]:
+    """n seeded rendered 3D parallax pairs (efn_pilot/sim/training_pairs.py) of size hw with exact flow and valid
+    masks; ~0.25 s each. A seed of its own: the training cache uses the training config's seed and shard index."""
+    from ..sim.training_pairs import generate_parallax_pair  # sim imports are only paid here
+
+    rng = np.random.default_rng([seed, 1009])
+    bank = TextureBank(rng, count=texture_count, size=256, refresh_every=0)
+    return [generate_parallax_pair(rng, hw[0], hw[1], bank) for _ in range(n)]
 
 
 def video_pairs(n: int, hw: tuple[int, int], video_dir: Path = VIDEO_DIR, stride: int = 7,
@@ -230,15 +244,17 @@ def flow_tail_nodes(onnx_path: Path) -> list[str]:
     return list(FLOW_TAIL_PRODUCERS)
 
 
-def _epe(pred_nchw: np.ndarray, gt_hw2: np.ndarray) -> float:
-    """Mean EPE px between (1,4,H,W) network output and (H,W,2) ground truth."""
-    return float(np.linalg.norm(pred_nchw[0, :2].transpose(1, 2, 0) - gt_hw2, axis=-1).mean())
+def _epe(pred_nchw: np.ndarray, gt_hw2: np.ndarray, valid: np.ndarray | None = None) -> float:
+    """Mean EPE px between (1,4,H,W) network output and (H,W,2) ground truth, over valid pixels when given."""
+    e = np.linalg.norm(pred_nchw[0, :2].transpose(1, 2, 0) - gt_hw2, axis=-1)
+    return float(e[valid].mean() if valid is not None and valid.any() else e.mean())
 
 
 def score_int8(fp32_path: Path, int8_path: Path, pairs: list[FlowPair],
-               videos: list[np.ndarray] | None = None) -> dict[str, float]:
+               videos: list[np.ndarray] | None = None, parallax: list[FlowPair] | None = None) -> dict[str, float]:
     """EPE of fp32 and int8 vs ground truth and the int8-vs-fp32 EPE on held-out pairs (px); with videos ((H,W,6)
-    u8 real pairs, no ground truth), also their mean int8-vs-fp32 EPE as video_int8_vs_fp32_px."""
+    u8 real pairs, no ground truth), also their mean int8-vs-fp32 EPE as video_int8_vs_fp32_px; with parallax
+    (rendered pairs with valid masks), their EPE as parallax_epe_fp32 / parallax_epe_int8."""
     from .export import ort_session, run_onnx
 
     s32, s8 = ort_session(fp32_path), ort_session(int8_path)
@@ -258,15 +274,28 @@ def score_int8(fp32_path: Path, int8_path: Path, pairs: list[FlowPair],
     out = {"epe_fp32": float(np.mean(e32)), "epe_int8": float(np.mean(e8)), "int8_vs_fp32_px": float(np.mean(d))}
     if videos:
         out["video_int8_vs_fp32_px"] = float(np.mean([both(v)[2] for v in videos]))
+    if parallax:
+        runs = [(both(np.concatenate([p.img1, p.img2], 2)), p) for p in parallax]
+        out["parallax_epe_fp32"] = float(np.mean([_epe(y32, p.flow, p.valid) for (y32, _, _), p in runs]))
+        out["parallax_epe_int8"] = float(np.mean([_epe(y8, p.flow, p.valid) for (_, y8, _), p in runs]))
     return out
+
+
+def worst_ratio(score: dict[str, float]) -> float:
+    """The larger int8 / fp32 EPE ratio of a method's held-out domains (generator; parallax where scored)."""
+    ratios = [score["epe_int8"] / max(score["epe_fp32"], 1e-9)]
+    if "parallax_epe_int8" in score:
+        ratios.append(score["parallax_epe_int8"] / max(score["parallax_epe_fp32"], 1e-9))
+    return float(max(ratios))
 
 
 def quantize_best(fp32_path: Path, out_path: Path, calib_frames: int = 64, seed: int = 7,
                   methods: tuple[str, ...] = METHODS, eval_pairs: int = 8, activations: str = "uint8",
                   flow_range_px: float = 0.0, flow_tail: str = "int8") -> dict:
-    """Quantise with each method, keep the lowest-EPE one at out_path; returns scores per method and the choice.
+    """Quantise with each method, keep the one with the smallest worst-domain int8/fp32 EPE ratio (worst_ratio over
+    eval_pairs generator and 6 x eval_pairs parallax pairs) at out_path; returns scores per method and the choice.
 
-    Ties (EPE within 1%) go to the smaller int8-vs-fp32 deviation, which has far less noise: on held-out video
+    Ties (ratio within 0.01) go to the smaller int8-vs-fp32 deviation, which has far less noise: on held-out video
     pairs (3 x eval_pairs, real images) where the shared videos exist, else on the generator pairs.
     """
     if not methods:
@@ -277,19 +306,23 @@ def quantize_best(fp32_path: Path, out_path: Path, calib_frames: int = 64, seed:
     frames = calibration_frames(calib_frames, seed)
     held_out = generator_pairs(eval_pairs, seed + 1, (176, 240))
     videos = video_pairs(3 * eval_pairs, (176, 240), offset=3)
+    parallax = parallax_pairs(6 * eval_pairs, seed + 2, (176, 240))
     tie_key = "video_int8_vs_fp32_px" if videos else "int8_vs_fp32_px"
     scores: dict[str, dict[str, float]] = {}
     with tempfile.TemporaryDirectory() as tmp:
         for m in methods:
             cand = Path(tmp) / f"{m}.onnx"
             quantize_int8(fp32_path, cand, frames, m, activations, flow_range_px, flow_tail)
-            scores[m] = score_int8(fp32_path, cand, held_out, videos)
-        best_epe = min(s["epe_int8"] for s in scores.values())
-        near = [m for m in methods if scores[m]["epe_int8"] <= best_epe * 1.01]
+            scores[m] = score_int8(fp32_path, cand, held_out, videos, parallax)
+            scores[m]["worst_ratio"] = worst_ratio(scores[m])
+        best_ratio = min(s["worst_ratio"] for s in scores.values())
+        near = [m for m in methods if scores[m]["worst_ratio"] <= best_ratio + 0.01]
         best = min(near, key=lambda m: scores[m][tie_key])
         shutil.copyfile(Path(tmp) / f"{best}.onnx", out_path)
     return {"method": best, "activations": activations, "flow_tail": flow_tail,
             "flow_range_px": flow_range_px or ("none (float tail)" if flow_tail == "float" else "calibrated"),
             "flow_clip_px": flow_clip_px(out_path),
-            "calib_frames": len(frames), "eval_pairs": eval_pairs,
+            "calib_frames": len(frames), "eval_pairs": eval_pairs, "parallax_pairs": len(parallax),
+            "selection": "smallest worst_ratio (int8/fp32 EPE, generator and parallax pairs), ties within 0.01 "
+                         "by " + tie_key,
             "video_pairs": len(videos), "tie_break": tie_key, "scores": scores, "size_bytes": out_path.stat().st_size}
