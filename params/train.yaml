@@ -19,7 +19,7 @@ checkpoint_every: 250   # steps between checkpoints (runs/train/ckpt.pt and the 
 run_dir: runs/train     # logs and the full-precision resume checkpoint (ignored by git)
 shipped_checkpoint: models/checkpoint-fp16.pt  # fp16 weights committed for resuming on a new machine (with ema_decay > 0: the averaged weights; a resume from it starts the raw weights there too)
 dev_pairs: ../shared/data/flow-dev/pairs.csv   # dev benchmark for progress only (not trained on)
-dev_datasets: [FlyingChairs, Middlebury]
+dev_datasets: [FlyingChairs, Middlebury, Yosemite]  # flow-dev datasets evaluated every eval_every steps (list; their EPE sum picks best-fp16.pt). Yosemite from 890k samples: every candidate since step 47500 failed the ship rule on it (int8 2x2 0.97-1.16 vs the shipped 0.88) without a curve to show when it moved
 width: 32               # channels after conv1 (the shipped layout is 32)
 flow_scale: 4.0         # px per unit head output (folded into the heads at export)
 parallax_cache: runs/parallax-cache  # folder of rendered 3D parallax pairs (efn-pilot train --build-parallax-cache N makes it; ignored by git)

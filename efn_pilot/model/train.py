@@ -270,16 +270,19 @@ def keep_best(run: Path, net: EdgeFlowNet, step: int, samples: int, dev: dict[st
 
     Why: the dev EPE of one step fluctuates by +-10-50% from one eval to the next while the data mix changes,
     and the last checkpoint is not the best one; export takes this file when asked. The dev pairs are only a
-    validation set here; the model is also measured on data that is not in shared/."""
+    validation set here; the model is also measured on data that is not in shared/. A stored best summed over
+    other datasets (dev_datasets changed) is not comparable: the first sum over the new set replaces it."""
     if not dev:
         return False
     score = float(sum(dev.values()))
     meta = run / "best.json"
     if meta.exists():
         try:
-            if json.loads(meta.read_text()).get("score", float("inf")) <= score:
+            stored = json.loads(meta.read_text())
+            same_sets = set(stored.get("dev_epe", dev)) == set(dev)
+            if same_sets and stored.get("score", float("inf")) <= score:
                 return False
-        except (OSError, ValueError):
+        except (OSError, ValueError, TypeError):
             pass
     save_checkpoint(run / BEST_NAME, net, None, step, samples, half=True)
     meta.write_text(json.dumps({"score": score, "step": step, "samples": samples, "dev_epe": dev}))
