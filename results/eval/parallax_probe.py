@@ -1,0 +1,65 @@
+"""EPE of flow model files (ONNX fp32/int8, TFLite) on held-out rendered 3D parallax pairs, by speed.
+
+Why: flow-dev has no scene like the ones the drone flies in; the simulator's renderer does, with exact flow.
+These pairs are held out (seed 999, never used by the training cache or the exporter's calibration choice), at
+one 176x240 chunk, the operating point's chunk size. Measured this way in session 14: the percentile-99.99 int8
+file at step 111250 was +18% over its fp32 (1.254 vs 1.064 px) while flow-dev showed +0.4%.
+
+Usage, from the repository root (~1 min per file, 1 thread):
+    python results/eval/parallax_probe.py --report OUT.json MODEL.onnx|MODEL.tflite [...]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+
+from efn_pilot.model.export import ort_session, run_onnx
+from efn_pilot.model.parallax_cache import _render_shard
+from efn_pilot.model.tflite_export import run_tflite
+
+BANDS_PX = ((0, 2), (2, 5), (5, 1e9))
+
+
+def band(lo: float, hi: float) -> str:
+    """'s0-2', 's2-5', 's5+'."""
+    return f"s{lo:g}+" if hi >= 1e9 else f"s{lo:g}-{hi:g}"
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("models", nargs="+", type=Path)
+    ap.add_argument("--pairs", type=int, default=60)
+    ap.add_argument("--seed", type=int, default=999)
+    ap.add_argument("--report", type=Path, required=True)
+    a = ap.parse_args()
+    n = a.pairs - a.pairs % 4  # the TFLite file takes batches of 4
+    sh = _render_shard(a.seed, 0, n, 176, 240, 24, 512, lambda: None)
+    gt, valid = sh["flow"].astype(np.float32), sh["valid"]
+    speed = np.linalg.norm(gt, axis=-1)
+    x = np.concatenate([sh["img1"], sh["img2"]], -1)
+    report: dict = {"pairs": n, "seed": a.seed, "size": [176, 240], "valid_share": float(valid.mean()),
+                    "speed_px": {"median": float(np.median(speed[valid])), "p90": float(np.percentile(speed[valid], 90))},
+                    "share": {band(lo, hi): float(((speed >= lo) & (speed < hi))[valid].mean()) for lo, hi in BANDS_PX},
+                    "epe_px": {}}
+    for path in a.models:
+        if path.suffix == ".onnx":
+            s = ort_session(path, threads=1)
+            pred = np.concatenate([run_onnx(s, x[i:i + 4].transpose(0, 3, 1, 2).astype(np.float32))
+                                   for i in range(0, n, 4)]).transpose(0, 2, 3, 1)
+        else:
+            pred = np.concatenate([run_tflite(path, x[i:i + 4], threads=1) for i in range(0, n, 4)])
+        e = np.linalg.norm(pred[..., :2] - gt, axis=-1)
+        row = {"all": float(e[valid].mean())}
+        row |= {band(lo, hi): float(e[valid & (speed >= lo) & (speed < hi)].mean()) for lo, hi in BANDS_PX}
+        report["epe_px"][str(path)] = row
+        print(f"{str(path):<48}" + "  ".join(f"{k} {v:.3f}" for k, v in row.items()), flush=True)
+    a.report.parent.mkdir(parents=True, exist_ok=True)
+    a.report.write_text(json.dumps(report, indent=1) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
