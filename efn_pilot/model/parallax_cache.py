@@ -323,3 +323,45 @@ def sample_parallax(rng: np.random.Generator, cache: ParallaxCache, height: int 
         img1, img2 = img1[..., order], img2[..., order]
     img1, img2 = _photometric_pair(rng, img1, img2, aug)
     return FlowPair(img1, img2, np.ascontiguousarray(flow), np.ascontiguousarray(valid))
+
+
+@dataclass(frozen=True)
+class GlobalMotion:
+    """A known camera-like motion added on top of a labelled pair (add_global_motion); px at the pair's size.
+
+    Translation magnitude uniform in [0, max_shift_px] in a random direction, rotation uniform in +-max_rot_deg
+    and zoom 1 +- max_scale, all about the frame centre (the generator's background ranges)."""
+
+    max_shift_px: float = 16.0
+    max_rot_deg: float = 4.0
+    max_scale: float = 0.06
+
+
+def add_global_motion(rng: np.random.Generator, pair: FlowPair, motion: GlobalMotion = GlobalMotion()) -> FlowPair:
+    """The pair with its second frame moved by a random affine A: img2'(A p) = img2(p), flow'(x) = A(x + f(x)) - x.
+
+    Why: the teacher-labelled real video pairs are mostly still (median kept flow 1.3 px, and the forward-backward
+    check keeps static pixels more often than moving ones), so on real textures the network learned a small-flow
+    prior: on dev Middlebury its flow is 0.70 / 0.56 (x / y regression slope) of the true flow, DIS medium's 1.03 /
+    0.91 (results/train/shrinkage-probe.json). An exact affine on top keeps the real texture and the teacher's
+    label, and makes the motion as large and as zoom-like as the synthetic pairs'. A pixel stays valid when its
+    label was valid and both x + f(x) (in img2) and A(x + f(x)) (in img2') are inside the frame; the composition is
+    exact for an affine A (a warp of img2 by bilinear interpolation, i.e. a slight blur)."""
+    from .generator import _affine_about
+
+    h, w = pair.flow.shape[:2]
+    mag, ang = rng.uniform(0.0, motion.max_shift_px), rng.uniform(0.0, 2.0 * np.pi)
+    a = _affine_about(w / 2, h / 2, rng.uniform(-motion.max_rot_deg, motion.max_rot_deg),
+                      1.0 + rng.uniform(-motion.max_scale, motion.max_scale), mag * np.cos(ang), mag * np.sin(ang))
+    img2 = cv2.warpAffine(pair.img2, a.astype(np.float64), (w, h), flags=cv2.INTER_LINEAR,
+                          borderMode=cv2.BORDER_REFLECT)
+    yy, xx = np.mgrid[0:h, 0:w].astype(np.float32)
+    px, py = xx + pair.flow[..., 0], yy + pair.flow[..., 1]
+    qx = a[0, 0] * px + a[0, 1] * py + a[0, 2]
+    qy = a[1, 0] * px + a[1, 1] * py + a[1, 2]
+    inside = lambda x, y: (x >= 0) & (x <= w - 1) & (y >= 0) & (y <= h - 1)  # noqa: E731
+    valid = inside(px, py) & inside(qx, qy)
+    if pair.valid is not None:
+        valid &= pair.valid
+    flow = np.stack([qx - xx, qy - yy], axis=-1).astype(np.float32)
+    return FlowPair(pair.img1, img2, flow, valid)

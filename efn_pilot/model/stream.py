@@ -11,7 +11,8 @@ import torch
 from torch.utils.data import IterableDataset
 
 from .generator import GeneratorParams, generate_pair
-from .parallax_cache import PARALLAX_PREFIX, ParallaxCache, cache_sizes, load_cache, sample_parallax
+from .parallax_cache import (PARALLAX_PREFIX, GlobalMotion, ParallaxCache, add_global_motion, cache_sizes,
+                             load_cache, sample_parallax)
 from .textures import TextureBank, load_photos
 
 
@@ -66,7 +67,10 @@ class GeneratedBatches(IterableDataset):
                  base: GeneratorParams = GeneratorParams(), texture_count: int = 96,
                  parallax_cache_dir: str = "", parallax_fraction: float = 0.0,
                  photo_dirs: tuple[str, ...] = (), photo_fraction: float = 0.0,
-                 flat_fraction: float = 0.0, video_cache_dir: str = "", video_fraction: float = 0.0) -> None:
+                 flat_fraction: float = 0.0, video_cache_dir: str = "", video_fraction: float = 0.0,
+                 video_motion_fraction: float = 0.0, video_motion: GlobalMotion = GlobalMotion()) -> None:
+        if not 0.0 <= video_motion_fraction <= 1.0:
+            raise ValueError(f"video_motion_fraction must be in [0, 1], got {video_motion_fraction}")
         if not 0.0 <= flat_fraction <= 1.0:
             raise ValueError(f"flat_fraction must be in [0, 1], got {flat_fraction}")
         if not 0.0 <= photo_fraction <= 1.0:
@@ -91,6 +95,8 @@ class GeneratedBatches(IterableDataset):
         self.flat_fraction = flat_fraction
         self.video_cache_dir = video_cache_dir
         self.video_fraction = video_fraction
+        self.video_motion_fraction = video_motion_fraction
+        self.video_motion = video_motion
 
     def _load_parallax(self, announce: bool) -> ParallaxCache | None:
         """The rendered parallax cache, loaded once per worker; None (after one warning line) when there is none."""
@@ -169,6 +175,9 @@ class GeneratedBatches(IterableDataset):
                     video_mix and self.parallax_fraction <= u < self.parallax_fraction + self.video_fraction) else None
                 if source is not None:
                     pair = sample_parallax(rng, source, st.height, st.width)
+                    # drawn only when the share is on, so streams without it are unchanged
+                    if source is video and self.video_motion_fraction > 0 and rng.random() < self.video_motion_fraction:
+                        pair = add_global_motion(rng, pair, self.video_motion)
                     a, b, f, v = pair.img1, pair.img2, pair.flow, pair.valid.astype(np.float32)
                 else:
                     pair = generate_pair(rng, bank, st.height, st.width, params)

@@ -20,7 +20,7 @@ from ..flow import read_flo
 from .generator import GeneratorParams
 from .loss import epe, multiscale_loss
 from .network import EdgeFlowNet, NetworkSpec, count_parameters
-from .parallax_cache import build_cache
+from .parallax_cache import GlobalMotion, build_cache
 from .video_pairs import build_video_cache
 from .stream import GeneratedBatches, Stage
 
@@ -54,6 +54,8 @@ class TrainConfig:
     video_dirs: list[str] = field(default_factory=list)
     video_cache: str = "runs/video-cache"
     video_fraction: float = 0.0
+    video_motion_fraction: float = 0.0
+    video_motion_max_px: float = 16.0
     photo_dirs: list[str] = field(default_factory=list)
     photo_fraction: float = 0.0
     flat_fraction: float = 0.0
@@ -77,6 +79,9 @@ class TrainConfig:
         if self.parallax_fraction + self.video_fraction > 1.0:
             raise ValueError(f"parallax_fraction + video_fraction: {self.parallax_fraction} + {self.video_fraction} "
                              f"is over 1 (the rest of the samples are generated pairs)")
+        self.video_motion_fraction = _share("video_motion_fraction", self.video_motion_fraction,
+                                            "0 = video pairs keep their own motion only")
+        self.video_motion_max_px = _in_range("video_motion_max_px", self.video_motion_max_px, 0.0, 100.0, "px")
         if not isinstance(self.video_cache, str):
             raise ValueError(f"video_cache: {self.video_cache!r} is not a folder path (string)")
         self.photo_fraction = _share("photo_fraction", self.photo_fraction, "0 = procedural textures only")
@@ -382,7 +387,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
                             parallax_cache_dir=cfg.parallax_cache, parallax_fraction=cfg.parallax_fraction,
                             photo_dirs=tuple(cfg.photo_dirs), photo_fraction=cfg.photo_fraction,
                             flat_fraction=cfg.flat_fraction, video_cache_dir=cfg.video_cache,
-                            video_fraction=cfg.video_fraction,
+                            video_fraction=cfg.video_fraction, video_motion_fraction=cfg.video_motion_fraction,
+                            video_motion=GlobalMotion(max_shift_px=cfg.video_motion_max_px),
                             base=replace(GeneratorParams(), clean_fraction=cfg.clean_fraction))
     loader = torch.utils.data.DataLoader(data, batch_size=None, num_workers=cfg.workers,
                                          prefetch_factor=4 if cfg.workers else None, persistent_workers=False)
