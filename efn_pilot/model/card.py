@@ -50,6 +50,9 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (816_000, "15% of samples are real frame pairs of the two clips in shared/data/video, labelled by OpenCV DIS "
               "(finer than its medium preset) forward and backward, pixels where the two disagree masked out "
               "(efn_pilot/model/video_pairs.py)"),
+    (890_000, "half of those video pairs get a known random affine on top of the teacher label (up to 16 px, "
+              "+-4 deg, +-6% zoom; video_motion_fraction 0.5): the mostly still video pairs had taught a "
+              "small-flow prior on real images"),
 )
 
 
