@@ -53,6 +53,8 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (890_000, "half of those video pairs get a known random affine on top of the teacher label (up to 16 px, "
               "+-4 deg, +-6% zoom; video_motion_fraction 0.5): the mostly still video pairs had taught a "
               "small-flow prior on real images"),
+    (926_000, "a quarter of the generated foreground objects are thin structures (chair-like frames on legs, "
+              "branches, wires; thin_fraction 0.25): dev FlyingChairs' error sat on chair legs and fast chairs"),
 )
 
 

@@ -30,6 +30,7 @@ class GeneratorParams:
     large_shift_fraction: float = 0.0  # share of layers whose translation is drawn from the large-motion tail
     max_large_shift_px: float = 0.0  # that tail: magnitude uniform between the layer's cap and this
     clean_fraction: float = 0.0  # share of pairs with no blur, no noise and no brightness/contrast change (0-1)
+    thin_fraction: float = 0.0  # share of foreground objects drawn as thin structures (_thin_mask) (0-1)
 
 
 @dataclass
@@ -93,6 +94,41 @@ def _random_mask(rng: np.random.Generator, size: int) -> np.ndarray:
         yy, xx = np.mgrid[0:size, 0:size]
         radial = 1.0 - np.hypot(yy - c, xx - c) / (0.5 * size)
         m = ((noise * 0.6 + radial * 2.0) > 0.8).astype(np.uint8) * 255
+    return m.astype(np.float32) / 255.0
+
+
+def _thin_mask(rng: np.random.Generator, size: int) -> np.ndarray:
+    """(size,size) float32 0/1 silhouette made of thin bars: a chair-like frame or a tangle of branches/wires.
+
+    Why: FlyingChairs' chairs stand on legs a few px wide and most of the network's dev error on them sits on
+    those legs and on the fast chairs, while the ellipse/polygon/blob silhouettes are all compact; a drone meets
+    the same shapes as poles, wires and branches. Bars are 2 px to 8% of the patch wide; one always crosses the
+    centre, like _random_mask's shapes.
+    """
+    m = np.zeros((size, size), np.uint8)
+    c = size / 2
+    bar = lambda: max(2, int(round(rng.uniform(0.02, 0.08) * size)))  # noqa: E731
+    if rng.random() < 0.5:  # chair-like: a seat slab, legs down from its corners, sometimes a back
+        sw, sh = rng.uniform(0.25, 0.5) * size, rng.uniform(0.05, 0.15) * size
+        x0, y0 = c - sw / 2, c - sh / 2
+        cv2.rectangle(m, (int(x0), int(y0)), (int(x0 + sw), int(y0 + sh)), 255, -1, cv2.LINE_AA)
+        leg = rng.uniform(0.2, 0.45) * size
+        for lx in (x0, x0 + sw) if rng.random() < 0.5 else (x0, x0 + sw / 3, x0 + 2 * sw / 3, x0 + sw):
+            splay = rng.uniform(-0.1, 0.1) * size
+            cv2.line(m, (int(lx), int(y0 + sh)), (int(lx + splay), int(y0 + sh + leg)), 255, bar(), cv2.LINE_AA)
+        if rng.random() < 0.7:
+            top = y0 - rng.uniform(0.2, 0.45) * size
+            t = bar()
+            cv2.line(m, (int(x0), int(y0)), (int(x0), int(top)), 255, t, cv2.LINE_AA)
+            cv2.line(m, (int(x0 + sw), int(y0)), (int(x0 + sw), int(top)), 255, t, cv2.LINE_AA)
+            cv2.line(m, (int(x0), int(top)), (int(x0 + sw), int(top)), 255, bar(), cv2.LINE_AA)
+    else:  # branches or wires: straight bars, the first through the centre, the rest off it
+        for i in range(int(rng.integers(2, 7))):
+            mid = (c, c) if i == 0 else tuple(rng.uniform(0.15, 0.85, 2) * size)
+            ang, half = rng.uniform(0, np.pi), rng.uniform(0.2, 0.5) * size
+            d = np.array([np.cos(ang), np.sin(ang)]) * half
+            p0, p1 = np.array(mid) - d, np.array(mid) + d
+            cv2.line(m, (int(p0[0]), int(p0[1])), (int(p1[0]), int(p1[1])), 255, bar(), cv2.LINE_AA)
     return m.astype(np.float32) / 255.0
 
 
@@ -161,7 +197,9 @@ def generate_pair(
         size = max(16, min(size, tex.shape[0]))
         ox, oy = rng.integers(0, tex.shape[0] - size + 1, 2)
         patch = tex[oy : oy + size, ox : ox + size]
-        mask = _random_mask(rng, size)
+        # thin draw only when the share is on, so streams without it are unchanged
+        thin = p.thin_fraction > 0 and rng.random() < p.thin_fraction
+        mask = _thin_mask(rng, size) if thin else _random_mask(rng, size)
         cx, cy = rng.uniform(-0.1, 1.1) * w, rng.uniform(-0.1, 1.1) * h
         place = _affine_about(size / 2, size / 2, rng.uniform(0, 360), rng.uniform(0.6, 1.3), cx - size / 2, cy - size / 2)
         tx, ty = _heavy_tail_shift(rng, p.max_fg_shift_px, p)

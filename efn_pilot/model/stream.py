@@ -149,6 +149,9 @@ class GeneratedBatches(IterableDataset):
         if self.base.clean_fraction and wid == 0:
             print(f"clean pairs: fraction {self.base.clean_fraction} of the generated pairs (no blur, noise or "
                   f"photometric change)", file=sys.stderr, flush=True)
+        if self.base.thin_fraction and wid == 0:
+            print(f"thin objects: fraction {self.base.thin_fraction} of the generated foreground objects (chair-like "
+                  f"frames, branches, wires)", file=sys.stderr, flush=True)
         if self.flat_fraction and wid == 0:
             print(f"textureless surfaces: fraction {self.flat_fraction} of the generator's textures", file=sys.stderr,
                   flush=True)

@@ -60,6 +60,7 @@ class TrainConfig:
     photo_fraction: float = 0.0
     flat_fraction: float = 0.0
     clean_fraction: float = 0.0
+    thin_fraction: float = 0.0
     ema_decay: float = 0.0
     label_clip_px: float = 50.0
     uncertainty_stop_grad: bool = False
@@ -87,6 +88,7 @@ class TrainConfig:
         self.photo_fraction = _share("photo_fraction", self.photo_fraction, "0 = procedural textures only")
         self.flat_fraction = _share("flat_fraction", self.flat_fraction, "0 = no textureless surfaces")
         self.clean_fraction = _share("clean_fraction", self.clean_fraction, "0 = every pair degraded")
+        self.thin_fraction = _share("thin_fraction", self.thin_fraction, "0 = compact silhouettes only")
         f = self.ema_decay
         if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 <= float(f) < 1.0:
             raise ValueError(f"ema_decay: {f!r} is not in [0, 1) (0 = no weight averaging)")
@@ -389,7 +391,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
                             flat_fraction=cfg.flat_fraction, video_cache_dir=cfg.video_cache,
                             video_fraction=cfg.video_fraction, video_motion_fraction=cfg.video_motion_fraction,
                             video_motion=GlobalMotion(max_shift_px=cfg.video_motion_max_px),
-                            base=replace(GeneratorParams(), clean_fraction=cfg.clean_fraction))
+                            base=replace(GeneratorParams(), clean_fraction=cfg.clean_fraction,
+                                         thin_fraction=cfg.thin_fraction))
     loader = torch.utils.data.DataLoader(data, batch_size=None, num_workers=cfg.workers,
                                          prefetch_factor=4 if cfg.workers else None, persistent_workers=False)
     log = open(run / "log.jsonl", "a")
