@@ -55,6 +55,8 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
               "small-flow prior on real images"),
     (926_000, "a quarter of the generated foreground objects are thin structures (chair-like frames on legs, "
               "branches, wires; thin_fraction 0.25): dev FlyingChairs' error sat on chair legs and fast chairs"),
+    (930_000, "the fixed input low-pass (network.Prefilter, sigma 1 px) in front of the network in training too: "
+              "the weights before it were trained on unfiltered frames"),
 )
 
 
@@ -95,6 +97,15 @@ def _flow_tail_text(tail: str) -> str:
     return "int8: every op quantised, the flow tensors at the calibrated (or --flow-range-px) range"
 
 
+def _prefilter_text(sigma_px: float) -> str:
+    """The card's line on the input low-pass inside the graphs (network.Prefilter)."""
+    if sigma_px <= 0:
+        return "none: the first conv sees the raw frames"
+    return (f"Gaussian sigma {sigma_px:g} px on all six channels, edge-replicated borders, inside both graphs "
+            "(fixed depthwise conv before the first conv, also in training; feed unfiltered frames): training "
+            "frames are smoother than real cameras' and the network shrank sharp real-image flow")
+
+
 def card_dict(measured: Mapping[str, Any], training: Mapping[str, Any]) -> dict:
     """The card as a plain dict (what write_card dumps)."""
     int8 = dict(measured.get("int8", {}))
@@ -111,6 +122,7 @@ def card_dict(measured: Mapping[str, Any], training: Mapping[str, Any]) -> dict:
             "onnx": "frames float32 (B,6,H,W), dynamic B/H/W, H and W multiples of 16",
             "tflite": "frames uint8 (4,176,240,6) NHWC, scale 1.0 zero point 0 (raw pixels, exact)",
             "channels": "[frame1 B,G,R, frame2 B,G,R] raw 0-255 (OpenCV BGR order, no normalisation)",
+            "prefilter": _prefilter_text(float(measured.get("prefilter_sigma_px", 0.0))),
         },
         "output": {
             "onnx": "flow_unc float32 (B,4,H,W) = [flow x px, flow y px, S_x, S_y] from frame1 to frame2",

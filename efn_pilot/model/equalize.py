@@ -45,7 +45,7 @@ class Equalisation:
 def enc1_channel_max(net: EdgeFlowNet, frames_nchw: np.ndarray) -> torch.Tensor:
     """Per-channel maximum of relu(enc1(x)) over (B,6,H,W) float32 0-255 frames (the int8 calibration inputs)."""
     with torch.no_grad():
-        x = torch.from_numpy(np.ascontiguousarray(frames_nchw, np.float32)) * net.spec.input_scale
+        x = net.enc1_input(torch.from_numpy(np.ascontiguousarray(frames_nchw, np.float32)))
         return F.relu(net.enc1(x)).amax(dim=(0, 2, 3))
 
 

@@ -139,7 +139,10 @@ def verify_fp32(net: EdgeFlowNet, onnx_path: Path, frames_nchw: np.ndarray) -> f
 def weights_nhwc(net: EdgeFlowNet) -> dict[str, np.ndarray]:
     """State dict of the folded ExportWrapper as numpy arrays (for the TFLite builder, which has no torch)."""
     wrapper = ExportWrapper(net)
-    return {k.removeprefix("net."): v.detach().float().numpy() for k, v in wrapper.state_dict().items()}
+    out = {k.removeprefix("net."): v.detach().float().numpy() for k, v in wrapper.state_dict().items()}
+    if wrapper.net.prefilter is not None:  # a non-persistent buffer: not in the state dict
+        out["prefilter.weight"] = wrapper.net.prefilter.weight.detach().float().numpy()
+    return out
 
 
 def _test_frames(seed: int, n: int, hw: tuple[int, int]) -> np.ndarray:
@@ -183,7 +186,8 @@ def export_all(checkpoint: Path, out_dir: Path, calib_frames: int = 64, tflite: 
     fp32 = export_onnx(net, out_dir / FP32_NAME)
     report: dict = {"checkpoint": str(checkpoint), "step": int(blob.get("step", 0)),
                     "samples": int(blob.get("samples", 0)), "params": count_parameters(net),
-                    "width": net.spec.width, "fp32_ops": graph_summary(fp32), "equalisation": eq}
+                    "width": net.spec.width, "prefilter_sigma_px": net.spec.prefilter_sigma_px,
+                    "fp32_ops": graph_summary(fp32), "equalisation": eq}
     if "qat" in blob:  # a quantisation-aware fine-tune (efn-pilot qat) made these weights: the card says so
         report["qat"] = blob["qat"]
     frames = _test_frames(seed + 1000, 2, (176, 240))
@@ -315,7 +319,7 @@ def _write_card(path: Path, report: dict, eval_report: Path | None, argv: list[s
 
     measured: dict = {"export_command": "efn-pilot export " + " ".join(argv),
                       "fp32_onnx_vs_torch_max_abs_px": report["fp32_max_abs_diff_px"],
-                      "int8": report["int8"]}
+                      "int8": report["int8"], "prefilter_sigma_px": report.get("prefilter_sigma_px", 0.0)}
     if "equalisation" in report:
         measured["equalisation"] = report["equalisation"]
     if "tflite" in report:

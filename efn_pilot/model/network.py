@@ -15,11 +15,15 @@ Deviations from the released TensorFlow layout (all recorded in models/edgeflown
 - no BatchNorm: BN ran in inference mode in the release, i.e. a fixed affine already folded into conv bias.
 - input scaling (1/255) and the head output scale are constant multiplies folded into the first conv and the
   heads at export, so the exported graph takes raw 0-255 BGR like the release.
+- with NetworkSpec.prefilter_sigma_px > 0 (the shipped model: 1 px) a fixed Gaussian low-pass of the six input
+  channels comes first (Prefilter: edge-replicated borders, depthwise 5x5, not trained), in training and in both
+  exported graphs: real cameras' frames are sharper than any training frame and the network shrank their flow.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 import torch
 import torch.nn.functional as F
 from torch import nn
@@ -32,6 +36,7 @@ class NetworkSpec:
     width: int = 32  # channels after the first conv; the trunk doubles it per stride
     flow_scale: float = 4.0  # px per unit of head output; folded into the heads at export
     input_scale: float = 1.0 / 255.0  # raw 0-255 -> 0-1; folded into conv1 at export
+    prefilter_sigma_px: float = 0.0  # fixed Gaussian low-pass of the input frames, sigma px (0 = none; see Prefilter)
 
 
 def _conv(cin: int, cout: int, k: int, stride: int = 1) -> nn.Conv2d:
@@ -62,6 +67,42 @@ class UpConv(nn.Module):
         return F.relu(self.shuffle(self.conv(x)))
 
 
+def gaussian_taps(sigma_px: float) -> np.ndarray:
+    """Normalised 1-D Gaussian taps of radius ceil(2 sigma) px (at least 1): 5 taps at sigma 1."""
+    r = max(1, int(np.ceil(2.0 * sigma_px)))
+    x = np.arange(-r, r + 1, dtype=np.float64)
+    g = np.exp(-x * x / (2.0 * sigma_px * sigma_px))
+    return (g / g.sum()).astype(np.float32)
+
+
+class Prefilter(nn.Module):
+    """Fixed Gaussian low-pass of the 6 input channels (depthwise conv, edge-replicated borders, not trained).
+
+    Why: the training frames (magnified photo crops, compressed video, rendered scenes) are all smoother than a
+    real camera's: the Laplacian/gradient ratio is 0.12-0.18 there against 0.23-0.26 on flow-dev's FlyingChairs,
+    Middlebury and Yosemite frames, and the network shrinks real-image flow by sharpness: on Yosemite's slow
+    pixels it returned 0.49 of the motion, 0.90 once both frames were blurred with sigma 1.5 px and 0.29 once
+    sharpened (results/train/prefilter_probe.py, 922k samples). A fixed low-pass in front makes every input as
+    smooth as the training frames, whatever the camera's optics and sharpening; measured on the same weights
+    (fp32 full, sigma 1 px, edge-replicated): dev Middlebury 2.29 -> 1.64 px, Yosemite 1.08 -> 0.87,
+    FlyingChairs 3.41 -> 3.33, held-out parallax 1.137 -> 1.147. Edge replication rather than zero padding: a
+    zero border is a dark static frame edge in both images (FlyingChairs 3.40 with it). The weights are a
+    non-persistent buffer, rebuilt from the spec, so checkpoints without a prefilter load unchanged.
+    """
+
+    def __init__(self, sigma_px: float, channels: int = 6) -> None:
+        super().__init__()
+        g = torch.from_numpy(gaussian_taps(sigma_px))
+        self.radius = (g.numel() - 1) // 2
+        self.register_buffer("weight", torch.outer(g, g)[None, None].repeat(channels, 1, 1, 1), persistent=False)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        r = self.radius  # replicate padding as slices + concatenation: a plain ONNX graph, like the TFLite one
+        x = torch.cat([x[..., :1]] * r + [x] + [x[..., -1:]] * r, dim=3)
+        x = torch.cat([x[..., :1, :]] * r + [x] + [x[..., -1:, :]] * r, dim=2)
+        return F.conv2d(x, self.weight.to(x.dtype), groups=x.shape[1])
+
+
 class EdgeFlowNet(nn.Module):
     """(B,6,H,W) raw 0-255 BGR pair, H,W % 16 == 0 -> list of 3 (B,4,h,w) [flow x, flow y, unc x, unc y] in px.
 
@@ -88,6 +129,7 @@ class EdgeFlowNet(nn.Module):
         self.head2 = _conv(c, 4, 3)
         self.head3 = _conv(c, 16, 3)  # /2 -> 4 ch at /1 through DepthToSpace: the scale-3 increment
         self.head3_up = _bilinear_subpixel_conv(4)  # fixed: bilinear x2 of scale 2 as 16 phase channels at /2
+        self.prefilter = Prefilter(spec.prefilter_sigma_px) if spec.prefilter_sigma_px > 0 else None
         self._init_weights()
 
     def _init_weights(self) -> None:
@@ -105,11 +147,14 @@ class EdgeFlowNet(nn.Module):
             with torch.no_grad():
                 head.weight.mul_(0.1)
 
+    def enc1_input(self, x: torch.Tensor) -> torch.Tensor:
+        """What enc1 sees of raw (B,6,H,W) frames: the input scale, then the prefilter when there is one."""
+        if self.spec.input_scale != 1.0:  # Python-level: an exported net with folded scales traces no multiply
+            x = x * self.spec.input_scale
+        return self.prefilter(x) if self.prefilter is not None else x
+
     def forward(self, x: torch.Tensor) -> list[torch.Tensor]:
-        s = self.spec
-        if s.input_scale != 1.0:  # Python-level: an exported net with folded scales traces no multiply
-            x = x * s.input_scale
-        x = F.relu(self.enc1(x))
+        x = F.relu(self.enc1(self.enc1_input(x)))
         x = F.relu(self.enc2(x))
         x = self.res2(x)
         x = self.res3(F.relu(self.enc3(x)))
@@ -169,7 +214,8 @@ class ExportWrapper(nn.Module):
             for head in (self.net.head1, self.net.head2, self.net.head3):
                 head.weight.mul_(s.flow_scale)
                 head.bias.mul_(s.flow_scale)
-        self.net.spec = NetworkSpec(width=s.width, flow_scale=1.0, input_scale=1.0)
+        self.net.spec = NetworkSpec(width=s.width, flow_scale=1.0, input_scale=1.0,
+                                    prefilter_sigma_px=s.prefilter_sigma_px)
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return self.net(x)[-1]
