@@ -12,6 +12,7 @@ torch = pytest.importorskip("torch", reason="the network needs the [train] extra
 pytest.importorskip("onnx", reason="export needs onnx")
 
 from efn_pilot.model import export  # noqa: E402
+from efn_pilot.model.quantize import PREFILTER_PREFIX, calibration_frames, quantize_int8  # noqa: E402
 from efn_pilot.model.network import EdgeFlowNet, NetworkSpec, Prefilter, count_parameters, gaussian_taps  # noqa: E402
 from efn_pilot.model.train import TrainConfig, load_network, save_checkpoint  # noqa: E402
 
@@ -69,7 +70,7 @@ def test_onnx_and_tflite_graphs_carry_the_prefilter(tmp_path: Path) -> None:
     assert export.verify_fp32(net, fp32, x) < 1e-3
     assert export.verify_fp32(_net(0.0), fp32, x) > 1e-2  # the graph is not the unfiltered net
     w = export.weights_nhwc(net)
-    assert w["prefilter.weight"].shape == (6, 1, 5, 5)
+    assert w["prefilter.taps"].shape == (5,)
     pytest.importorskip("tensorflow", reason="TFLite export needs tensorflow-cpu (export-time tool only)")
     from efn_pilot.model.tflite_export import build_keras
 
@@ -84,3 +85,25 @@ def test_the_card_states_the_prefilter_of_the_exported_model() -> None:
 
     assert "sigma 1 px" in card_dict({"prefilter_sigma_px": 1.0}, {})["input"]["prefilter"]
     assert card_dict({}, {})["input"]["prefilter"].startswith("none")
+
+
+def test_the_int8_onnx_keeps_the_prefilter_in_fp32_and_tracks_the_fp32_graph(tmp_path: Path) -> None:
+    """Quantised, onnxruntime's 6-channel int8 depthwise kernels made the prefilter ~3x slower than in fp32."""
+    import onnx
+
+    net = _net(1.0)
+    fp32 = export.export_onnx(net, tmp_path / "fp32.onnx")
+    int8 = quantize_int8(fp32, tmp_path / "int8.onnx", calibration_frames(2, 7, (64, 96)), flow_tail="float")
+    graph = onnx.load(str(int8)).graph
+    pre = [n for n in graph.node if n.name.startswith(PREFILTER_PREFIX)
+           and n.op_type not in ("QuantizeLinear", "DequantizeLinear")]
+    assert sorted({n.op_type for n in pre}) == ["Concat", "Conv", "Slice"]
+    assert [n.op_type for n in pre].count("Conv") == 2
+    fed_by_dq = {o for n in graph.node if n.op_type == "DequantizeLinear" for o in n.output}
+    assert not any(i in fed_by_dq for n in pre for i in n.input)  # float input, float weights
+    enc1 = next(n for n in graph.node if n.name == "/net/enc1/Conv")
+    assert all(i in fed_by_dq for i in enc1.input[:2])  # quantised from the first conv on
+    x = np.random.default_rng(4).uniform(0, 255, (1, 6, 64, 96)).astype(np.float32)
+    ref = export.run_onnx(export.ort_session(fp32), x)
+    got = export.run_onnx(export.ort_session(int8), x)
+    assert np.abs(got - ref)[:, :2].mean() < 0.2 * np.abs(ref[:, :2]).mean()

@@ -140,8 +140,8 @@ def weights_nhwc(net: EdgeFlowNet) -> dict[str, np.ndarray]:
     """State dict of the folded ExportWrapper as numpy arrays (for the TFLite builder, which has no torch)."""
     wrapper = ExportWrapper(net)
     out = {k.removeprefix("net."): v.detach().float().numpy() for k, v in wrapper.state_dict().items()}
-    if wrapper.net.prefilter is not None:  # a non-persistent buffer: not in the state dict
-        out["prefilter.weight"] = wrapper.net.prefilter.weight.detach().float().numpy()
+    if wrapper.net.prefilter is not None:  # non-persistent buffers: not in the state dict
+        out["prefilter.taps"] = wrapper.net.prefilter.weight_x.detach().float().numpy()[0, 0, 0]
     return out
 
 

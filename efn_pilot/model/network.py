@@ -76,7 +76,8 @@ def gaussian_taps(sigma_px: float) -> np.ndarray:
 
 
 class Prefilter(nn.Module):
-    """Fixed Gaussian low-pass of the 6 input channels (depthwise conv, edge-replicated borders, not trained).
+    """Fixed Gaussian low-pass of the 6 input channels (separable depthwise conv, edge-replicated borders, not
+    trained; the ONNX int8 export keeps it fp32: quantize.PREFILTER_PREFIX).
 
     Why: the training frames (magnified photo crops, compressed video, rendered scenes) are all smoother than a
     real camera's: the Laplacian/gradient ratio is 0.12-0.18 there against 0.23-0.26 on flow-dev's FlyingChairs,
@@ -94,13 +95,16 @@ class Prefilter(nn.Module):
         super().__init__()
         g = torch.from_numpy(gaussian_taps(sigma_px))
         self.radius = (g.numel() - 1) // 2
-        self.register_buffer("weight", torch.outer(g, g)[None, None].repeat(channels, 1, 1, 1), persistent=False)
+        # separable: a 1xk then a kx1 pass (2k taps instead of k*k; the same Gaussian)
+        self.register_buffer("weight_x", g[None, None, None, :].repeat(channels, 1, 1, 1), persistent=False)
+        self.register_buffer("weight_y", g[None, None, :, None].repeat(channels, 1, 1, 1), persistent=False)
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         r = self.radius  # replicate padding as slices + concatenation: a plain ONNX graph, like the TFLite one
         x = torch.cat([x[..., :1]] * r + [x] + [x[..., -1:]] * r, dim=3)
         x = torch.cat([x[..., :1, :]] * r + [x] + [x[..., -1:, :]] * r, dim=2)
-        return F.conv2d(x, self.weight.to(x.dtype), groups=x.shape[1])
+        x = F.conv2d(x, self.weight_x.to(x.dtype), groups=x.shape[1])
+        return F.conv2d(x, self.weight_y.to(x.dtype), groups=x.shape[1])
 
 
 class EdgeFlowNet(nn.Module):

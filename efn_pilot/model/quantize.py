@@ -56,6 +56,10 @@ FLOW_TAILS = ("float", "int8")
 # head1 conv int8, 0.189. "int8": the all-integer graph of earlier exports (and of the TFLite file, which the
 # EdgeTPU needs whole-integer).
 FLOW_TAIL_PRODUCERS = ("/net/head1/Conv", "/net/Resize", "/net/Add", "/net/head3_up/Conv", "/net/Add_1")
+# network.Prefilter's nodes (edge slices, concatenations, two 6-channel depthwise convs on the full-resolution
+# input) stay fp32: quantised, onnxruntime's 6-channel int8 depthwise kernels made them ~3x slower than fp32
+# (measured alone on a 4x6x176x240 batch: 127 vs 40 ms under load), x1.093 on the whole int8 graph
+PREFILTER_PREFIX = "/net/prefilter/"
 
 
 def generator_pairs(n: int, seed: int, hw: tuple[int, int], texture_count: int = 12) -> list[FlowPair]:
@@ -218,7 +222,7 @@ def quantize_int8(fp32_path: Path, out_path: Path, frames: list[np.ndarray], met
             str(pre), str(out_path), _Reader(frames), quant_format=QuantFormat.QDQ, per_channel=True,
             activation_type=QuantType.QUInt8 if activations == "uint8" else QuantType.QInt8,
             weight_type=QuantType.QInt8, calibrate_method=_method(method), extra_options=extra,
-            nodes_to_exclude=flow_tail_nodes(pre) if flow_tail == "float" else [],
+            nodes_to_exclude=(flow_tail_nodes(pre) if flow_tail == "float" else []) + prefilter_nodes(pre),
         )
     return out_path
 
@@ -230,6 +234,13 @@ def check_flow_tail(flow_tail: str, flow_range_px: float = 0.0) -> None:
     if flow_tail == "float" and flow_range_px:
         raise ModelError("a fixed flow range applies to an int8 flow tail only (the float tail quantises no flow "
                          "tensor): use flow tail int8 with it")
+
+
+def prefilter_nodes(onnx_path: Path) -> list[str]:
+    """Names of the input prefilter's nodes (PREFILTER_PREFIX); [] for a graph without one."""
+    import onnx
+
+    return [n.name for n in onnx.load(str(onnx_path)).graph.node if n.name.startswith(PREFILTER_PREFIX)]
 
 
 def flow_tail_nodes(onnx_path: Path) -> list[str]:

@@ -78,21 +78,23 @@ def build_keras(w: dict[str, np.ndarray], shape_nhwc: tuple[int, int, int, int] 
 
     def prefilter(x):
         """network.Prefilter: edge-replicated borders as slices + concatenation (EdgeTPU ops), then the fixed
-        depthwise Gaussian."""
-        k = w["prefilter.weight"]  # torch (C,1,kh,kw)
-        r = (k.shape[-1] - 1) // 2
+        Gaussian as a 1xk and a kx1 depthwise conv."""
+        g = w["prefilter.taps"]  # (k,)
+        r, ch = (g.size - 1) // 2, x.shape[-1]
+
         def edge(t, axis: int):
             first, last = (t[:, :, :1], t[:, :, -1:]) if axis == 2 else (t[:, :1], t[:, -1:])
             return tf.concat([first] * r + [t] + [last] * r, axis)
 
         x = L.Lambda(lambda t: edge(edge(t, 2), 1), name="prefilter_pad")(x)
-        layer = L.DepthwiseConv2D(k.shape[-1], padding="valid", use_bias=False, name="prefilter")
-        y = layer(x)
-        layer.set_weights([np.ascontiguousarray(k.transpose(2, 3, 0, 1))])
-        return y
+        for name, shape in (("prefilter_x", (1, g.size)), ("prefilter_y", (g.size, 1))):
+            layer = L.DepthwiseConv2D(shape, padding="valid", use_bias=False, name=name)
+            x = layer(x)
+            layer.set_weights([np.ascontiguousarray(np.broadcast_to(g.reshape(*shape, 1, 1), (*shape, ch, 1)))])
+        return x
 
     inp = keras.Input(batch_shape=shape_nhwc, name="frames")
-    x = conv(prefilter(inp) if "prefilter.weight" in w else inp, "enc1", relu=True)
+    x = conv(prefilter(inp) if "prefilter.taps" in w else inp, "enc1", relu=True)
     x = conv(x, "enc2", relu=True)
     x = res(x, "res2")
     x = res(conv(x, "enc3", relu=True), "res3")
