@@ -102,7 +102,7 @@ def _prefilter_text(sigma_px: float) -> str:
     if sigma_px <= 0:
         return "none: the first conv sees the raw frames"
     return (f"Gaussian sigma {sigma_px:g} px on all six channels, edge-replicated borders, inside both graphs "
-            "(fixed depthwise conv before the first conv, also in training; feed unfiltered frames): training "
+            "(fixed separable depthwise conv before the first conv, also in training; feed unfiltered frames): training "
             "frames are smoother than real cameras' and the network shrank sharp real-image flow")
 
 

@@ -15,9 +15,9 @@ Deviations from the released TensorFlow layout (all recorded in models/edgeflown
 - no BatchNorm: BN ran in inference mode in the release, i.e. a fixed affine already folded into conv bias.
 - input scaling (1/255) and the head output scale are constant multiplies folded into the first conv and the
   heads at export, so the exported graph takes raw 0-255 BGR like the release.
-- with NetworkSpec.prefilter_sigma_px > 0 (the shipped model: 1 px) a fixed Gaussian low-pass of the six input
-  channels comes first (Prefilter: edge-replicated borders, depthwise 5x5, not trained), in training and in both
-  exported graphs: real cameras' frames are sharper than any training frame and the network shrank their flow.
+- with NetworkSpec.prefilter_sigma_px > 0 (training from 930k samples: 1 px) a fixed Gaussian low-pass of the six
+  input channels comes first (Prefilter: edge-replicated borders, separable depthwise, not trained), in training and
+  in both exported graphs: real cameras' frames are sharper than any training frame and the network shrank their flow.
 """
 from __future__ import annotations
 

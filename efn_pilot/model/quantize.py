@@ -58,7 +58,8 @@ FLOW_TAILS = ("float", "int8")
 FLOW_TAIL_PRODUCERS = ("/net/head1/Conv", "/net/Resize", "/net/Add", "/net/head3_up/Conv", "/net/Add_1")
 # network.Prefilter's nodes (edge slices, concatenations, two 6-channel depthwise convs on the full-resolution
 # input) stay fp32: quantised, onnxruntime's 6-channel int8 depthwise kernels made them ~3x slower than fp32
-# (measured alone on a 4x6x176x240 batch: 127 vs 40 ms under load), x1.093 on the whole int8 graph
+# (measured alone on a 4x6x176x240 batch: 127 vs 40 ms under load); on the whole int8 graph the int8 5x5 version
+# cost x1.136 and this fp32 separable one x0.997 (results/candidates/step-117000/timing-ab.txt)
 PREFILTER_PREFIX = "/net/prefilter/"
 
 

@@ -31,7 +31,7 @@ import torch.nn.functional as F
 
 from efn_pilot.flow import read_flo
 from efn_pilot.model.generator import GeneratorParams, generate_pair
-from efn_pilot.model.network import NetworkSpec, Prefilter, gaussian_taps
+from efn_pilot.model.network import Prefilter, gaussian_taps
 from efn_pilot.model.parallax_cache import _render_shard
 from efn_pilot.model.textures import TextureBank, load_photos
 from efn_pilot.model.train import load_network, pad16
@@ -74,14 +74,13 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("checkpoint")
     ap.add_argument("--data", type=Path, default=Path("../shared/data/flow-dev"))
-    ap.add_argument("--config", default="params/train.yaml")
     ap.add_argument("--report", type=Path, required=True)
     a = ap.parse_args()
     torch.set_num_threads(1)
     net, blob = load_network(a.checkpoint)
     if blob.get("spec", {}).get("prefilter_sigma_px", 0.0):
         net.prefilter = None  # measure the bare weights; the prefilter is applied here explicitly
-        net.spec = replace(net.spec, prefilter_sigma_px=0.0) if isinstance(net.spec, NetworkSpec) else net.spec
+        net.spec = replace(net.spec, prefilter_sigma_px=0.0)
     net.eval()
     report: dict = {"checkpoint": f"step-{blob.get('step')} ({blob.get('samples')} samples)"}
 
