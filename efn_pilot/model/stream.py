@@ -13,6 +13,7 @@ from torch.utils.data import IterableDataset
 from .generator import GeneratorParams, generate_pair
 from .parallax_cache import (PARALLAX_PREFIX, GlobalMotion, ParallaxCache, add_global_motion, cache_sizes,
                              load_cache, sample_parallax)
+from .sharpen import SharpenParams, sharpen_pair
 from .textures import TextureBank, load_photos
 
 
@@ -60,7 +61,8 @@ class GeneratedBatches(IterableDataset):
     video_fraction > 0 that share of the samples are real video frame pairs labelled by a teacher flow
     (video_pairs.py; valid = its forward-backward check) from the cache in video_cache_dir; one random number
     picks parallax, video or generated, drawn only when a cache is in use, so without the video cache the
-    stream is the same as before it existed.
+    stream is the same as before it existed. With sharpen_fraction > 0 that share of all pairs, whatever their
+    source, get both frames through the same random unsharp mask (sharpen.py; label unchanged).
     """
 
     def __init__(self, stages: list[Stage], batch_size: int, seed: int, start_samples: int = 0,
@@ -68,7 +70,10 @@ class GeneratedBatches(IterableDataset):
                  parallax_cache_dir: str = "", parallax_fraction: float = 0.0,
                  photo_dirs: tuple[str, ...] = (), photo_fraction: float = 0.0,
                  flat_fraction: float = 0.0, video_cache_dir: str = "", video_fraction: float = 0.0,
-                 video_motion_fraction: float = 0.0, video_motion: GlobalMotion = GlobalMotion()) -> None:
+                 video_motion_fraction: float = 0.0, video_motion: GlobalMotion = GlobalMotion(),
+                 sharpen_fraction: float = 0.0, sharpen: SharpenParams = SharpenParams()) -> None:
+        if not 0.0 <= sharpen_fraction <= 1.0:
+            raise ValueError(f"sharpen_fraction must be in [0, 1], got {sharpen_fraction}")
         if not 0.0 <= video_motion_fraction <= 1.0:
             raise ValueError(f"video_motion_fraction must be in [0, 1], got {video_motion_fraction}")
         if not 0.0 <= flat_fraction <= 1.0:
@@ -97,6 +102,8 @@ class GeneratedBatches(IterableDataset):
         self.video_fraction = video_fraction
         self.video_motion_fraction = video_motion_fraction
         self.video_motion = video_motion
+        self.sharpen_fraction = sharpen_fraction
+        self.sharpen = sharpen
 
     def _load_parallax(self, announce: bool) -> ParallaxCache | None:
         """The rendered parallax cache, loaded once per worker; None (after one warning line) when there is none."""
@@ -152,6 +159,9 @@ class GeneratedBatches(IterableDataset):
         if self.base.thin_fraction and wid == 0:
             print(f"thin objects: fraction {self.base.thin_fraction} of the generated foreground objects (chair-like "
                   f"frames, branches, wires)", file=sys.stderr, flush=True)
+        if self.sharpen_fraction and wid == 0:
+            print(f"sharpened pairs: fraction {self.sharpen_fraction} of all pairs (unsharp mask, sigma "
+                  f"{self.sharpen.sigma_px} px, amount {self.sharpen.amount})", file=sys.stderr, flush=True)
         if self.flat_fraction and wid == 0:
             print(f"textureless surfaces: fraction {self.flat_fraction} of the generator's textures", file=sys.stderr,
                   flush=True)
@@ -186,6 +196,9 @@ class GeneratedBatches(IterableDataset):
                     pair = generate_pair(rng, bank, st.height, st.width, params)
                     a, b, f = random_flip(rng, pair.img1, pair.img2, pair.flow)
                     v = np.ones(f.shape[:2], np.float32)
+                # every source; drawn only when the share is on, so streams without it are unchanged
+                if self.sharpen_fraction > 0 and rng.random() < self.sharpen_fraction:
+                    a, b = sharpen_pair(rng, a, b, self.sharpen)
                 ims.append(np.concatenate([a, b], axis=2).transpose(2, 0, 1))
                 flows.append(f.transpose(2, 0, 1))
                 valids.append(v[None])

@@ -62,6 +62,7 @@ class TrainConfig:
     flat_fraction: float = 0.0
     clean_fraction: float = 0.0
     thin_fraction: float = 0.0
+    sharpen_fraction: float = 0.0
     ema_decay: float = 0.0
     label_clip_px: float = 50.0
     uncertainty_stop_grad: bool = False
@@ -90,6 +91,7 @@ class TrainConfig:
         self.flat_fraction = _share("flat_fraction", self.flat_fraction, "0 = no textureless surfaces")
         self.clean_fraction = _share("clean_fraction", self.clean_fraction, "0 = every pair degraded")
         self.thin_fraction = _share("thin_fraction", self.thin_fraction, "0 = compact silhouettes only")
+        self.sharpen_fraction = _share("sharpen_fraction", self.sharpen_fraction, "0 = frames as sourced")
         f = self.ema_decay
         if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 <= float(f) < 1.0:
             raise ValueError(f"ema_decay: {f!r} is not in [0, 1) (0 = no weight averaging)")
@@ -399,6 +401,7 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
                             flat_fraction=cfg.flat_fraction, video_cache_dir=cfg.video_cache,
                             video_fraction=cfg.video_fraction, video_motion_fraction=cfg.video_motion_fraction,
                             video_motion=GlobalMotion(max_shift_px=cfg.video_motion_max_px),
+                            sharpen_fraction=cfg.sharpen_fraction,
                             base=replace(GeneratorParams(), clean_fraction=cfg.clean_fraction,
                                          thin_fraction=cfg.thin_fraction))
     loader = torch.utils.data.DataLoader(data, batch_size=None, num_workers=cfg.workers,

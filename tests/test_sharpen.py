@@ -1,0 +1,78 @@
+"""Random unsharp masking of training pairs (sharpen_fraction): crisper frames, the same motion, off = unchanged."""
+from __future__ import annotations
+
+import cv2
+import numpy as np
+import pytest
+import torch
+
+from efn_pilot.model.sharpen import SharpenParams, sharpen_pair, unsharp
+from efn_pilot.model.stream import GeneratedBatches, Stage
+from efn_pilot.model.train import TrainConfig
+
+
+def _sharpness(img: np.ndarray) -> float:
+    g = cv2.cvtColor(img, cv2.COLOR_BGR2GRAY).astype(np.float32)
+    lap = np.abs(cv2.Laplacian(g, cv2.CV_32F, ksize=1)).mean()
+    grad = np.abs(cv2.Sobel(g, cv2.CV_32F, 1, 0)).mean() + np.abs(cv2.Sobel(g, cv2.CV_32F, 0, 1)).mean()
+    return float(lap / grad)
+
+
+def _smooth_texture(seed: int, h: int = 96, w: int = 128) -> np.ndarray:
+    noise = np.random.default_rng(seed).integers(0, 256, (h, w, 3)).astype(np.uint8)
+    blur = cv2.GaussianBlur(noise, (0, 0), 1.2).astype(np.float32)
+    return np.clip((blur - blur.mean()) * 4 + 128, 0, 255).astype(np.uint8)  # smooth but full contrast
+
+
+def test_unsharp_raises_sharpness_and_keeps_dtype_and_range() -> None:
+    img = _smooth_texture(1)
+    out = unsharp(img, 1.0, 1.0)
+    assert out.dtype == np.uint8 and out.shape == img.shape
+    assert _sharpness(out) > 1.2 * _sharpness(img)
+    np.testing.assert_array_equal(unsharp(img, 1.0, 0.0), img)  # amount 0 is the identity
+
+
+def test_both_frames_get_the_same_filter_so_a_translation_stays_exact() -> None:
+    tex = _smooth_texture(2, 120, 160)
+    a, b = tex[10:90, 10:130], tex[10:90, 13:133]  # b is a shifted 3 px left: flow (-3, 0) everywhere
+    sa, sb = sharpen_pair(np.random.default_rng(4), a, b)
+    assert not np.array_equal(sa, a)
+    # away from the borders the sharpened second frame is the sharpened first one moved by the same 3 px
+    inner = (slice(8, -8), slice(8, -8))
+    np.testing.assert_array_equal(sa[inner][:, 3:], sb[inner][:, :-3])
+
+
+def test_draws_stay_in_the_configured_ranges() -> None:
+    rng = np.random.default_rng(0)
+    img = _smooth_texture(3)
+    lo = unsharp(img, 0.7, 0.3)
+    hi = unsharp(img, 1.5, 1.5)
+    for _ in range(5):
+        out, _ = sharpen_pair(rng, img, img)
+        s = _sharpness(out)
+        assert _sharpness(lo) - 0.02 <= s <= _sharpness(hi) + 0.02
+    with pytest.raises(ValueError, match="sigma_px"):
+        SharpenParams(sigma_px=(0.0, 1.0))
+    with pytest.raises(ValueError, match="amount"):
+        SharpenParams(amount=(1.0, 0.5))
+
+
+def test_stream_sharpens_only_when_on_and_off_leaves_it_unchanged() -> None:
+    stages = [Stage(10**9, 48, 64, 5.0, 3.0)]
+    plain = next(iter(GeneratedBatches(stages, 4, seed=1, texture_count=4)))
+    off = next(iter(GeneratedBatches(stages, 4, seed=1, texture_count=4, sharpen_fraction=0.0)))
+    assert all(torch.equal(p, q) for p, q in zip(plain, off))
+    on = next(iter(GeneratedBatches(stages, 4, seed=1, texture_count=4, sharpen_fraction=1.0)))
+    # the first pair is generated before any sharpen draw: the same label, crisper frames
+    assert torch.equal(plain[1][0], on[1][0])
+    first = [x[0, :3].permute(1, 2, 0).numpy().astype(np.uint8) for x in (plain[0], on[0])]
+    assert _sharpness(first[1]) > _sharpness(first[0])
+    with pytest.raises(ValueError, match="sharpen_fraction"):
+        GeneratedBatches(stages, 4, seed=1, sharpen_fraction=1.5)
+
+
+def test_sharpen_fraction_is_a_checked_training_key() -> None:
+    assert TrainConfig().sharpen_fraction == 0.0
+    assert TrainConfig(sharpen_fraction=0.5).sharpen_fraction == 0.5
+    with pytest.raises(ValueError, match=r"sharpen_fraction: 2\.0 is not a share in \[0, 1\]"):
+        TrainConfig(sharpen_fraction=2.0)
