@@ -6,16 +6,9 @@ import numpy as np
 import pytest
 import torch
 
-from efn_pilot.model.sharpen import SharpenParams, sharpen_pair, unsharp
+from efn_pilot.model.sharpen import SharpenParams, sharpen_pair, sharpness, unsharp
 from efn_pilot.model.stream import GeneratedBatches, Stage
 from efn_pilot.model.train import TrainConfig
-
-
-def _sharpness(img: np.ndarray) -> float:
-    g = cv2.cvtColor(img, cv2.COLOR_BGR2GRAY).astype(np.float32)
-    lap = np.abs(cv2.Laplacian(g, cv2.CV_32F, ksize=1)).mean()
-    grad = np.abs(cv2.Sobel(g, cv2.CV_32F, 1, 0)).mean() + np.abs(cv2.Sobel(g, cv2.CV_32F, 0, 1)).mean()
-    return float(lap / grad)
 
 
 def _smooth_texture(seed: int, h: int = 96, w: int = 128) -> np.ndarray:
@@ -28,7 +21,7 @@ def test_unsharp_raises_sharpness_and_keeps_dtype_and_range() -> None:
     img = _smooth_texture(1)
     out = unsharp(img, 1.0, 1.0)
     assert out.dtype == np.uint8 and out.shape == img.shape
-    assert _sharpness(out) > 1.2 * _sharpness(img)
+    assert sharpness(out) > 1.2 * sharpness(img)
     np.testing.assert_array_equal(unsharp(img, 1.0, 0.0), img)  # amount 0 is the identity
 
 
@@ -49,8 +42,8 @@ def test_draws_stay_in_the_configured_ranges() -> None:
     hi = unsharp(img, 1.5, 1.5)
     for _ in range(5):
         out, _ = sharpen_pair(rng, img, img)
-        s = _sharpness(out)
-        assert _sharpness(lo) - 0.02 <= s <= _sharpness(hi) + 0.02
+        s = sharpness(out)
+        assert sharpness(lo) - 0.02 <= s <= sharpness(hi) + 0.02
     with pytest.raises(ValueError, match="sigma_px"):
         SharpenParams(sigma_px=(0.0, 1.0))
     with pytest.raises(ValueError, match="amount"):
@@ -66,7 +59,7 @@ def test_stream_sharpens_only_when_on_and_off_leaves_it_unchanged() -> None:
     # the first pair is generated before any sharpen draw: the same label, crisper frames
     assert torch.equal(plain[1][0], on[1][0])
     first = [x[0, :3].permute(1, 2, 0).numpy().astype(np.uint8) for x in (plain[0], on[0])]
-    assert _sharpness(first[1]) > _sharpness(first[0])
+    assert sharpness(first[1]) > sharpness(first[0])
     with pytest.raises(ValueError, match="sharpen_fraction"):
         GeneratedBatches(stages, 4, seed=1, sharpen_fraction=1.5)
 

@@ -33,6 +33,15 @@ class SharpenParams:
             raise ValueError(f"sharpen amount: {self.amount} is not a range within [0, 4]")
 
 
+def sharpness(img: np.ndarray) -> float:
+    """mean |Laplacian| / mean |Sobel gradient| of the grey image (BGR or grey uint8): high for fine, crisp
+    texture, independent of contrast. The measure behind the numbers in this module's docstring."""
+    g = (cv2.cvtColor(img, cv2.COLOR_BGR2GRAY) if img.ndim == 3 else img).astype(np.float32)
+    lap = np.abs(cv2.Laplacian(g, cv2.CV_32F, ksize=1)).mean()
+    grad = np.abs(cv2.Sobel(g, cv2.CV_32F, 1, 0)).mean() + np.abs(cv2.Sobel(g, cv2.CV_32F, 0, 1)).mean()
+    return float(lap / (grad + 1e-6))
+
+
 def unsharp(img: np.ndarray, sigma_px: float, amount: float) -> np.ndarray:
     """img + amount * (img - blur), clipped to 0-255, in img's dtype (edges replicated like the prefilter)."""
     f = img.astype(np.float32)

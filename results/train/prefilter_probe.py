@@ -33,19 +33,12 @@ from efn_pilot.flow import read_flo
 from efn_pilot.model.generator import GeneratorParams, generate_pair
 from efn_pilot.model.network import Prefilter, gaussian_taps
 from efn_pilot.model.parallax_cache import _render_shard
+from efn_pilot.model.sharpen import sharpness
 from efn_pilot.model.textures import TextureBank, load_photos
 from efn_pilot.model.train import load_network, pad16
 
 sys.path.insert(0, str(Path(__file__).parent))
 from shrinkage_probe import domains  # noqa: E402
-
-
-def sharpness(img: np.ndarray) -> float:
-    """mean |Laplacian| / mean |gradient| of the grey image: high for fine, crisp texture, scale-free in contrast."""
-    g = cv2.cvtColor(img, cv2.COLOR_BGR2GRAY).astype(np.float32)
-    lap = np.abs(cv2.Laplacian(g, cv2.CV_32F, ksize=1)).mean()
-    grad = np.abs(cv2.Sobel(g, cv2.CV_32F, 1, 0)).mean() + np.abs(cv2.Sobel(g, cv2.CV_32F, 0, 1)).mean()
-    return float(lap / (grad + 1e-6))
 
 
 def predict(net, a: np.ndarray, b: np.ndarray, prefilter: str = "none", sigma: float = 1.0) -> np.ndarray:
