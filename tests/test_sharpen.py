@@ -38,12 +38,12 @@ def test_both_frames_get_the_same_filter_so_a_translation_stays_exact() -> None:
 def test_draws_stay_in_the_configured_ranges() -> None:
     rng = np.random.default_rng(0)
     img = _smooth_texture(3)
-    lo = unsharp(img, 0.7, 0.3)
-    hi = unsharp(img, 1.5, 1.5)
-    for _ in range(5):
-        out, _ = sharpen_pair(rng, img, img)
-        s = sharpness(out)
-        assert sharpness(lo) - 0.02 <= s <= sharpness(hi) + 0.02
+    fixed = SharpenParams(sigma_px=(1.0, 1.0), amount=(0.8, 0.8))
+    np.testing.assert_array_equal(sharpen_pair(rng, img, img, fixed)[0], unsharp(img, 1.0, 0.8))
+    base, cap = sharpness(img), max(sharpness(unsharp(img, s, 2.5)) for s in (0.7, 1.0, 1.5))
+    for _ in range(5):  # the defaults: every draw crisper than the source, none past the strongest corner
+        s = sharpness(sharpen_pair(rng, img, img)[0])
+        assert base < s <= cap + 0.02
     with pytest.raises(ValueError, match="sigma_px"):
         SharpenParams(sigma_px=(0.0, 1.0))
     with pytest.raises(ValueError, match="amount"):

@@ -58,7 +58,7 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (930_000, "the fixed input low-pass (network.Prefilter, sigma 1 px) in front of the network in training too: "
               "the weights before it were trained on unfiltered frames"),
     (960_000, "half of all training pairs sharpened: both frames through the same random unsharp mask (sigma "
-              "0.7-1.5 px, amount 0.3-1.5; sharpen_fraction 0.5): the training frames were smoother than real "
+              "0.7-1.5 px, amount 0.5-2.5; sharpen_fraction 0.5): the training frames were smoother than real "
               "cameras' (Laplacian/gradient 0.12-0.19 against 0.23-0.26 on flow-dev)"),
 )
 

@@ -22,7 +22,7 @@ class SharpenParams:
     """Ranges of the unsharp mask img + amount * (img - GaussianBlur(img, sigma)), drawn uniformly per pair."""
 
     sigma_px: tuple[float, float] = (0.7, 1.5)  # blur radius of the mask, px
-    amount: tuple[float, float] = (0.3, 1.5)  # gain of the detail added back (0 = unchanged)
+    amount: tuple[float, float] = (0.5, 2.5)  # gain of the detail added back (0 = unchanged)
 
     def __post_init__(self) -> None:
         lo, hi = self.sigma_px
