@@ -5,8 +5,12 @@ These pairs are held out (seed 999, never used by the training cache or the expo
 one 176x240 chunk, the operating point's chunk size. Measured this way in session 14: the percentile-99.99 int8
 file at step 111250 was +18% over its fp32 (1.254 vs 1.064 px) while flow-dev showed +0.4%.
 
+With --upscale K the pairs are rendered at 1/K of that size and resized up to it (bilinear; flow scaled by K,
+nearest): the sim's 240x176 camera reaches the daemon's 480x352 work size this way, so its frames are smoother
+than any native render.
+
 Usage, from the repository root (~1 min per file, 1 thread):
-    python results/eval/parallax_probe.py --report OUT.json MODEL.onnx|MODEL.tflite [...]
+    python results/eval/parallax_probe.py --report OUT.json [--upscale 2] MODEL.onnx|MODEL.tflite [...]
 """
 from __future__ import annotations
 
@@ -14,6 +18,7 @@ import argparse
 import json
 from pathlib import Path
 
+import cv2
 import numpy as np
 
 from efn_pilot.model.export import ort_session, run_onnx
@@ -33,14 +38,25 @@ def main() -> int:
     ap.add_argument("models", nargs="+", type=Path)
     ap.add_argument("--pairs", type=int, default=60)
     ap.add_argument("--seed", type=int, default=999)
+    ap.add_argument("--upscale", type=float, default=1.0, help="render at 1/K size and resize up (1-4)")
     ap.add_argument("--report", type=Path, required=True)
     a = ap.parse_args()
+    if not 1.0 <= a.upscale <= 4.0:
+        ap.error(f"--upscale {a.upscale}: must be in [1, 4]")
     n = a.pairs - a.pairs % 4  # the TFLite file takes batches of 4
-    sh = _render_shard(a.seed, 0, n, 176, 240, 24, 512, lambda: None)
+    k = a.upscale
+    sh = _render_shard(a.seed, 0, n, round(176 / k), round(240 / k), 24, 512, lambda: None)
+    if k != 1.0:
+        up = lambda im, how: cv2.resize(im, (240, 176), interpolation=how)  # noqa: E731
+        sh = {"img1": np.stack([up(im, cv2.INTER_LINEAR) for im in sh["img1"]]),
+              "img2": np.stack([up(im, cv2.INTER_LINEAR) for im in sh["img2"]]),
+              "flow": np.stack([up(f.astype(np.float32), cv2.INTER_NEAREST) for f in sh["flow"]])
+              * np.float32([240 / round(240 / k), 176 / round(176 / k)]),
+              "valid": np.stack([up(v.astype(np.uint8), cv2.INTER_NEAREST) > 0 for v in sh["valid"]])}
     gt, valid = sh["flow"].astype(np.float32), sh["valid"]
     speed = np.linalg.norm(gt, axis=-1)
     x = np.concatenate([sh["img1"], sh["img2"]], -1)
-    report: dict = {"pairs": n, "seed": a.seed, "size": [176, 240], "valid_share": float(valid.mean()),
+    report: dict = {"pairs": n, "seed": a.seed, "size": [176, 240], "upscale": k, "valid_share": float(valid.mean()),
                     "speed_px": {"median": float(np.median(speed[valid])), "p90": float(np.percentile(speed[valid], 90))},
                     "share": {band(lo, hi): float(((speed >= lo) & (speed < hi))[valid].mean()) for lo, hi in BANDS_PX},
                     "epe_px": {}}
