@@ -69,3 +69,19 @@ def test_sharpen_fraction_is_a_checked_training_key() -> None:
     assert TrainConfig(sharpen_fraction=0.5).sharpen_fraction == 0.5
     with pytest.raises(ValueError, match=r"sharpen_fraction: 2\.0 is not a share in \[0, 1\]"):
         TrainConfig(sharpen_fraction=2.0)
+
+
+def test_calibration_sharpens_every_other_pair_reproducibly() -> None:
+    from efn_pilot.model.quantize import calibration_frames
+
+    plain = calibration_frames(4, seed=3, hw=(64, 96), sharpen_every=0)
+    mixed = calibration_frames(4, seed=3, hw=(64, 96))
+    again = calibration_frames(4, seed=3, hw=(64, 96))
+    assert all(np.array_equal(a, b) for a, b in zip(mixed, again))  # seeded
+    as_img = lambda x, i: x[0, 3 * i:3 * i + 3].transpose(1, 2, 0).astype(np.uint8)  # noqa: E731
+    for k, (p, m) in enumerate(zip(plain, mixed)):
+        if k % 2 == 0:  # sharpened, both frames alike
+            assert sharpness(as_img(m, 0)) > sharpness(as_img(p, 0))
+            assert sharpness(as_img(m, 1)) > sharpness(as_img(p, 1))
+        else:
+            np.testing.assert_array_equal(m, p)

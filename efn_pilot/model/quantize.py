@@ -29,6 +29,7 @@ import numpy as np
 
 from ..types import ModelError
 from .generator import FlowPair, generate_pair
+from .sharpen import sharpen_pair
 from .textures import TextureBank
 
 INPUT_NAME = "frames"
@@ -105,11 +106,24 @@ def video_pairs(n: int, hw: tuple[int, int], video_dir: Path = VIDEO_DIR, stride
     return out
 
 
-def calibration_frames(n: int, seed: int, hw: tuple[int, int] = (176, 240)) -> list[np.ndarray]:
-    """n (1,6,H,W) float32 0-255 calibration inputs: 3/4 generator pairs, 1/4 video pairs (if present)."""
+def calibration_frames(n: int, seed: int, hw: tuple[int, int] = (176, 240),
+                       sharpen_every: int = 2) -> list[np.ndarray]:
+    """n (1,6,H,W) float32 0-255 calibration inputs: 3/4 generator pairs, 1/4 video pairs (if present).
+
+    Every sharpen_every-th pair (0 = none) goes through a random unsharp mask (sharpen.py, seeded), as in
+    training: generated and video frames are smoother than real cameras' (Laplacian/gradient 0.12-0.19 vs
+    0.23-0.26 on flow-dev), and the activation ranges must cover crisp frames too. Measured on dev (int8 2x2,
+    FlyingChairs / Middlebury / Yosemite px, session 16): step 117000 3.610 / 1.878 / 0.913 -> 3.625 / 1.863 /
+    0.866 (fp32 3.624 / 1.742 / 0.883); step 121500, trained on sharpened pairs, 3.660 / 1.923 / 0.979 ->
+    3.670 / 1.952 / 0.899 (fp32 3.656 / 1.766 / 0.846)."""
     vids = video_pairs(n // 4, hw)
     gens = generator_pairs(n - len(vids), seed, hw)
     stacks = [np.concatenate([p.img1, p.img2], 2) for p in gens] + vids
+    if sharpen_every:
+        rng = np.random.default_rng([seed, 2027])
+        for i in range(0, len(stacks), sharpen_every):
+            a, b = sharpen_pair(rng, stacks[i][..., :3], stacks[i][..., 3:])
+            stacks[i] = np.concatenate([a, b], 2)
     return [s.transpose(2, 0, 1)[None].astype(np.float32) for s in stacks]
 
 
