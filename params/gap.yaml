@@ -7,4 +7,4 @@ perception:
   work_height: 288  # px, 0-4096: 2 x (176 - 32)
 gap:
   gap_flow_ratio: 0.8  # -, 0.05-0.95: gap core below this x the wall's flow; the network blurs the gap (median ratio there 0.81 vs 0.57 with DIS), 0.8 separates it from the wall (seeds 1-8, 896 frames: 86% of frames find the true gap, 3% a wrong region)
-  gap_extent_ratio: 0.85  # -, 0.05-0.99: gap extent (hysteresis) around a core
+  gap_extent_ratio: 0.84  # -, 0.05-0.99: gap extent (hysteresis) around a core. 0.84 from session 16 (was 0.85): re-scored on seeds 1-8 it gave both the step-47500 and the step-117000 networks more hits and fewer false regions (hit/false 0.55/0.31 -> 0.58/0.25 and 0.42/0.25 -> 0.45/0.17; results/sim/gap-thresholds-s16.txt); closed loop on seeds 101-150 with the step-117000 network: 45/50
