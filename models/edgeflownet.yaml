@@ -1,6 +1,6 @@
 # EdgeFlowNet model card, written by efn_pilot/model/card.py (do not edit by hand)
 name: EdgeFlowNet (efn-pilot int8 layout)
-written: '2026-12-14'
+written: '2026-12-20'
 files:
   fp32_onnx: models/edgeflownet-fp32.onnx
   int8_onnx: models/edgeflownet-int8.onnx
@@ -10,6 +10,9 @@ input:
   onnx: frames float32 (B,6,H,W), dynamic B/H/W, H and W multiples of 16
   tflite: frames uint8 (4,176,240,6) NHWC, scale 1.0 zero point 0 (raw pixels, exact)
   channels: '[frame1 B,G,R, frame2 B,G,R] raw 0-255 (OpenCV BGR order, no normalisation)'
+  prefilter: 'Gaussian sigma 1 px on all six channels, edge-replicated borders, inside both graphs (fixed separable
+    depthwise conv before the first conv, also in training; feed unfiltered frames): training frames are smoother
+    than real cameras'' and the network shrank sharp real-image flow'
 output:
   onnx: flow_unc float32 (B,4,H,W) = [flow x px, flow y px, S_x, S_y] from frame1 to frame2
   tflite: 'int8 (4,176,240,4) NHWC, dequantise with the output tensor''s scale/zero point; plus int8 (4,44,60,4):
@@ -26,11 +29,28 @@ quantisation:
   onnx_int8: onnxruntime quantize_static, QDQ, per-channel symmetric int8 weights, asymmetric uint8 activations
     (uint8 = U8S8, ~3x faster than S8S8 in onnxruntime on x86); quant_pre_process(skip_symbolic_shape=True); every
     ReLU moved before its DepthToSpace (exact) so it fuses with the Conv
+  onnx_flow_tail: 'float: the coarse flow head (head1), both upsamplings and both adds stay fp32 in the QDQ file
+    (4-16 channel tensors, under 1% of the multiply-adds); 8-bit flow tensors over the calibrated +-35 px have 0.27
+    px steps and the chain rounded to them five times (int8-vs-fp32 flow on held-out video pairs 0.225 -> 0.161
+    px, measured at step 111000). The TFLite file stays all-integer for the EdgeTPU'
   calibration:
     method: percentile
     frames: 64
-    data: seeded procedural FlyingChairs-style pairs + consecutive frames of the shared videos; method chosen by
-      EPE on held-out generated pairs (scores under measured.int8)
+    data: 'seeded procedural FlyingChairs-style pairs + consecutive frames of the shared videos, every other pair
+      through a random unsharp mask as in training (real cameras are crisper: int8 2x2 dev Yosemite 0.913 -> 0.866
+      px at step 117000); method chosen by its worst int8/fp32 EPE ratio over held-out generated pairs and rendered
+      3D parallax pairs (the sim domain), near-ties by int8-vs-fp32 deviation on held-out video pairs (scores under
+      measured.int8)'
+  equalisation:
+    layers: enc1 -> enc2
+    alpha: 1.0
+    scale_min: 1.0
+    scale_max: 7.845970630645752
+    channels: 32
+    fp32_max_abs_change_px: 3.147125244140625e-05
+    why: 'before both int8 exports, enc1''s output channels are scaled to a common range on the calibration frames
+      and enc2''s input channels inversely (the same fp32 function, ReLU is positively homogeneous): int8 then keeps
+      the small channels'' resolution (efn_pilot/model/equalize.py)'
   tflite: TFLiteConverter full-integer (TFLITE_BUILTINS_INT8) from a Keras NHWC rebuild of the same weights, representative
     dataset from the same calibration frames
 edgetpu:
@@ -56,11 +76,15 @@ network_deviations:
 - 'no BatchNorm: BN ran in inference mode in the release, i.e. a fixed affine already folded into conv bias.'
 - input scaling (1/255) and the head output scale are constant multiplies folded into the first conv and the heads
   at export, so the exported graph takes raw 0-255 BGR like the release.
+- 'with NetworkSpec.prefilter_sigma_px > 0 (training from 930k samples: 1 px) a fixed Gaussian low-pass of the six
+  input channels comes first (Prefilter: edge-replicated borders, separable depthwise, not trained), in training
+  and in both exported graphs: real cameras'' frames are sharper than any training frame and the network shrank
+  their flow.'
 training:
   command: efn-pilot train --config params/train.yaml
-  checkpoint: runs/best-47500-fp16.pt
-  step: 47500
-  samples: 380000
+  checkpoint: models/shipped-fp16.pt
+  step: 117000
+  samples: 936000
   params: 3765816
   width: 32
   data:
@@ -76,203 +100,259 @@ training:
   - 'from 330k samples: 8% of the generator''s textures are textureless surfaces (flat_fraction 0.08)'
   - 'from 334k samples: the weights are an exponential average of the trained ones (ema_decay 0.999): that average
     is evaluated, kept as best and shipped'
+  - 'from 462k samples: lr 1e-4 again (the average filters the step-to-step noise)'
+  - 'from 464k samples: a large-motion tail: 10% of layers translate uniformly between their cap and 90 px; labels
+    clamped at 120 px (was 50)'
+  - 'from 660k samples: fp32 forward on CPUs without native bf16 (bf16: auto; emulated bf16 was 10x slower there)'
+  - 'from 670k samples: lr 3e-5 (at 1e-4 the dev EPE had been flat for the last 8k samples)'
+  - 'from 686k samples: 192x256 crops instead of 256x320, same motions (the network''s input is 176x240; 1.6x the
+    samples per CPU hour)'
+  - 'from 742k samples: half of the generated pairs clean: no blur, noise or brightness/contrast change (the degraded
+    pairs were much harder than real ones: DIS medium''s median error at 10-40 px 2.5 px on them, 0.5 px on dev
+    FlyingChairs)'
+  - 'from 810k samples: lr 1e-5 instead of 3e-5 (dev EPE flat at 3e-5 for 66k samples)'
+  - 'from 816k samples: 15% of samples are real frame pairs of the two clips in shared/data/video, labelled by OpenCV
+    DIS (finer than its medium preset) forward and backward, pixels where the two disagree masked out (efn_pilot/model/video_pairs.py)'
+  - 'from 890k samples: half of those video pairs get a known random affine on top of the teacher label (up to 16
+    px, +-4 deg, +-6% zoom; video_motion_fraction 0.5): the mostly still video pairs had taught a small-flow prior
+    on real images'
+  - 'from 926k samples: a quarter of the generated foreground objects are thin structures (chair-like frames on
+    legs, branches, wires; thin_fraction 0.25): dev FlyingChairs'' error sat on chair legs and fast chairs'
+  - 'from 930k samples: the fixed input low-pass (network.Prefilter, sigma 1 px) in front of the network in training
+    too: the weights before it were trained on unfiltered frames'
 export:
-  command: efn-pilot export --checkpoint models/checkpoint-fp16.pt --out-dir models
+  command: efn-pilot export --checkpoint models/shipped-fp16.pt --out-dir models
 measured:
-  export_command: efn-pilot export --checkpoint runs/best-47500-fp16.pt --out-dir models --calib-frames 64 --report
+  export_command: efn-pilot export --checkpoint models/shipped-fp16.pt --out-dir models --calib-frames 64 --report
     results/eval/export.json --eval-report results/eval/flow-dev.json
-  fp32_onnx_vs_torch_max_abs_px: 2.6702880859375e-05
+  fp32_onnx_vs_torch_max_abs_px: 3.4332275390625e-05
   int8:
     method: percentile
     activations: uint8
+    flow_tail: float
+    flow_range_px: none (float tail)
+    flow_clip_px: null
     calib_frames: 64
     eval_pairs: 8
+    parallax_pairs: 48
+    selection: smallest worst_ratio (int8/fp32 EPE, generator and parallax pairs), ties within 0.01 by video_int8_vs_fp32_px
+    video_pairs: 22
+    tie_break: video_int8_vs_fp32_px
     scores:
       minmax:
-        epe_fp32: 2.7526400350034237
-        epe_int8: 2.7798647843301296
-        int8_vs_fp32_px: 0.21917772479355335
+        epe_fp32: 2.684655226767063
+        epe_int8: 2.6826928444206715
+        int8_vs_fp32_px: 0.17993892915546894
+        video_int8_vs_fp32_px: 0.2719089365140958
+        parallax_epe_fp32: 0.8248231696585814
+        parallax_epe_int8: 0.8315121506651243
+        worst_ratio: 1.00810959397432
       percentile:
-        epe_fp32: 2.7526400350034237
-        epe_int8: 2.7881605215370655
-        int8_vs_fp32_px: 0.1948745772242546
+        epe_fp32: 2.684655226767063
+        epe_int8: 2.691444233059883
+        int8_vs_fp32_px: 0.14852056186646223
+        video_int8_vs_fp32_px: 0.19916777532886376
+        parallax_epe_fp32: 0.8248231696585814
+        parallax_epe_int8: 0.83104642915229
+        worst_ratio: 1.0075449620265695
+      percentile-99.99:
+        epe_fp32: 2.684655226767063
+        epe_int8: 2.681794047355652
+        int8_vs_fp32_px: 0.18297690153121948
+        video_int8_vs_fp32_px: 0.18794601275162262
+        parallax_epe_fp32: 0.8248231696585814
+        parallax_epe_int8: 0.8756371705482403
+        worst_ratio: 1.0616059329549294
       entropy:
-        epe_fp32: 2.7526400350034237
-        epe_int8: 2.7798647843301296
-        int8_vs_fp32_px: 0.21917772479355335
-    size_bytes: 3846018
+        epe_fp32: 2.684655226767063
+        epe_int8: 2.6826928444206715
+        int8_vs_fp32_px: 0.17993892915546894
+        video_int8_vs_fp32_px: 0.2719089365140958
+        parallax_epe_fp32: 0.8248231696585814
+        parallax_epe_int8: 0.8315121506651243
+        worst_ratio: 1.00810959397432
+    size_bytes: 3854687
+  prefilter_sigma_px: 1.0
+  equalisation:
+    layers: enc1 -> enc2
+    alpha: 1.0
+    scale_min: 1.0
+    scale_max: 7.845970630645752
+    channels: 32
+    fp32_max_abs_change_px: 3.147125244140625e-05
   tflite:
     shape_in:
     - 4
     - 176
     - 240
     - 6
-    keras_vs_onnx_max_abs_px: 3.1948089599609375e-05
-    epe_int8: 3.0050268173217773
+    keras_vs_onnx_max_abs_px: 4.1961669921875e-05
+    epe_int8: 3.0133395195007324
     pool_factor: 4
-    pooled_vs_host_pool_max_abs_px: 0.14295387268066406
-    epe_fp32: 2.992100477218628
-    int8_vs_fp32_px: 0.23365625739097595
-    size_bytes: 3851888
+    pooled_vs_host_pool_max_abs_px: 0.1833820343017578
+    epe_fp32: 2.948617458343506
+    int8_vs_fp32_px: 0.280005544424057
+    flow_clip_px: 44.37735244631767
+    size_bytes: 3855112
   eval:
-    command: efn-pilot eval --data ../shared/data/flow-dev --report results/eval/flow-dev.json
+    command: efn-pilot eval --data ../shared/data/flow-dev --models-dir models --report results/eval/flow-dev.json
     datasets:
       FlyingChairs:
         pairs: 9
         epe:
-          fp32-full: 3.6510910987854004
-          fp32-2x2+0: 3.8688847621281943
-          fp32-2x2+16: 3.7430965767966375
-          fp32-2x2+32: 3.726746439933777
-          fp32-2x2+64: 3.65333800845676
-          int8-full: 3.716181092792087
-          int8-2x2+0: 3.9121321704652576
-          int8-2x2+16: 3.8037517733044095
-          int8-2x2+32: 3.788826028505961
-          int8-2x2+64: 3.7176806926727295
-          int8-2x2@480x352: 3.869333412912157
-          tflite-2x2@480x352: 3.84712635146247
+          fp32-full: 3.3236580822202892
+          fp32-2x2+0: 3.624204251501295
+          fp32-2x2+16: 3.5401857826444836
+          fp32-2x2+32: 3.457457012600369
+          fp32-2x2+64: 3.327932940589057
+          int8-full: 3.3407622708214655
+          int8-2x2+0: 3.624796907107035
+          int8-2x2+16: 3.5380219750934176
+          int8-2x2+32: 3.4792058865229287
+          int8-2x2+64: 3.3446141878763833
+          int8-2x2@480x352: 3.6972296237945557
+          tflite-2x2@480x352: 3.7707455688052707
           dis-fast: 4.069361527760823
           dis-medium: 3.6987739933861628
         fps:
-          fp32-full: 15.405026808377604
-          fp32-2x2+0: 15.77960384662136
-          fp32-2x2+16: 13.30228697816835
-          fp32-2x2+32: 11.039574843166669
-          fp32-2x2+64: 9.334753986083925
-          int8-full: 23.97281367806615
-          int8-2x2+0: 36.96229683771839
-          int8-2x2+16: 32.00379584798939
-          int8-2x2+32: 29.382256758906525
-          int8-2x2+64: 21.477269910611263
-          int8-2x2@480x352: 36.352100042493426
-          tflite-2x2@480x352: 39.73794959411638
-          dis-fast: 149.85951670638843
-          dis-medium: 69.51740177593898
+          fp32-full: 2.4533847633496704
+          fp32-2x2+0: 2.5502560701119377
+          fp32-2x2+16: 2.0935201484409665
+          fp32-2x2+32: 1.9047922302633826
+          fp32-2x2+64: 1.6150388657940131
+          int8-full: 2.4619555587147794
+          int8-2x2+0: 2.2854479275706807
+          int8-2x2+16: 2.238143652783786
+          int8-2x2+32: 1.8728969887418843
+          int8-2x2+64: 1.4726724267622837
+          int8-2x2@480x352: 2.7548509575181686
+          tflite-2x2@480x352: 3.703143247454029
+          dis-fast: 42.204960456637465
+          dis-medium: 14.16059840836081
         int8_vs_fp32_rel:
-          full: 0.017827545861109854
-          2x2+0: 0.011178262211478688
-          2x2+16: 0.01620455023356117
-          2x2+32: 0.016657851445693535
-          2x2+64: 0.017612026061379724
+          full: 0.005146193795527307
+          2x2+0: 0.00016352709853330267
+          2x2+16: -0.0006112129938699403
+          2x2+32: 0.006290424969362765
+          2x2+64: 0.005012495018716842
         ratio_to_dis_medium:
-          fp32-full: 0.9871084595365857
-          fp32-2x2+0: 1.0459911227466747
-          fp32-2x2+16: 1.0119830472177345
-          fp32-2x2+32: 1.0075626265886026
-          fp32-2x2+64: 0.9877159337092107
-          int8-full: 1.0047061808688635
-          int8-2x2+0: 1.057683485787616
-          int8-2x2+16: 1.0283817773418866
-          int8-2x2+32: 1.0243464551445483
-          int8-2x2+64: 1.0051116124749373
-          int8-2x2@480x352: 1.0461124199075085
-          tflite-2x2@480x352: 1.0401085219971749
+          fp32-full: 0.8985837167027171
+          fp32-2x2+0: 0.979839335407298
+          fp32-2x2+16: 0.9571241143618796
+          fp32-2x2+32: 0.9347575761002709
+          fp32-2x2+64: 0.8997394667908305
+          int8-full: 0.9032080026503745
+          int8-2x2+0: 0.9799995656908459
+          int8-2x2+16: 0.9565391076664354
+          int8-2x2+32: 0.940637598497273
+          int8-2x2+64: 0.9042494063862625
+          int8-2x2@480x352: 0.9995824644613679
+          tflite-2x2@480x352: 1.0194582246841255
           dis-fast: 1.1001919920052736
           dis-medium: 1.0
       Middlebury:
         pairs: 4
         epe:
-          fp32-full: 2.4072108566761017
-          fp32-2x2+0: 2.5388336777687073
-          fp32-2x2+16: 2.5094752311706543
-          fp32-2x2+32: 2.4726920425891876
-          fp32-2x2+64: 2.409439980983734
-          int8-full: 2.533115893602371
-          int8-2x2+0: 2.638056516647339
-          int8-2x2+16: 2.6307707130908966
-          int8-2x2+32: 2.586952656507492
-          int8-2x2+64: 2.5339626371860504
-          int8-2x2@480x352: 2.6324561536312103
-          tflite-2x2@480x352: 2.6827786564826965
+          fp32-full: 1.6595092862844467
+          fp32-2x2+0: 1.7419124096632004
+          fp32-2x2+16: 1.687345340847969
+          fp32-2x2+32: 1.6683239787817001
+          fp32-2x2+64: 1.659130945801735
+          int8-full: 1.7658003270626068
+          int8-2x2+0: 1.8634385764598846
+          int8-2x2+16: 1.802200049161911
+          int8-2x2+32: 1.7868371605873108
+          int8-2x2+64: 1.7676200568675995
+          int8-2x2@480x352: 1.8128501623868942
+          tflite-2x2@480x352: 1.9099909663200378
           dis-fast: 1.0679696425795555
           dis-medium: 0.9537476524710655
         fps:
-          fp32-full: 10.286546382364385
-          fp32-2x2+0: 10.01947011007509
-          fp32-2x2+16: 8.558839478309288
-          fp32-2x2+32: 7.817685324212257
-          fp32-2x2+64: 5.96815459853797
-          int8-full: 18.01732483848942
-          int8-2x2+0: 21.930696258381282
-          int8-2x2+16: 19.858194224224448
-          int8-2x2+32: 18.856322909055596
-          int8-2x2+64: 15.694997419877485
-          int8-2x2@480x352: 37.52522175564901
-          tflite-2x2@480x352: 42.76434956183287
-          dis-fast: 95.70515689490988
-          dis-medium: 45.265782004581546
+          fp32-full: 1.6103656940025037
+          fp32-2x2+0: 1.5445390453548757
+          fp32-2x2+16: 1.4537168602494288
+          fp32-2x2+32: 1.3188297045617734
+          fp32-2x2+64: 1.0016271209707308
+          int8-full: 1.5688008680668133
+          int8-2x2+0: 1.63845353180271
+          int8-2x2+16: 1.4202931832956858
+          int8-2x2+32: 1.3755056951230011
+          int8-2x2+64: 1.0896167048561505
+          int8-2x2@480x352: 2.6179413160185896
+          tflite-2x2@480x352: 3.19826386469903
+          dis-fast: 26.20335278370696
+          dis-medium: 10.723682915670377
         int8_vs_fp32_rel:
-          full: 0.05230328559589513
-          2x2+0: 0.03908205557042835
-          2x2+16: 0.04833499865374592
-          2x2+32: 0.046208994872916194
-          2x2+64: 0.051681161259503866
+          full: 0.06404968122603284
+          2x2+0: 0.06976594582053722
+          2x2+16: 0.06806828782080979
+          2x2+32: 0.07103727052592948
+          2x2+64: 0.0653891191291353
         ratio_to_dis_medium:
-          fp32-full: 2.523949443481467
-          fp32-2x2+0: 2.661955362291945
-          fp32-2x2+16: 2.631173166894674
-          fp32-2x2+32: 2.5926061638869444
-          fp32-2x2+64: 2.5262866700023996
-          int8-full: 2.655960292053479
-          int8-2x2+0: 2.7659900496870384
-          int8-2x2+16: 2.7583509183743002
-          int8-2x2+32: 2.712407888821487
-          int8-2x2+64: 2.656848098782529
-          int8-2x2@480x352: 2.7601180949811805
-          tflite-2x2@480x352: 2.8128810063457386
+          fp32-full: 1.7399878070313701
+          fp32-2x2+0: 1.8263871005606966
+          fp32-2x2+16: 1.7691737814255424
+          fp32-2x2+32: 1.749229971323377
+          fp32-2x2+64: 1.7395911187860764
+          int8-full: 1.8514334714089133
+          int8-2x2+0: 1.9538067240657424
+          int8-2x2+16: 1.8895984115846467
+          int8-2x2+32: 1.8734904940083397
+          int8-2x2+64: 1.853341449688365
+          int8-2x2@480x352: 1.9007650060159826
+          tflite-2x2@480x352: 2.002616689405673
           dis-fast: 1.11976122804869
           dis-medium: 1.0
       Yosemite:
         pairs: 1
         epe:
-          fp32-full: 0.7827984094619751
-          fp32-2x2+0: 0.8944892883300781
-          fp32-2x2+16: 0.8231877088546753
-          fp32-2x2+32: 0.8092138767242432
-          fp32-2x2+64: 0.7872314453125
-          int8-full: 0.7199828028678894
-          int8-2x2+0: 0.8835502862930298
-          int8-2x2+16: 0.7725722193717957
-          int8-2x2+32: 0.7383374571800232
-          int8-2x2+64: 0.7222672700881958
-          int8-2x2@480x352: 0.5302945375442505
-          tflite-2x2@480x352: 0.5031278133392334
+          fp32-full: 0.8711146712303162
+          fp32-2x2+0: 0.8828065395355225
+          fp32-2x2+16: 0.8866192698478699
+          fp32-2x2+32: 0.8696466684341431
+          fp32-2x2+64: 0.8778973817825317
+          int8-full: 0.8536366820335388
+          int8-2x2+0: 0.8662552833557129
+          int8-2x2+16: 0.8425974249839783
+          int8-2x2+32: 0.8568561673164368
+          int8-2x2+64: 0.866205632686615
+          int8-2x2@480x352: 0.5663295984268188
+          tflite-2x2@480x352: 0.5639899373054504
           dis-fast: 0.6123946309089661
           dis-medium: 0.5637086629867554
         fps:
-          fp32-full: 39.919826619506914
-          fp32-2x2+0: 34.81444059429336
-          fp32-2x2+16: 30.304764101743835
-          fp32-2x2+32: 24.684046060564437
-          fp32-2x2+64: 15.925079762010668
-          int8-full: 74.94914700481013
-          int8-2x2+0: 82.40493869173073
-          int8-2x2+16: 69.39143707861898
-          int8-2x2+32: 58.8117601493559
-          int8-2x2+64: 44.132994955532006
-          int8-2x2@480x352: 40.83563428796048
-          tflite-2x2@480x352: 64.46975655144249
-          dis-fast: 359.87028806113005
-          dis-medium: 174.20288678486432
+          fp32-full: 4.7283576274169485
+          fp32-2x2+0: 4.9226955883446815
+          fp32-2x2+16: 4.209952361837383
+          fp32-2x2+32: 2.9930041939144494
+          fp32-2x2+64: 2.2565559466040357
+          int8-full: 6.545145181675672
+          int8-2x2+0: 5.834661686439564
+          int8-2x2+16: 5.764304461786207
+          int8-2x2+32: 3.7846880664224907
+          int8-2x2+64: 2.306388126817934
+          int8-2x2@480x352: 2.686907167045294
+          tflite-2x2@480x352: 5.043104472963816
+          dis-fast: 146.56831539880096
+          dis-medium: 27.764278939573163
         int8_vs_fp32_rel:
-          full: -0.0802449338614005
-          2x2+0: -0.01222932703584451
-          2x2+16: -0.06148717836579754
-          2x2+32: -0.08758675744802213
-          2x2+64: -0.08252233267754691
+          full: -0.020063936211856422
+          2x2+0: -0.018748452167694413
+          2x2+16: -0.0496513513308199
+          2x2+32: -0.014707698634361988
+          2x2+64: -0.013317899493192667
         ratio_to_dis_medium:
-          fp32-full: 1.3886577604012578
-          fp32-2x2+0: 1.5867935816184089
-          fp32-2x2+16: 1.4603070041412802
-          fp32-2x2+32: 1.435517901102854
-          fp32-2x2+64: 1.396521815260796
-          int8-full: 1.2772250102617384
-          int8-2x2+0: 1.5673881639704184
-          int8-2x2+16: 1.3705168469088218
-          int8-2x2+32: 1.3097855428866645
-          int8-2x2+64: 1.281277577430393
-          int8-2x2@480x352: 0.9407244776664183
-          tflite-2x2@480x352: 0.8925316326938454
+          fp32-full: 1.545327805705167
+          fp32-2x2+0: 1.5660687825126869
+          fp32-2x2+16: 1.5728324364401358
+          fp32-2x2+32: 1.5427236186621738
+          fp32-2x2+64: 1.557360103588045
+          int8-full: 1.5143224471850905
+          int8-2x2+0: 1.5367074168524282
+          int8-2x2+16: 1.4947391805539372
+          int8-2x2+32: 1.5200337046027783
+          int8-2x2+64: 1.5366193382537514
+          int8-2x2@480x352: 1.0046494503493644
+          tflite-2x2@480x352: 1.0004989710770182
           dis-fast: 1.086367251594561
           dis-medium: 1.0

@@ -15,7 +15,7 @@ import yaml
 
 NETWORK_PY = Path(__file__).with_name("network.py")
 TRAIN_COMMAND = "efn-pilot train --config params/train.yaml"
-EXPORT_COMMAND = "efn-pilot export --checkpoint models/checkpoint-fp16.pt --out-dir models"
+EXPORT_COMMAND = "efn-pilot export --checkpoint models/shipped-fp16.pt --out-dir models"  # the shipped weights
 EVAL_COMMAND = "efn-pilot eval --data ../shared/data/flow-dev --report runs/eval.json"
 EDGETPU_COMMAND = "edgetpu_compiler -s -o models models/edgeflownet-int8.tflite"
 
@@ -150,7 +150,9 @@ def card_dict(measured: Mapping[str, Any], training: Mapping[str, Any]) -> dict:
             "onnx_flow_tail": _flow_tail_text(int8.get("flow_tail", "int8")),
             "calibration": {"method": int8.get("method"), "frames": int8.get("calib_frames"),
                             "data": "seeded procedural FlyingChairs-style pairs + consecutive frames of the "
-                                    "shared videos; method chosen by its worst int8/fp32 EPE ratio over held-out "
+                                    "shared videos, every other pair through a random unsharp mask as in "
+                                    "training (real cameras are crisper: int8 2x2 dev Yosemite 0.913 -> 0.866 "
+                                    "px at step 117000); method chosen by its worst int8/fp32 EPE ratio over held-out "
                                     "generated pairs and rendered 3D parallax pairs (the sim domain), near-ties "
                                     "by int8-vs-fp32 deviation on held-out video pairs (scores under "
                                     "measured.int8)"},

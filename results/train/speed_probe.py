@@ -1,6 +1,6 @@
 """EPE by ground-truth speed on generated training pairs (in distribution), for checkpoints, beside DIS medium.
 
-Why: on flow-dev the network loses to DIS medium on pixels moving 10-40 px (results/eval/flow-dev-speed-bands.json).
+Why: on flow-dev the network loses to DIS medium on pixels moving 10-40 px (`epe_by_speed` in results/eval/flow-dev.json; step 47500 at the time).
 This tells whether that is a gap between the generator and real images (then the network would be precise on its
 own training distribution) or a limit of the network and its training so far (imprecise there too).
 
