@@ -272,13 +272,15 @@ def _v4l2_opener(dev: int | str, cam: CameraParams) -> Callable[[], Capture]:
     return open_device
 
 
-def open_source(spec: str, cam: CameraParams, clock: Clock) -> FrameSource:
-    """Source spec -> FrameSource (not started). SourceError for specs that cannot work on this machine."""
+def open_source(spec: str, cam: CameraParams, clock: Clock, sim_vehicle: Any = None) -> FrameSource:
+    """Source spec -> FrameSource (not started). SourceError for specs that cannot work on this machine.
+
+    sim_vehicle: the config's QuadParams for a sim: source (None = the simulator's defaults)."""
     spec = str(spec).strip()
     if spec.startswith("sim:"):
         from .sim.source import parse_sim_source  # lazy: the runtime on a vehicle never loads the simulator
 
-        src: Any = parse_sim_source(spec, cam=cam)
+        src: Any = parse_sim_source(spec, cam=cam, quad=sim_vehicle)
         return src
     common = dict(reconnect_initial_s=cam.reconnect_initial_s, reconnect_max_s=cam.reconnect_max_s)
     if spec.startswith("gst:"):

@@ -31,6 +31,7 @@ SECTION_OWNERS: dict[str, tuple[str, str]] = {
     "dodge": ("efn_pilot.behaviours", "DodgeParams"),
     "governor": ("efn_pilot.behaviours", "GovernorParams"),
     "derotation": ("efn_pilot.behaviours", "DerotationParams"),
+    "sim_vehicle": ("efn_pilot.sim.dynamics", "QuadParams"),  # the built-in simulator's vehicle (sim: sources)
 }
 BEHAVIOUR_SECTIONS = ("free_space", "gap", "dodge", "governor", "derotation")
 
@@ -60,6 +61,7 @@ class Config:
     dodge: Any
     governor: Any
     derotation: Any
+    sim_vehicle: Any = None  # QuadParams of the built-in simulator's vehicle; None = its defaults
     files: tuple[str, ...] = ()
 
     def behaviour_sections(self) -> dict[str, object]:

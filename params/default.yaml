@@ -155,3 +155,14 @@ governor:
 derotation:
   enabled: true  # -, true/false: subtract the rotational flow predicted from the body rates
   max_rate_rad_s: 10.0  # rad/s, 0.1-100: body rates above this are treated as bad telemetry (no derotation)
+# The built-in simulator's vehicle (sim: sources and `efn-pilot sim` only; a real vehicle ignores it).
+sim_vehicle:
+  tau_s: 0.25  # s, 0.01-5: first-order time constant of the velocity (and accel) response
+  accel_max_m_s2: 19.6133  # m/s^2, 0.1-50: limit on |horizontal acceleration|
+  accel_z_max_m_s2: 8.0  # m/s^2, 0.1-50: limit on |vertical acceleration|
+  tilt_max_deg: 45.0  # deg, 1-80: lean-angle limit; caps horizontal accel at g*tan(tilt)
+  latency_s: 0.03  # s, 0-1: control latency: a target takes effect this long after it is given
+  attitude_tau_s: 0.0  # s, 0-1: lean-angle lag behind a velocity target's acceleration demand, like ArduCopter's ATC_INPUT_TC (Copter default 0.15 s, freestyle tunes 0.04 s); 0 = at once (the trials in results/sim were all flown at 0: a braking step from 1 m/s then pitches the camera up to 20 deg in one 33 ms frame, image flow 30+ px at 240 px width; results/sim/inloop-probe-s17.json)
+  yaw_rate_max_rad_s: 3.5  # rad/s, 0.01-20: limit on |yaw rate|
+  yaw_p_per_s: 4.0  # 1/s, 0.1-50: gain from yaw error to yaw rate for absolute yaw targets
+  ground: true  # -, true/false: clamp the vehicle at the ground plane z = 0 (NED)

@@ -68,6 +68,49 @@ def test_accel_only_is_tracked_with_lag_and_yaw_rate_is_limited() -> None:
     assert dyn.state.yaw_rad == pytest.approx(1.0, abs=0.02)  # 1 s at the 1 rad/s limit, not 5 rad/s
 
 
+def _max_pitch_step_deg(p: QuadParams, frame_s: float = 1 / 30) -> tuple[float, QuadDynamics]:
+    """Brake from 1 m/s forward to hover; the largest pitch change between camera frames (deg)."""
+    dyn = QuadDynamics(p)
+    dyn.reset((0.0, 0.0, -2.0), vel_ned_m_s=(1.0, 0.0, 0.0))
+    run(dyn, QuadTarget((1.0, 0.0, 0.0)), 1.0)  # settled cruise (and settled lag state)
+    pitches = []
+    for _ in range(30):
+        run(dyn, QuadTarget.hover(), frame_s)
+        pitches.append(dyn.state.pitch_rad)
+    return float(np.degrees(np.abs(np.diff([0.0] + pitches)).max())), dyn
+
+
+def test_attitude_lag_turns_the_camera_at_a_finite_rate() -> None:
+    stepped, _ = _max_pitch_step_deg(QuadParams(latency_s=0.0))
+    lagged, dyn = _max_pitch_step_deg(QuadParams(latency_s=0.0, attitude_tau_s=0.15))
+    assert stepped > 10.0  # at attitude_tau_s 0 the nose comes up ~14 deg within one 33 ms frame
+    assert 1.0 < lagged < 0.4 * stepped  # a lagged lean angle spreads the same braking over several frames
+    run(dyn, QuadTarget.hover(), 3.0)
+    assert np.linalg.norm(dyn.state.vel_ned_m_s) < 0.01 and abs(dyn.state.pitch_rad) < 1e-3  # settles to hover
+
+
+def test_attitude_lag_keeps_the_tilt_limit_and_leaves_accel_targets_alone() -> None:
+    dyn = QuadDynamics(QuadParams(tilt_max_deg=30.0, latency_s=0.0, attitude_tau_s=0.2), pos_ned_m=(0, 0, -5.0))
+    tilt = [abs(dyn.step(DT_S, QuadTarget((20.0, 0.0, 0.0))).pitch_rad) for _ in range(200)]
+    assert max(tilt) <= math.radians(30.0) + 1e-9 and tilt[-1] == pytest.approx(math.radians(30.0), abs=1e-3)
+    assert tilt[0] < 0.1 * tilt[-1]  # the first 10 ms step is a small part of the lean
+    a = QuadDynamics(QuadParams(latency_s=0.0, attitude_tau_s=0.2), pos_ned_m=(0, 0, -5.0))
+    b = QuadDynamics(QuadParams(latency_s=0.0), pos_ned_m=(0, 0, -5.0))
+    run(a, QuadTarget(None, (1.0, 0.0, 0.0)), 0.5)
+    run(b, QuadTarget(None, (1.0, 0.0, 0.0)), 0.5)
+    assert np.array_equal(a.state.accel_ned_m_s2, b.state.accel_ned_m_s2)  # accel targets keep their own lag
+
+
+def test_sim_vehicle_section_reaches_the_sim_source() -> None:
+    from efn_pilot.config import load_config, standard_param_files
+    from efn_pilot.types import ConfigError
+
+    cfg = load_config(standard_param_files("free_space"), ["sim_vehicle.attitude_tau_s=0.12"])
+    assert cfg.sim_vehicle.attitude_tau_s == 0.12
+    with pytest.raises(ConfigError, match="attitude_tau_s"):
+        load_config(standard_param_files("free_space"), ["sim_vehicle.attitude_tau_s=3"])
+
+
 def test_empty_target_means_hover() -> None:
     dyn = QuadDynamics(QuadParams(latency_s=0.0), pos_ned_m=(0.0, 0.0, -3.0))
     run(dyn, QuadTarget((2.0, 0.0, 0.0)), 1.0)

@@ -2,7 +2,9 @@
 
 Deliberately simple and pure: a control-latency delay line, a first-order velocity (or acceleration) response
 with time constant tau, horizontal accel and tilt limits, a yaw-rate limit, and roll/pitch derived from the
-commanded acceleration (level when the acceleration is zero). Deterministic: the same targets and dt give the
+acceleration (level when the acceleration is zero). With attitude_tau_s > 0 the horizontal acceleration a
+velocity target asks for is reached through a first-order lag, like ArduCopter's attitude input shaping
+(ATC_INPUT_TC): the lean angle, and so the camera, then turns at a finite rate instead of stepping. Deterministic: the same targets and dt give the
 same trajectory. The ground is z = 0 (NED, down positive); the vehicle cannot go below it.
 """
 from __future__ import annotations
@@ -29,6 +31,12 @@ class QuadParams:
     tilt_max_deg: float = param(45.0, "lean-angle limit; caps horizontal accel at g*tan(tilt)", "deg", 1.0, 80.0)
     latency_s: float = param(0.03, "control latency: a target takes effect this long after it is given", "s",
                              0.0, 1.0)
+    attitude_tau_s: float = param(0.0, "time constant of the lean angle (and so the horizontal acceleration) "
+                                  "following a velocity target's demand, like ArduCopter's ATC_INPUT_TC (Copter default 0.15 s, "
+                                  "freestyle tunes 0.04 s); 0 = at once. "
+                                  "At 0 a braking step from 1 m/s pitches the camera up to 20 deg in one 33 ms frame "
+                                  "(image flow 30+ px at 240 px width), which no flight controller does",
+                                  "s", 0.0, 1.0)
     yaw_rate_max_rad_s: float = param(3.5, "limit on |yaw rate|", "rad/s", 0.01, 20.0)
     yaw_p_per_s: float = param(4.0, "gain from yaw error to yaw rate for absolute yaw targets", "1/s", 0.1, 50.0)
     ground: bool = param(True, "clamp the vehicle at the ground plane z = 0 (NED)")
@@ -157,6 +165,10 @@ class QuadDynamics:
             ff = np.asarray(tgt.accel_ned_m_s2, dtype=np.float64) if tgt.accel_ned_m_s2 is not None else 0.0
             v_next = v_t + (self._vel - v_t) * decay  # exact first-order step, stable for any dt
             acc = (v_next - self._vel) / dt_s + ff
+            if p.attitude_tau_s > 0.0:  # the lean angle lags: horizontal accel follows the (limited) demand
+                acc = self._limit_accel(acc)  # a blend of two accels within the limits stays within them
+                lag = math.exp(-dt_s / p.attitude_tau_s)
+                acc[:2] = acc[:2] + (self._acc_state[:2] - acc[:2]) * lag
             self._acc_state = acc.copy()
         else:
             a_t = np.asarray(tgt.accel_ned_m_s2 if tgt.accel_ned_m_s2 is not None else (0.0, 0.0, 0.0),

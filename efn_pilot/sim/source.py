@@ -196,7 +196,7 @@ class SimSource:
 _BOOL = {"1": True, "true": True, "yes": True, "0": False, "false": False, "no": False}
 
 
-def parse_sim_source(spec: str, cam: Any = None) -> SimSource:
+def parse_sim_source(spec: str, cam: Any = None, quad: Optional[QuadParams] = None) -> SimSource:
     """'sim:SCENARIO[?seed=N&realtime=0|1&fps=HZ]' -> SimSource (ConfigError naming a bad key or value)."""
     if not spec.startswith("sim:"):
         raise ConfigError(f"source {spec!r}: a simulator source starts with 'sim:'")
@@ -218,4 +218,4 @@ def parse_sim_source(spec: str, cam: Any = None) -> SimSource:
         except (ValueError, KeyError):
             raise ConfigError(f"source {spec!r}: bad value {value!r} for {key!r} "
                               "(seed: integer, realtime: 0/1, fps: 1-240)") from None
-    return SimSource(name or "dodge", cam=cam, **kwargs)
+    return SimSource(name or "dodge", cam=cam, quad=quad, **kwargs)
