@@ -51,3 +51,42 @@ def test_stream_and_config_take_flat_fraction():
         TrainConfig(flat_fraction=1.5)
     with pytest.raises(ValueError, match="flat_fraction"):
         GeneratedBatches(stages, 2, seed=0, flat_fraction=2.0)
+
+
+def _object_pairs(object_flat_fraction: float, n: int = 6) -> list:
+    from dataclasses import replace
+
+    from efn_pilot.model.generator import GeneratorParams, generate_pair
+
+    p = replace(GeneratorParams(), clean_fraction=1.0, min_objects=3, max_objects=4,
+                object_flat_fraction=object_flat_fraction)
+    bank = TextureBank(np.random.default_rng(5), count=3, size=128)
+    return [generate_pair(np.random.default_rng([31, i]), bank, 96, 128, p) for i in range(n)]
+
+
+def _flat_pixel_share(pairs: list) -> float:
+    """Share of first-frame pixels whose 5x5 neighbourhood spans at most 3 grey levels (no texture)."""
+    import cv2
+
+    shares = []
+    for pr in pairs:
+        g = cv2.cvtColor(pr.img1, cv2.COLOR_BGR2GRAY).astype(np.float32)
+        shares.append(float((cv2.dilate(g, np.ones((5, 5))) - cv2.erode(g, np.ones((5, 5))) <= 3).mean()))
+    return float(np.mean(shares))
+
+
+def test_object_flat_fraction_gives_textureless_objects_and_zero_changes_nothing():
+    from dataclasses import replace
+
+    from efn_pilot.model.generator import GeneratorParams, generate_pair
+    from efn_pilot.model.train import TrainConfig
+
+    bank = lambda: TextureBank(np.random.default_rng(5), count=3, size=128)  # noqa: E731
+    a = generate_pair(np.random.default_rng(3), bank(), 96, 128, GeneratorParams())
+    b = generate_pair(np.random.default_rng(3), bank(), 96, 128, replace(GeneratorParams(), object_flat_fraction=0.0))
+    assert np.array_equal(a.img1, b.img1) and np.array_equal(a.flow, b.flow)
+    every, none = _flat_pixel_share(_object_pairs(1.0)), _flat_pixel_share(_object_pairs(0.0))
+    assert every > 0.05 and every > 3 * none  # measured 0.086 vs 0.013: the objects' insides lost their texture
+    assert TrainConfig(object_flat_fraction=0.3).object_flat_fraction == 0.3
+    with pytest.raises(ValueError, match=r"object_flat_fraction: 1\.5 is not a share in \[0, 1\]"):
+        TrainConfig(object_flat_fraction=1.5)

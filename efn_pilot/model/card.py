@@ -60,6 +60,9 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (960_000, "half of all training pairs sharpened: both frames through the same random unsharp mask (sigma "
               "0.7-1.5 px, amount 0.5-2.5; sharpen_fraction 0.5): the training frames were smoother than real "
               "cameras' (Laplacian/gradient 0.12-0.19 against 0.23-0.26 on flow-dev)"),
+    (986_000, "a quarter of the generated foreground objects textureless (one colour, some near black or white, "
+              "some faintly shaded; object_flat_fraction 0.25): the worst dev FlyingChairs pairs erred inside "
+              "black chairs, a black object and a pale sky"),
 )
 
 

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from .textures import TextureBank
+from .textures import TextureBank, flat_texture
 
 
 @dataclass(frozen=True)
@@ -31,6 +31,7 @@ class GeneratorParams:
     max_large_shift_px: float = 0.0  # that tail: magnitude uniform between the layer's cap and this
     clean_fraction: float = 0.0  # share of pairs with no blur, no noise and no brightness/contrast change (0-1)
     thin_fraction: float = 0.0  # share of foreground objects drawn as thin structures (_thin_mask) (0-1)
+    object_flat_fraction: float = 0.0  # share of foreground objects with a textureless surface (flat_texture) (0-1)
 
 
 @dataclass
@@ -192,7 +193,9 @@ def generate_pair(
     flow = _layer_flow(motion, xx, yy)
     n_obj = int(rng.integers(p.min_objects, p.max_objects + 1))
     for _ in range(n_obj):
-        tex = bank.draw()
+        # a flat object only when the share is on, so streams without it are unchanged
+        flat = p.object_flat_fraction > 0 and rng.random() < p.object_flat_fraction
+        tex = flat_texture(rng, bank.size) if flat else bank.draw()
         size = int(rng.uniform(0.15, 0.7) * min(h, w) * 1.5)
         size = max(16, min(size, tex.shape[0]))
         ox, oy = rng.integers(0, tex.shape[0] - size + 1, 2)

@@ -62,6 +62,7 @@ class TrainConfig:
     flat_fraction: float = 0.0
     clean_fraction: float = 0.0
     thin_fraction: float = 0.0
+    object_flat_fraction: float = 0.0
     sharpen_fraction: float = 0.0
     ema_decay: float = 0.0
     label_clip_px: float = 50.0
@@ -91,6 +92,8 @@ class TrainConfig:
         self.flat_fraction = _share("flat_fraction", self.flat_fraction, "0 = no textureless surfaces")
         self.clean_fraction = _share("clean_fraction", self.clean_fraction, "0 = every pair degraded")
         self.thin_fraction = _share("thin_fraction", self.thin_fraction, "0 = compact silhouettes only")
+        self.object_flat_fraction = _share("object_flat_fraction", self.object_flat_fraction,
+                                           "0 = objects textured like the rest")
         self.sharpen_fraction = _share("sharpen_fraction", self.sharpen_fraction, "0 = frames as sourced")
         f = self.ema_decay
         if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 <= float(f) < 1.0:
@@ -403,7 +406,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
                             video_motion=GlobalMotion(max_shift_px=cfg.video_motion_max_px),
                             sharpen_fraction=cfg.sharpen_fraction,
                             base=replace(GeneratorParams(), clean_fraction=cfg.clean_fraction,
-                                         thin_fraction=cfg.thin_fraction))
+                                         thin_fraction=cfg.thin_fraction,
+                                         object_flat_fraction=cfg.object_flat_fraction))
     loader = torch.utils.data.DataLoader(data, batch_size=None, num_workers=cfg.workers,
                                          prefetch_factor=4 if cfg.workers else None, persistent_workers=False)
     log = open(run / "log.jsonl", "a")
