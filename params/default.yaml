@@ -162,7 +162,7 @@ sim_vehicle:
   accel_z_max_m_s2: 8.0  # m/s^2, 0.1-50: limit on |vertical acceleration|
   tilt_max_deg: 45.0  # deg, 1-80: lean-angle limit; caps horizontal accel at g*tan(tilt)
   latency_s: 0.03  # s, 0-1: control latency: a target takes effect this long after it is given
-  attitude_tau_s: 0.0  # s, 0-1: lean-angle lag behind a velocity target's acceleration demand, like ArduCopter's ATC_INPUT_TC (Copter default 0.15 s, freestyle tunes 0.04 s); 0 = at once (the trials in results/sim were all flown at 0: a braking step from 1 m/s then pitches the camera up to 20 deg in one 33 ms frame, image flow 30+ px at 240 px width; results/sim/inloop-probe-s17.json)
+  attitude_tau_s: 0.1  # s, 0-1: lean-angle lag behind a velocity target's acceleration demand, like ArduCopter's ATC_INPUT_TC (Copter default 0.15 s, freestyle tunes 0.04 s; 0.1 = a crisp small quad). 0 = at once, as every trial before session 17 flew: a braking step from 1 m/s then pitches the camera up to 20 deg in one 33 ms frame (image flow 30+ px at 240 px width), and the trials' flow error was 2-4x what it is at 0.1 on the same seeds (results/sim/inloop-probe-s17.json, results/sim/README.md session 17)
   yaw_rate_max_rad_s: 3.5  # rad/s, 0.01-20: limit on |yaw rate|
   yaw_p_per_s: 4.0  # 1/s, 0.1-50: gain from yaw error to yaw rate for absolute yaw targets
   ground: true  # -, true/false: clamp the vehicle at the ground plane z = 0 (NED)

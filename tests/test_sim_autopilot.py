@@ -21,7 +21,7 @@ def run(dyn: QuadDynamics, target: QuadTarget, duration_s: float) -> None:
 
 # ------------------------------------------------------------------ dynamics
 def test_first_order_velocity_response_after_latency() -> None:
-    p = QuadParams(tau_s=0.25, latency_s=0.03)
+    p = QuadParams(tau_s=0.25, latency_s=0.03, attitude_tau_s=0.0)  # the plain first-order law
     dyn = QuadDynamics(p)
     run(dyn, QuadTarget((1.0, 0.0, 0.0)), 0.03)
     assert abs(dyn.state.vel_ned_m_s[0]) < 1e-9  # nothing before the latency has passed
@@ -45,8 +45,8 @@ def test_deterministic_and_pure() -> None:
 
 
 def test_accel_and_tilt_limits_and_attitude_sign() -> None:
-    dyn = QuadDynamics(QuadParams(tilt_max_deg=30.0, accel_max_m_s2=2 * GRAVITY_M_S2, latency_s=0.0),
-                       pos_ned_m=(0.0, 0.0, -5.0))
+    dyn = QuadDynamics(QuadParams(tilt_max_deg=30.0, accel_max_m_s2=2 * GRAVITY_M_S2, latency_s=0.0,
+                                  attitude_tau_s=0.0), pos_ned_m=(0.0, 0.0, -5.0))
     max_h = 0.0
     for _ in range(20):
         st = dyn.step(DT_S, QuadTarget((20.0, 0.0, 0.0)))
@@ -81,7 +81,7 @@ def _max_pitch_step_deg(p: QuadParams, frame_s: float = 1 / 30) -> tuple[float, 
 
 
 def test_attitude_lag_turns_the_camera_at_a_finite_rate() -> None:
-    stepped, _ = _max_pitch_step_deg(QuadParams(latency_s=0.0))
+    stepped, _ = _max_pitch_step_deg(QuadParams(latency_s=0.0, attitude_tau_s=0.0))
     lagged, dyn = _max_pitch_step_deg(QuadParams(latency_s=0.0, attitude_tau_s=0.15))
     assert stepped > 10.0  # at attitude_tau_s 0 the nose comes up ~14 deg within one 33 ms frame
     assert 1.0 < lagged < 0.4 * stepped  # a lagged lean angle spreads the same braking over several frames
@@ -95,7 +95,7 @@ def test_attitude_lag_keeps_the_tilt_limit_and_leaves_accel_targets_alone() -> N
     assert max(tilt) <= math.radians(30.0) + 1e-9 and tilt[-1] == pytest.approx(math.radians(30.0), abs=1e-3)
     assert tilt[0] < 0.1 * tilt[-1]  # the first 10 ms step is a small part of the lean
     a = QuadDynamics(QuadParams(latency_s=0.0, attitude_tau_s=0.2), pos_ned_m=(0, 0, -5.0))
-    b = QuadDynamics(QuadParams(latency_s=0.0), pos_ned_m=(0, 0, -5.0))
+    b = QuadDynamics(QuadParams(latency_s=0.0, attitude_tau_s=0.0), pos_ned_m=(0, 0, -5.0))
     run(a, QuadTarget(None, (1.0, 0.0, 0.0)), 0.5)
     run(b, QuadTarget(None, (1.0, 0.0, 0.0)), 0.5)
     assert np.array_equal(a.state.accel_ned_m_s2, b.state.accel_ned_m_s2)  # accel targets keep their own lag
@@ -105,8 +105,16 @@ def test_sim_vehicle_section_reaches_the_sim_source() -> None:
     from efn_pilot.config import load_config, standard_param_files
     from efn_pilot.types import ConfigError
 
+    assert load_config(standard_param_files("free_space")).sim_vehicle.attitude_tau_s == QuadParams().attitude_tau_s
     cfg = load_config(standard_param_files("free_space"), ["sim_vehicle.attitude_tau_s=0.12"])
     assert cfg.sim_vehicle.attitude_tau_s == 0.12
+    from efn_pilot.camera import open_source
+
+    src = open_source("sim:static?seed=1", cfg.camera, lambda: 0.0, cfg.sim_vehicle)
+    try:
+        assert src.dynamics.params.attitude_tau_s == 0.12  # what the daemon's sim: source flies
+    finally:
+        src.stop()
     with pytest.raises(ConfigError, match="attitude_tau_s"):
         load_config(standard_param_files("free_space"), ["sim_vehicle.attitude_tau_s=3"])
 

@@ -31,11 +31,11 @@ class QuadParams:
     tilt_max_deg: float = param(45.0, "lean-angle limit; caps horizontal accel at g*tan(tilt)", "deg", 1.0, 80.0)
     latency_s: float = param(0.03, "control latency: a target takes effect this long after it is given", "s",
                              0.0, 1.0)
-    attitude_tau_s: float = param(0.0, "time constant of the lean angle (and so the horizontal acceleration) "
-                                  "following a velocity target's demand, like ArduCopter's ATC_INPUT_TC (Copter default 0.15 s, "
-                                  "freestyle tunes 0.04 s); 0 = at once. "
-                                  "At 0 a braking step from 1 m/s pitches the camera up to 20 deg in one 33 ms frame "
-                                  "(image flow 30+ px at 240 px width), which no flight controller does",
+    attitude_tau_s: float = param(0.1, "time constant of the lean angle (and so the horizontal acceleration) "
+                                  "following a velocity target's demand, like ArduCopter's ATC_INPUT_TC (Copter default "
+                                  "0.15 s, freestyle tunes 0.04 s; 0.1 = a crisp small quad); 0 = at once, as every trial "
+                                  "before session 17 flew: a braking step from 1 m/s then pitches the camera up to 20 deg "
+                                  "in one 33 ms frame (image flow 30+ px at 240 px width), which no flight controller does",
                                   "s", 0.0, 1.0)
     yaw_rate_max_rad_s: float = param(3.5, "limit on |yaw rate|", "rad/s", 0.01, 20.0)
     yaw_p_per_s: float = param(4.0, "gain from yaw error to yaw rate for absolute yaw targets", "1/s", 0.1, 50.0)
