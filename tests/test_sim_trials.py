@@ -28,6 +28,7 @@ def test_smoke_two_trials_write_a_report_with_the_paper_metrics(scenario: str, t
     for key in ("sr", "pli", "dr", "collisions", "min_clearance_m", "perception_ms_p50", "trials"):
         assert key in s
     assert s["trials"] == 2 and 0.0 <= s["sr"] <= 1.0
+    assert data["sim_vehicle"]["attitude_tau_s"] == 0.1  # the simulated vehicle the trials flew is on record
     assert len(data["trials"]) == 2 and [t["seed"] for t in data["trials"]] == [0, 1]
     for t in data["trials"]:
         assert t["sent_setpoints"] > 10  # the daemon's setpoints reached the simulated ArduCopter over UDP

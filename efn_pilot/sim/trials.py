@@ -327,6 +327,8 @@ def main(argv: list[str] | None = None) -> int:
         args.report.parent.mkdir(parents=True, exist_ok=True)
         report = {"scenario": args.scenario, "backend": args.backend, "mode": cfg.mode.value,
                   "camera": {"width": cfg.camera.width, "height": cfg.camera.height, "fps": cfg.camera.fps},
-                  "perception": dataclasses.asdict(cfg.perception), "summary": summary, "trials": records}
+                  "perception": dataclasses.asdict(cfg.perception),
+                  "sim_vehicle": dataclasses.asdict(cfg.sim_vehicle) if cfg.sim_vehicle is not None else None,
+                  "summary": summary, "trials": records}
         args.report.write_text(json.dumps(_clean(report), indent=2))
     return 0
