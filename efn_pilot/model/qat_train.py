@@ -26,8 +26,7 @@ from .equalize import equalise_enc1
 from .loss import multiscale_loss
 from .qat import QatReport, float_state, freeze, prepare
 from .quantize import calibration_frames
-from .stream import GeneratedBatches
-from .train import TrainConfig, dev_epe, load_network, load_train_config, save_checkpoint
+from .train import TrainConfig, dev_epe, load_network, load_train_config, save_checkpoint, training_stream
 
 QAT_SEED_OFFSET = 5000  # the fine-tune's data stream is seeded apart from the main run's
 DEV_DATASETS = ["FlyingChairs", "Middlebury", "Yosemite"]  # Yosemite is where post-training int8 lost most
@@ -53,10 +52,7 @@ def finetune(cfg: TrainConfig, checkpoint: Path, out: Path, steps: int, lr: floa
     # the generator worker is forked before torch computes anything here: a fork after the intra-op thread pool
     # has run hung the worker (measured: no progress in 5 min)
     last = cfg.stage_list()[-1]
-    data = GeneratedBatches([replace(last, until_samples=10**12)], cfg.batch_size, cfg.seed + QAT_SEED_OFFSET,
-                            start_samples=samples0, parallax_cache_dir=cfg.parallax_cache,
-                            parallax_fraction=cfg.parallax_fraction, photo_dirs=tuple(cfg.photo_dirs),
-                            photo_fraction=cfg.photo_fraction, flat_fraction=cfg.flat_fraction)
+    data = training_stream(cfg, [replace(last, until_samples=10**12)], cfg.seed + QAT_SEED_OFFSET, samples0)
     loader = torch.utils.data.DataLoader(data, batch_size=None, num_workers=cfg.workers,
                                          prefetch_factor=4 if cfg.workers else None)
     batches = iter(loader)

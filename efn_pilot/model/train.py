@@ -355,6 +355,24 @@ def _progress(step: int, samples: int, total: int, rate: float, parts: dict, tra
             f"epe {train_epe:.2f} {rate:.1f} samples/s eta {eta / 3600:.1f} h")
 
 
+def training_stream(cfg: TrainConfig, stages: list, seed: int, start_samples: int) -> GeneratedBatches:
+    """The training data mix of cfg (every source and share) over the given curriculum stages.
+
+    Why one function: the QAT fine-tune (qat_train.py) must see the same mix as training; its own copy of this
+    call had fallen behind (no video pairs, sharpening, clean, thin or textureless objects) and fine-tuned the
+    step-130000 weights on a different distribution (dev fp32 Middlebury 1.66 -> 1.83 px in 300 steps)."""
+    return GeneratedBatches(stages, cfg.batch_size, seed, start_samples=start_samples,
+                            parallax_cache_dir=cfg.parallax_cache, parallax_fraction=cfg.parallax_fraction,
+                            photo_dirs=tuple(cfg.photo_dirs), photo_fraction=cfg.photo_fraction,
+                            flat_fraction=cfg.flat_fraction, video_cache_dir=cfg.video_cache,
+                            video_fraction=cfg.video_fraction, video_motion_fraction=cfg.video_motion_fraction,
+                            video_motion=GlobalMotion(max_shift_px=cfg.video_motion_max_px),
+                            sharpen_fraction=cfg.sharpen_fraction,
+                            base=replace(GeneratorParams(), clean_fraction=cfg.clean_fraction,
+                                         thin_fraction=cfg.thin_fraction,
+                                         object_flat_fraction=cfg.object_flat_fraction))
+
+
 def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = None) -> dict:
     """Train until total_samples (or max_minutes); returns the last metrics."""
     torch.manual_seed(cfg.seed)
@@ -398,16 +416,7 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
         save_checkpoint(local, net, opt, step, samples, ema=ema.net if ema is not None else None)
         save_checkpoint(shipped, judged, None, step, samples, half=True)
 
-    data = GeneratedBatches(cfg.stage_list(), cfg.batch_size, cfg.seed, start_samples=samples,
-                            parallax_cache_dir=cfg.parallax_cache, parallax_fraction=cfg.parallax_fraction,
-                            photo_dirs=tuple(cfg.photo_dirs), photo_fraction=cfg.photo_fraction,
-                            flat_fraction=cfg.flat_fraction, video_cache_dir=cfg.video_cache,
-                            video_fraction=cfg.video_fraction, video_motion_fraction=cfg.video_motion_fraction,
-                            video_motion=GlobalMotion(max_shift_px=cfg.video_motion_max_px),
-                            sharpen_fraction=cfg.sharpen_fraction,
-                            base=replace(GeneratorParams(), clean_fraction=cfg.clean_fraction,
-                                         thin_fraction=cfg.thin_fraction,
-                                         object_flat_fraction=cfg.object_flat_fraction))
+    data = training_stream(cfg, cfg.stage_list(), cfg.seed, samples)
     loader = torch.utils.data.DataLoader(data, batch_size=None, num_workers=cfg.workers,
                                          prefetch_factor=4 if cfg.workers else None, persistent_workers=False)
     log = open(run / "log.jsonl", "a")
