@@ -398,7 +398,7 @@ def build_pilot(cfg: Config, clock: Clock | None = None, source: FrameSource | N
         perception = make_perception(cfg.perception, Intrinsics.from_hfov(cam.width, cam.height, cam.hfov_deg))
     behaviour = make_behaviour(cfg.mode, cfg.behaviour_sections())
     if source is None:
-        source = open_source(cfg.source, cfg.camera, clock or time.monotonic, getattr(cfg, "sim_vehicle", None))
+        source = open_source(cfg.source, cfg.camera, clock or time.monotonic, cfg.sim_vehicle)
     if clock is None:
         clock = getattr(source, "clock", None) or time.monotonic
     if hasattr(source, "set_pair_stride"):  # the simulator's exact flow must span the same frames as the estimate

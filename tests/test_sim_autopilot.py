@@ -83,7 +83,7 @@ def _max_pitch_step_deg(p: QuadParams, frame_s: float = 1 / 30) -> tuple[float, 
 def test_attitude_lag_turns_the_camera_at_a_finite_rate() -> None:
     stepped, _ = _max_pitch_step_deg(QuadParams(latency_s=0.0, attitude_tau_s=0.0))
     lagged, dyn = _max_pitch_step_deg(QuadParams(latency_s=0.0, attitude_tau_s=0.15))
-    assert stepped > 10.0  # at attitude_tau_s 0 the nose comes up ~14 deg within one 33 ms frame
+    assert stepped > 10.0  # at attitude_tau_s 0 the nose comes up ~20 deg within one 33 ms frame
     assert 1.0 < lagged < 0.4 * stepped  # a lagged lean angle spreads the same braking over several frames
     run(dyn, QuadTarget.hover(), 3.0)
     assert np.linalg.norm(dyn.state.vel_ned_m_s) < 0.01 and abs(dyn.state.pitch_rad) < 1e-3  # settles to hover

@@ -4,8 +4,9 @@ Deliberately simple and pure: a control-latency delay line, a first-order veloci
 with time constant tau, horizontal accel and tilt limits, a yaw-rate limit, and roll/pitch derived from the
 acceleration (level when the acceleration is zero). With attitude_tau_s > 0 the horizontal acceleration a
 velocity target asks for is reached through a first-order lag, like ArduCopter's attitude input shaping
-(ATC_INPUT_TC): the lean angle, and so the camera, then turns at a finite rate instead of stepping. Deterministic: the same targets and dt give the
-same trajectory. The ground is z = 0 (NED, down positive); the vehicle cannot go below it.
+(ATC_INPUT_TC): the lean angle, and so the camera, then turns at a finite rate instead of stepping.
+Deterministic: the same targets and dt give the same trajectory. The ground is z = 0 (NED, down positive); the
+vehicle cannot go below it.
 """
 from __future__ import annotations
 

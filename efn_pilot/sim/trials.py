@@ -166,7 +166,7 @@ def run_trial(cfg: Any, scenario: str, seed: int, perception: Perception, video:
     from .source import SimSource
 
     source = SimSource(scenario, seed, cam=cfg.camera, lockstep_wait_s=lockstep_wait_s, time_limit_s=time_limit_s,
-                       quad=getattr(cfg, "sim_vehicle", None))
+                       quad=cfg.sim_vehicle)
     trial_cfg = cfg.replace(source=f"sim:{scenario}?seed={seed}")
     if video:
         trial_cfg = trial_cfg.replace(logging=dataclasses.replace(cfg.logging, viz_path=video))
