@@ -18,6 +18,11 @@ Deviations from the released TensorFlow layout (all recorded in models/edgeflown
 - with NetworkSpec.prefilter_sigma_px > 0 (training from 930k samples: 1 px) a fixed Gaussian low-pass of the six
   input channels comes first (Prefilter: edge-replicated borders, separable depthwise, not trained), in training and
   in both exported graphs: real cameras' frames are sharper than any training frame and the network shrank their flow.
+- with NetworkSpec.enc1_int8_weights the first conv computes with its weights rounded to the int8 grid (symmetric,
+  per output channel, the exporters' rounding) and passes gradients straight through to the float weights: behind
+  the prefilter enc1 learned high-gain deblurring kernels whose rounding alone cost int8 Yosemite 0.85 -> 1.00 px
+  at step 130000 (results/train/weight-rounding-130000.json). The exports round the same way, so the int8 file's
+  enc1 equals the trained one.
 """
 from __future__ import annotations
 
@@ -37,6 +42,7 @@ class NetworkSpec:
     flow_scale: float = 4.0  # px per unit of head output; folded into the heads at export
     input_scale: float = 1.0 / 255.0  # raw 0-255 -> 0-1; folded into conv1 at export
     prefilter_sigma_px: float = 0.0  # fixed Gaussian low-pass of the input frames, sigma px (0 = none; see Prefilter)
+    enc1_int8_weights: bool = False  # enc1 computes with int8-rounded weights, straight-through gradients
 
 
 def _conv(cin: int, cout: int, k: int, stride: int = 1) -> nn.Conv2d:
@@ -107,6 +113,19 @@ class Prefilter(nn.Module):
         return F.conv2d(x, self.weight_y.to(x.dtype), groups=x.shape[1])
 
 
+def round_to_int8_grid(w: torch.Tensor) -> torch.Tensor:
+    """Conv weights (Cout,Cin,k,k) -> nearest of 255 levels per output channel, step max|w|/127: the symmetric
+    per-channel int8 rounding of the ONNX and TFLite exports (the largest weight of each channel is kept exactly,
+    so rounding twice changes nothing)."""
+    s = w.detach().abs().amax(dim=(1, 2, 3), keepdim=True).clamp_min(1e-12) / 127.0
+    return torch.round(w.detach() / s) * s
+
+
+def int8_weights_straight_through(w: torch.Tensor) -> torch.Tensor:
+    """round_to_int8_grid(w) in the forward pass, the identity in the backward pass (straight-through estimator)."""
+    return w + (round_to_int8_grid(w) - w).detach()
+
+
 class EdgeFlowNet(nn.Module):
     """(B,6,H,W) raw 0-255 BGR pair, H,W % 16 == 0 -> list of 3 (B,4,h,w) [flow x, flow y, unc x, unc y] in px.
 
@@ -157,8 +176,14 @@ class EdgeFlowNet(nn.Module):
             x = x * self.spec.input_scale
         return self.prefilter(x) if self.prefilter is not None else x
 
+    def _enc1(self, x: torch.Tensor) -> torch.Tensor:
+        if not self.spec.enc1_int8_weights:
+            return self.enc1(x)
+        return F.conv2d(x, int8_weights_straight_through(self.enc1.weight), self.enc1.bias,
+                        stride=self.enc1.stride, padding=self.enc1.padding)
+
     def forward(self, x: torch.Tensor) -> list[torch.Tensor]:
-        x = F.relu(self.enc1(self.enc1_input(x)))
+        x = F.relu(self._enc1(self.enc1_input(x)))
         x = F.relu(self.enc2(x))
         x = self.res2(x)
         x = self.res3(F.relu(self.enc3(x)))
@@ -214,12 +239,14 @@ class ExportWrapper(nn.Module):
         self.net = copy.deepcopy(net).eval()
         s = self.net.spec
         with torch.no_grad():
+            if s.enc1_int8_weights:  # what the net computed in training; the int8 exporters' rounding is then a no-op
+                self.net.enc1.weight.copy_(round_to_int8_grid(self.net.enc1.weight))
             self.net.enc1.weight.mul_(s.input_scale)  # zero padding: folding the scale is exact
             for head in (self.net.head1, self.net.head2, self.net.head3):
                 head.weight.mul_(s.flow_scale)
                 head.bias.mul_(s.flow_scale)
         self.net.spec = NetworkSpec(width=s.width, flow_scale=1.0, input_scale=1.0,
-                                    prefilter_sigma_px=s.prefilter_sigma_px)
+                                    prefilter_sigma_px=s.prefilter_sigma_px)  # enc1 already rounded: plain conv
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return self.net(x)[-1]

@@ -50,6 +50,7 @@ class TrainConfig:
     width: int = 32
     flow_scale: float = 4.0
     prefilter_sigma_px: float = 0.0
+    enc1_int8_weights: bool = False
     parallax_cache: str = "runs/parallax-cache"
     parallax_fraction: float = 0.0
     video_dirs: list[str] = field(default_factory=list)
@@ -101,6 +102,8 @@ class TrainConfig:
         self.ema_decay = float(f)
         self.label_clip_px = _in_range("label_clip_px", self.label_clip_px, 1.0, 1000.0, "px")
         self.prefilter_sigma_px = _in_range("prefilter_sigma_px", self.prefilter_sigma_px, 0.0, 3.0, "px")
+        if not isinstance(self.enc1_int8_weights, bool):
+            raise ValueError(f"enc1_int8_weights: {self.enc1_int8_weights!r} is not true or false")
         if not isinstance(self.uncertainty_stop_grad, bool):
             raise ValueError(f"uncertainty_stop_grad: {self.uncertainty_stop_grad!r} is not true or false")
         if self.bf16 not in (True, False, "auto"):
@@ -265,7 +268,8 @@ def save_checkpoint(path: Path, net: EdgeFlowNet, opt: torch.optim.Optimizer | N
     state = {k: (v.half() if half and v.is_floating_point() else v) for k, v in net.state_dict().items()}
     blob = {"model": state, "step": step, "samples": samples,
             "spec": {"width": net.spec.width, "flow_scale": net.spec.flow_scale,
-                     "prefilter_sigma_px": net.spec.prefilter_sigma_px}}
+                     "prefilter_sigma_px": net.spec.prefilter_sigma_px,
+                     "enc1_int8_weights": net.spec.enc1_int8_weights}}
     if opt is not None and not half:
         blob["optimizer"] = opt.state_dict()
     if ema is not None:
@@ -381,8 +385,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
     cfg.validate()
     run = Path(cfg.run_dir)
     run.mkdir(parents=True, exist_ok=True)
-    net = EdgeFlowNet(NetworkSpec(width=cfg.width, flow_scale=cfg.flow_scale,
-                                  prefilter_sigma_px=cfg.prefilter_sigma_px)).to(device)
+    net = EdgeFlowNet(NetworkSpec(width=cfg.width, flow_scale=cfg.flow_scale, prefilter_sigma_px=cfg.prefilter_sigma_px,
+                                  enc1_int8_weights=cfg.enc1_int8_weights)).to(device)
     net = net.to(memory_format=torch.channels_last)  # 1.45x faster bf16 training on AMX CPUs (measured)
     opt = torch.optim.AdamW(net.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     step = samples = 0
@@ -402,6 +406,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
     if cfg.prefilter_sigma_px or was:
         print(f"input prefilter: Gaussian sigma {cfg.prefilter_sigma_px:g} px"
               + (f" (the checkpoint was trained with {was:g})" if was != cfg.prefilter_sigma_px else ""), flush=True)
+    if cfg.enc1_int8_weights:
+        print("enc1 weights: int8-rounded in the forward pass (straight-through gradients)", flush=True)
     # the committed fp16 checkpoint holds the averaged weights as "model" (see below): resuming from it starts
     # both from them; the local one keeps the raw weights and the average apart
     ema = WeightAverage(net, cfg.ema_decay, blob.get("ema")) if cfg.ema_decay > 0 else None
