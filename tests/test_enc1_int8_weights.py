@@ -78,3 +78,10 @@ def test_the_training_key_is_checked() -> None:
     assert TrainConfig(enc1_int8_weights=True).enc1_int8_weights is True
     with pytest.raises(ValueError, match="enc1_int8_weights: 'yes' is not true or false"):
         TrainConfig(enc1_int8_weights="yes")
+
+
+def test_the_card_says_how_enc1_met_int8_rounding() -> None:
+    from efn_pilot.model.card import card_dict
+
+    assert card_dict({"enc1_int8_weights": True}, {})["quantisation"]["enc1_weights"].startswith("trained on its int8")
+    assert card_dict({}, {})["quantisation"]["enc1_weights"].startswith("rounded at export only")

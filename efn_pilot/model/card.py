@@ -112,6 +112,15 @@ def _prefilter_text(sigma_px: float) -> str:
             "frames are smoother than real cameras' and the network shrank sharp real-image flow")
 
 
+def _enc1_rounding_text(trained_rounded: bool) -> str:
+    """The card's line on how the first conv met int8 rounding (NetworkSpec.enc1_int8_weights)."""
+    if not trained_rounded:
+        return "rounded at export only, like every other conv"
+    return ("trained on its int8-rounded weights (symmetric per output channel, straight-through gradients; the "
+            "exports' rounding is then exact): behind the prefilter enc1 learned high-gain deblurring kernels whose "
+            "rounding at export alone cost dev Yosemite 0.85 -> 1.00 px (step 130000)")
+
+
 def card_dict(measured: Mapping[str, Any], training: Mapping[str, Any]) -> dict:
     """The card as a plain dict (what write_card dumps)."""
     int8 = dict(measured.get("int8", {}))
@@ -150,6 +159,7 @@ def card_dict(measured: Mapping[str, Any], training: Mapping[str, Any]) -> dict:
                          f"{int8.get('activations', 'uint8')} activations (uint8 = U8S8, ~3x faster than S8S8 in "
                          "onnxruntime on x86); quant_pre_process(skip_symbolic_shape=True); every ReLU moved "
                          "before its DepthToSpace (exact) so it fuses with the Conv",
+            "enc1_weights": _enc1_rounding_text(bool(measured.get("enc1_int8_weights", False))),
             "onnx_flow_tail": _flow_tail_text(int8.get("flow_tail", "int8")),
             "calibration": {"method": int8.get("method"), "frames": int8.get("calib_frames"),
                             "data": "seeded procedural FlyingChairs-style pairs + consecutive frames of the "

@@ -187,6 +187,7 @@ def export_all(checkpoint: Path, out_dir: Path, calib_frames: int = 64, tflite: 
     report: dict = {"checkpoint": str(checkpoint), "step": int(blob.get("step", 0)),
                     "samples": int(blob.get("samples", 0)), "params": count_parameters(net),
                     "width": net.spec.width, "prefilter_sigma_px": net.spec.prefilter_sigma_px,
+                    "enc1_int8_weights": net.spec.enc1_int8_weights,
                     "fp32_ops": graph_summary(fp32), "equalisation": eq}
     if "qat" in blob:  # a quantisation-aware fine-tune (efn-pilot qat) made these weights: the card says so
         report["qat"] = blob["qat"]
@@ -319,7 +320,8 @@ def _write_card(path: Path, report: dict, eval_report: Path | None, argv: list[s
 
     measured: dict = {"export_command": "efn-pilot export " + " ".join(argv),
                       "fp32_onnx_vs_torch_max_abs_px": report["fp32_max_abs_diff_px"],
-                      "int8": report["int8"], "prefilter_sigma_px": report.get("prefilter_sigma_px", 0.0)}
+                      "int8": report["int8"], "prefilter_sigma_px": report.get("prefilter_sigma_px", 0.0),
+                      "enc1_int8_weights": report.get("enc1_int8_weights", False)}
     if "equalisation" in report:
         measured["equalisation"] = report["equalisation"]
     if "tflite" in report:
