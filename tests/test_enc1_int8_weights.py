@@ -85,3 +85,58 @@ def test_the_card_says_how_enc1_met_int8_rounding() -> None:
 
     assert card_dict({"enc1_int8_weights": True}, {})["quantisation"]["enc1_weights"].startswith("trained on its int8")
     assert card_dict({}, {})["quantisation"]["enc1_weights"].startswith("rounded at export only")
+
+
+def _act_net(seed: int = 0) -> EdgeFlowNet:
+    torch.manual_seed(seed)
+    return EdgeFlowNet(NetworkSpec(width=8, prefilter_sigma_px=1.0, enc1_int8_weights=True,
+                                   enc1_int8_activations=True))
+
+
+def test_enc1_activations_round_to_256_levels_per_channel_with_straight_through_gradients() -> None:
+    from efn_pilot.model.network import uint8_activations_straight_through
+
+    y = (torch.rand(2, 3, 5, 7) * torch.tensor([1.0, 10.0, 100.0])[None, :, None, None]).requires_grad_()
+    r = torch.tensor([0.5, 10.0, 100.0])
+    q = uint8_activations_straight_through(y, r)
+    levels = q.detach() / (r / 255)[None, :, None, None]
+    assert torch.allclose(levels, levels.round(), atol=1e-3)
+    assert float(q[:, 0].max()) == pytest.approx(0.5)  # over the range: clipped to it
+    assert (q[:, 2] - y[:, 2]).abs().max() <= 100 / 255 / 2 + 1e-4  # nearest level
+    q.sum().backward()
+    assert y.grad is not None and torch.allclose(y.grad, torch.ones_like(y.grad))
+
+
+def test_the_running_range_learns_in_training_is_saved_and_is_not_exported(tmp_path: Path) -> None:
+    net = _act_net().train()
+    assert float(net.enc1_act_range.abs().sum()) == 0.0
+    x = _frames(5)
+    net(x)
+    first = net.enc1_act_range.clone()
+    assert (first > 0).any()  # the first batch sets it
+    net(x * 0.5)
+    assert torch.all(net.enc1_act_range <= first + 1e-6) and not torch.allclose(net.enc1_act_range, first)
+    net.eval()
+    before = net.enc1_act_range.clone()
+    net(x)
+    assert torch.equal(net.enc1_act_range, before)  # evaluation does not move it
+    save_checkpoint(tmp_path / "a.pt", net, None, 1, 8, half=True)
+    back, blob = load_network(tmp_path / "a.pt")
+    assert blob["spec"]["enc1_int8_activations"] is True
+    assert torch.allclose(back.enc1_act_range, before, rtol=1e-3)
+    assert "enc1_act_range" not in export.weights_nhwc(net)
+
+
+def test_the_weight_average_follows_the_running_range() -> None:
+    from efn_pilot.model.train import WeightAverage
+
+    net = _act_net().train()
+    avg = WeightAverage(net, 0.999)
+    net(_frames(6))
+    avg.update()
+    assert torch.equal(avg.net.enc1_act_range, net.enc1_act_range)
+
+
+def test_the_activation_key_is_checked() -> None:
+    with pytest.raises(ValueError, match="enc1_int8_activations: 1 is not true or false"):
+        TrainConfig(enc1_int8_activations=1)

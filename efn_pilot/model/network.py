@@ -23,6 +23,12 @@ Deviations from the released TensorFlow layout (all recorded in models/edgeflown
   the prefilter enc1 learned high-gain deblurring kernels whose rounding alone cost int8 Yosemite 0.85 -> 1.00 px
   at step 130000 (results/train/weight-rounding-130000.json). The exports round the same way, so the int8 file's
   enc1 equals the trained one.
+- with NetworkSpec.enc1_int8_activations enc1's output (after its ReLU) is rounded to 256 levels per channel over
+  [0, the channel's running maximum] in training and evaluation, straight-through gradients: with the weights
+  trained rounded, this tensor's int8 rounding was most of what int8 still lost (step 139000, 2x2: Middlebury
+  1.789 px int8, 1.671 with only this tensor in float, 1.616 fp32; results/train/activation_quant_probe.py). The
+  export equalises enc1's channels to a common range (equalize.py), so its one per-tensor scale is a per-channel
+  step there too.
 """
 from __future__ import annotations
 
@@ -43,6 +49,7 @@ class NetworkSpec:
     input_scale: float = 1.0 / 255.0  # raw 0-255 -> 0-1; folded into conv1 at export
     prefilter_sigma_px: float = 0.0  # fixed Gaussian low-pass of the input frames, sigma px (0 = none; see Prefilter)
     enc1_int8_weights: bool = False  # enc1 computes with int8-rounded weights, straight-through gradients
+    enc1_int8_activations: bool = False  # enc1's output rounded to 256 levels per channel, straight-through
 
 
 def _conv(cin: int, cout: int, k: int, stride: int = 1) -> nn.Conv2d:
@@ -126,6 +133,18 @@ def int8_weights_straight_through(w: torch.Tensor) -> torch.Tensor:
     return w + (round_to_int8_grid(w) - w).detach()
 
 
+ACT_RANGE_MOMENTUM = 0.01  # weight of each training batch's per-channel maximum in the running range
+
+
+def uint8_activations_straight_through(y: torch.Tensor, range_c: torch.Tensor) -> torch.Tensor:
+    """(B,C,H,W) non-negative y -> nearest of 256 levels on [0, range_c] per channel (values above clip to it) in the
+    forward pass, the identity in the backward pass; computed in fp32 (bf16 cannot hold 256 levels exactly)."""
+    step = (range_c.float().clamp_min(1e-6) / 255.0)[None, :, None, None]
+    yf = y.float()
+    q = torch.minimum(torch.round(yf.detach() / step), torch.full_like(step, 255.0)) * step
+    return (yf + (q - yf.detach())).to(y.dtype)
+
+
 class EdgeFlowNet(nn.Module):
     """(B,6,H,W) raw 0-255 BGR pair, H,W % 16 == 0 -> list of 3 (B,4,h,w) [flow x, flow y, unc x, unc y] in px.
 
@@ -153,6 +172,8 @@ class EdgeFlowNet(nn.Module):
         self.head3 = _conv(c, 16, 3)  # /2 -> 4 ch at /1 through DepthToSpace: the scale-3 increment
         self.head3_up = _bilinear_subpixel_conv(4)  # fixed: bilinear x2 of scale 2 as 16 phase channels at /2
         self.prefilter = Prefilter(spec.prefilter_sigma_px) if spec.prefilter_sigma_px > 0 else None
+        if spec.enc1_int8_activations:  # saved with the weights: evaluation and resumes use the trained range
+            self.register_buffer("enc1_act_range", torch.zeros(c))
         self._init_weights()
 
     def _init_weights(self) -> None:
@@ -182,8 +203,22 @@ class EdgeFlowNet(nn.Module):
         return F.conv2d(x, int8_weights_straight_through(self.enc1.weight), self.enc1.bias,
                         stride=self.enc1.stride, padding=self.enc1.padding)
 
+    def _enc1_activations(self, y: torch.Tensor) -> torch.Tensor:
+        """relu(enc1) as the int8 graph sees it: with enc1_int8_activations, rounded per channel over the running
+        range, which each training batch's per-channel maximum updates (the first one sets it)."""
+        if not self.spec.enc1_int8_activations:
+            return y
+        r = self.enc1_act_range
+        if self.training:
+            with torch.no_grad():
+                m = y.detach().float().amax(dim=(0, 2, 3))
+                r.copy_(torch.where(r > 0, r + ACT_RANGE_MOMENTUM * (m - r), m))
+        if not bool((r > 0).all()):  # never trained with it: nothing to round to
+            return y
+        return uint8_activations_straight_through(y, r)
+
     def forward(self, x: torch.Tensor) -> list[torch.Tensor]:
-        x = F.relu(self._enc1(self.enc1_input(x)))
+        x = self._enc1_activations(F.relu(self._enc1(self.enc1_input(x))))
         x = F.relu(self.enc2(x))
         x = self.res2(x)
         x = self.res3(F.relu(self.enc3(x)))
@@ -247,6 +282,7 @@ class ExportWrapper(nn.Module):
                 head.bias.mul_(s.flow_scale)
         self.net.spec = NetworkSpec(width=s.width, flow_scale=1.0, input_scale=1.0,
                                     prefilter_sigma_px=s.prefilter_sigma_px)  # enc1 already rounded: plain conv
+        self.net._buffers.pop("enc1_act_range", None)  # the int8 graphs' calibration rounds that tensor
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return self.net(x)[-1]

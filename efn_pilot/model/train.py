@@ -51,6 +51,7 @@ class TrainConfig:
     flow_scale: float = 4.0
     prefilter_sigma_px: float = 0.0
     enc1_int8_weights: bool = False
+    enc1_int8_activations: bool = False
     parallax_cache: str = "runs/parallax-cache"
     parallax_fraction: float = 0.0
     video_dirs: list[str] = field(default_factory=list)
@@ -104,6 +105,8 @@ class TrainConfig:
         self.prefilter_sigma_px = _in_range("prefilter_sigma_px", self.prefilter_sigma_px, 0.0, 3.0, "px")
         if not isinstance(self.enc1_int8_weights, bool):
             raise ValueError(f"enc1_int8_weights: {self.enc1_int8_weights!r} is not true or false")
+        if not isinstance(self.enc1_int8_activations, bool):
+            raise ValueError(f"enc1_int8_activations: {self.enc1_int8_activations!r} is not true or false")
         if not isinstance(self.uncertainty_stop_grad, bool):
             raise ValueError(f"uncertainty_stop_grad: {self.uncertainty_stop_grad!r} is not true or false")
         if self.bf16 not in (True, False, "auto"):
@@ -269,7 +272,8 @@ def save_checkpoint(path: Path, net: EdgeFlowNet, opt: torch.optim.Optimizer | N
     blob = {"model": state, "step": step, "samples": samples,
             "spec": {"width": net.spec.width, "flow_scale": net.spec.flow_scale,
                      "prefilter_sigma_px": net.spec.prefilter_sigma_px,
-                     "enc1_int8_weights": net.spec.enc1_int8_weights}}
+                     "enc1_int8_weights": net.spec.enc1_int8_weights,
+                     "enc1_int8_activations": net.spec.enc1_int8_activations}}
     if opt is not None and not half:
         blob["optimizer"] = opt.state_dict()
     if ema is not None:
@@ -345,10 +349,13 @@ class WeightAverage:
             load_matching(self.net, state)
         self._avg = list(self.net.parameters())
         self._src = [p.detach() for p in net.parameters()]  # share storage: they follow the optimiser's updates
+        self._src_buffers = list(net.buffers())
 
     @torch.no_grad()
     def update(self) -> None:
         torch._foreach_lerp_(self._avg, self._src, 1.0 - self.decay)
+        for mine, theirs in zip(self.net.buffers(), self._src_buffers):
+            mine.copy_(theirs)  # running statistics (enc1_act_range) follow the trained net
 
 
 def _progress(step: int, samples: int, total: int, rate: float, parts: dict, train_epe: float) -> str:
@@ -386,7 +393,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
     run = Path(cfg.run_dir)
     run.mkdir(parents=True, exist_ok=True)
     net = EdgeFlowNet(NetworkSpec(width=cfg.width, flow_scale=cfg.flow_scale, prefilter_sigma_px=cfg.prefilter_sigma_px,
-                                  enc1_int8_weights=cfg.enc1_int8_weights)).to(device)
+                                  enc1_int8_weights=cfg.enc1_int8_weights,
+                                  enc1_int8_activations=cfg.enc1_int8_activations)).to(device)
     net = net.to(memory_format=torch.channels_last)  # 1.45x faster bf16 training on AMX CPUs (measured)
     opt = torch.optim.AdamW(net.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     step = samples = 0
@@ -396,7 +404,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
     if src is not None:
         blob = torch.load(src, map_location=device, weights_only=False)
         reinit = load_matching(net, blob["model"])
-        if "optimizer" in blob and not reinit:
+        params = {n for n, _ in net.named_parameters()}
+        if "optimizer" in blob and not params.intersection(reinit):  # a new buffer leaves the optimiser's state valid
             opt.load_state_dict(blob["optimizer"])
         step, samples = int(blob["step"]), int(blob["samples"])
         print(f"resumed from {src} at step {step}, {samples} samples"
@@ -408,6 +417,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
               + (f" (the checkpoint was trained with {was:g})" if was != cfg.prefilter_sigma_px else ""), flush=True)
     if cfg.enc1_int8_weights:
         print("enc1 weights: int8-rounded in the forward pass (straight-through gradients)", flush=True)
+    if cfg.enc1_int8_activations:
+        print("enc1 output: rounded to 256 levels per channel over its running range (straight-through)", flush=True)
     # the committed fp16 checkpoint holds the averaged weights as "model" (see below): resuming from it starts
     # both from them; the local one keeps the raw weights and the average apart
     ema = WeightAverage(net, cfg.ema_decay, blob.get("ema")) if cfg.ema_decay > 0 else None
