@@ -12,7 +12,7 @@ torch = pytest.importorskip("torch", reason="the network needs the [train] extra
 pytest.importorskip("onnx", reason="export needs onnx")
 
 from efn_pilot.model import export  # noqa: E402
-from efn_pilot.model.network import EdgeFlowNet, NetworkSpec, round_to_int8_grid  # noqa: E402
+from efn_pilot.model.network import ACT_RANGE_DECAY, EdgeFlowNet, NetworkSpec, round_to_int8_grid  # noqa: E402
 from efn_pilot.model.train import TrainConfig, load_network, save_checkpoint  # noqa: E402
 
 
@@ -114,8 +114,14 @@ def test_the_running_range_learns_in_training_is_saved_and_is_not_exported(tmp_p
     net(x)
     first = net.enc1_act_range.clone()
     assert (first > 0).any()  # the first batch sets it
-    net(x * 0.5)
-    assert torch.all(net.enc1_act_range <= first + 1e-6) and not torch.allclose(net.enc1_act_range, first)
+    with torch.no_grad():
+        m = torch.relu(net._enc1(net.enc1_input(x * 0.5))).amax(dim=(0, 2, 3))
+    net(x * 0.5)  # a quieter batch: each channel's range decays a little or takes the new maximum, never less
+    want = torch.maximum(m, first * (1 - ACT_RANGE_DECAY))
+    assert torch.allclose(net.enc1_act_range, want, rtol=1e-5) and bool((m < first * 0.9).any())
+    net(x * 2.0)  # a louder one raises it at once
+    live = first > 0
+    assert bool(live.sum() >= 4) and torch.all(net.enc1_act_range[live] > first[live] * 1.5)
     net.eval()
     before = net.enc1_act_range.clone()
     net(x)

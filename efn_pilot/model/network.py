@@ -133,7 +133,7 @@ def int8_weights_straight_through(w: torch.Tensor) -> torch.Tensor:
     return w + (round_to_int8_grid(w) - w).detach()
 
 
-ACT_RANGE_MOMENTUM = 0.01  # weight of each training batch's per-channel maximum in the running range
+ACT_RANGE_DECAY = 0.001  # per training batch: the running range is max(this batch's maximum, range * (1 - this))
 
 
 def uint8_activations_straight_through(y: torch.Tensor, range_c: torch.Tensor) -> torch.Tensor:
@@ -205,15 +205,19 @@ class EdgeFlowNet(nn.Module):
 
     def _enc1_activations(self, y: torch.Tensor) -> torch.Tensor:
         """relu(enc1) as the int8 graph sees it: with enc1_int8_activations, rounded per channel over the running
-        range, which each training batch's per-channel maximum updates (the first one sets it)."""
+        range: the largest per-channel value of recent training batches, forgotten at ACT_RANGE_DECAY per batch.
+
+        Why a decaying maximum and not an average of batch maxima: the export's range is the maximum over 64
+        calibration pairs; an average of batch maxima came to 0.61-0.89x of it (median 0.79) at step 140250, a
+        finer step than the int8 file's."""
         if not self.spec.enc1_int8_activations:
             return y
         r = self.enc1_act_range
         if self.training:
             with torch.no_grad():
                 m = y.detach().float().amax(dim=(0, 2, 3))
-                r.copy_(torch.where(r > 0, r + ACT_RANGE_MOMENTUM * (m - r), m))
-        if not bool((r > 0).all()):  # never trained with it: nothing to round to
+                r.copy_(torch.maximum(m, r * (1.0 - ACT_RANGE_DECAY)))
+        if not bool((r > 0).any()):  # never trained with it: nothing to round to (a dead channel stays at 0)
             return y
         return uint8_activations_straight_through(y, r)
 
