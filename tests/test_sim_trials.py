@@ -41,6 +41,9 @@ def test_smoke_two_trials_write_a_report_with_the_paper_metrics(scenario: str, t
     if scenario == "dodge":
         assert all(t["detection"]["visible_frames"] > 0 for t in data["trials"])
         assert s["sr"] == 1.0  # with exact flow the thrown ball is dodged
+        for t in data["trials"]:  # seen, then detected, then dodged, in that order
+            d = t["detection"]
+            assert d["first_visible_frame"] <= d["first_prediction_frame"] <= d["dodge_frame"]
     out = capsys.readouterr().out
     assert "SR " in out and "PLI" in out
 
@@ -76,11 +79,13 @@ def test_detection_metric_uses_iou_of_mask_or_bbox() -> None:
     small = predicted_mask({"region_mask": np.ones((20, 30), bool)}, true.shape)  # coarser mask is resized
     assert small.shape == true.shape and small.all()
     stats = DetectionStats()
-    stats.add(true, {"bbox": (10, 10, 30, 20)})
-    stats.add(true, {"bbox": (40, 30, 60, 40)})
-    stats.add(true, {})
-    stats.add(np.zeros_like(true), {"bbox": (10, 10, 30, 20)})  # nothing to detect: not counted
-    assert (stats.visible, stats.predicted, stats.hits) == (3, 2, 1)
+    stats.add(true, {}, 4)
+    stats.add(true, {"bbox": (10, 10, 30, 20)}, 5)
+    stats.add(true, {"bbox": (40, 30, 60, 40), "state": "dodge"}, 6)
+    stats.add(true, {"state": "dodge"}, 7)
+    stats.add(np.zeros_like(true), {"bbox": (10, 10, 30, 20)}, 8)  # nothing to detect: not counted
+    assert (stats.visible, stats.predicted, stats.hits) == (4, 2, 1)
+    assert (stats.first_visible_frame, stats.first_prediction_frame, stats.dodge_frame) == (4, 5, 6)
 
 
 def test_summary_success_rate_and_pli_over_successes() -> None:

@@ -107,20 +107,33 @@ def iou(a: np.ndarray, b: np.ndarray) -> float:
 
 @dataclasses.dataclass
 class DetectionStats:
-    """Per-trial detection counts: frames with a visible target, predictions, predictions with IoU > 0.5."""
+    """Per-trial detection counts: frames with a visible target, predictions, predictions with IoU > 0.5, and
+    when (trial frame index) the target was first visible, first predicted, and the behaviour first dodged.
+
+    Why the frame indices: two weight files with the same counts per trial failed different dodge trials; a
+    late first detection, not a rarer one, is what loses such a trial."""
 
     visible: int = 0
     predicted: int = 0
     hits: int = 0
     ious: list = dataclasses.field(default_factory=list)
+    first_visible_frame: Optional[int] = None
+    first_prediction_frame: Optional[int] = None
+    dodge_frame: Optional[int] = None
 
-    def add(self, true_mask: Optional[np.ndarray], debug: dict) -> None:
+    def add(self, true_mask: Optional[np.ndarray], debug: dict, frame: Optional[int] = None) -> None:
+        if self.dodge_frame is None and debug.get("state") == "dodge":
+            self.dodge_frame = frame
         if true_mask is None or true_mask.sum() < MIN_MASK_PX:
             return
         self.visible += 1
+        if self.first_visible_frame is None:
+            self.first_visible_frame = frame
         pred = predicted_mask(debug, true_mask.shape)
         if pred is None or not pred.any():
             return
+        if self.first_prediction_frame is None:
+            self.first_prediction_frame = frame
         v = iou(pred, true_mask)
         self.predicted += 1
         self.ious.append(v)
@@ -184,7 +197,7 @@ def run_trial(cfg: Any, scenario: str, seed: int, perception: Perception, video:
                 break
             frames += 1
             if timed.calls > calls:
-                det.add(timed.last_true_mask, dict(getattr(pilot.behaviour, "debug", {}) or {}))
+                det.add(timed.last_true_mask, dict(getattr(pilot.behaviour, "debug", {}) or {}), frames)
     finally:
         pilot.shutdown()
     m = source.world.metrics()
@@ -194,7 +207,9 @@ def run_trial(cfg: Any, scenario: str, seed: int, perception: Perception, video:
         **m.as_dict(), "frames": frames, "sim_fps": source.fps,
         "detection": {"visible_frames": det.visible, "predictions": det.predicted, "hits": det.hits,
                       "dr": det.hits / det.predicted if det.predicted else None,
-                      "mean_iou": float(np.mean(det.ious)) if det.ious else None},
+                      "mean_iou": float(np.mean(det.ious)) if det.ious else None,
+                      "first_visible_frame": det.first_visible_frame,
+                      "first_prediction_frame": det.first_prediction_frame, "dodge_frame": det.dodge_frame},
         "flow_epe_px": {"n": len(timed.epe_px), "p50": _pctl(timed.epe_px, 50),
                         "mean": float(np.mean(timed.epe_px)) if timed.epe_px else None},
         "perception_ms": {"n": len(timed.latencies_ms), "p50": _pctl(timed.latencies_ms, 50),
