@@ -7,7 +7,7 @@ import math
 import os
 import sys
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import cv2
@@ -270,10 +270,7 @@ def save_checkpoint(path: Path, net: EdgeFlowNet, opt: torch.optim.Optimizer | N
     records (e.g. "qat" from efn-pilot qat)."""
     state = {k: (v.half() if half and v.is_floating_point() else v) for k, v in net.state_dict().items()}
     blob = {"model": state, "step": step, "samples": samples,
-            "spec": {"width": net.spec.width, "flow_scale": net.spec.flow_scale,
-                     "prefilter_sigma_px": net.spec.prefilter_sigma_px,
-                     "enc1_int8_weights": net.spec.enc1_int8_weights,
-                     "enc1_int8_activations": net.spec.enc1_int8_activations}}
+            "spec": asdict(net.spec)}  # every NetworkSpec field: load_network rebuilds the same net
     if opt is not None and not half:
         blob["optimizer"] = opt.state_dict()
     if ema is not None:

@@ -17,16 +17,15 @@ from pathlib import Path
 
 import torch
 
+from efn_pilot.model.network import round_to_int8_grid
 from efn_pilot.model.train import dev_epe, load_network
 
 DEV = "../shared/data/flow-dev/pairs.csv"
 
 
 def round_weights_int8(conv: torch.nn.Conv2d) -> None:
-    """conv.weight -> nearest of 255 levels per output channel, scale max|w|/127 (what the int8 exports do)."""
-    w = conv.weight.data
-    s = w.abs().amax(dim=(1, 2, 3), keepdim=True).clamp_min(1e-12) / 127
-    conv.weight.data = torch.round(w / s) * s
+    """conv.weight -> the int8 exports' symmetric per-channel grid (network.round_to_int8_grid)."""
+    conv.weight.data = round_to_int8_grid(conv.weight.data)
 
 
 def convs(net: torch.nn.Module) -> list[str]:
