@@ -29,6 +29,12 @@ Deviations from the released TensorFlow layout (all recorded in models/edgeflown
   1.789 px int8, 1.671 with only this tensor in float, 1.616 fp32; results/train/activation_quant_probe.py). The
   export equalises enc1's channels to a common range (equalize.py), so its one per-tensor scale is a per-channel
   step there too.
+- with NetworkSpec.trunk_int8_activations two more tensors are rounded the same way, per tensor (one range, as the
+  int8 graphs quantise them): enc2's output (after its ReLU) and res2's second conv output (signed, before the skip
+  add), each to 256 levels with a zero point over [running minimum, running maximum], straight-through gradients.
+  With enc1's output trained rounded, these two were what int8 still lost most on (step 143750, 2x2 Middlebury:
+  int8 1.785 px; 1.753 with only enc2's output in float, 1.727 with only res2's second conv in float; every other
+  tensor within 0.01 of the int8 file). Neither can be equalised: enc2's output also feeds the skip add.
 """
 from __future__ import annotations
 
@@ -50,6 +56,7 @@ class NetworkSpec:
     prefilter_sigma_px: float = 0.0  # fixed Gaussian low-pass of the input frames, sigma px (0 = none; see Prefilter)
     enc1_int8_weights: bool = False  # enc1 computes with int8-rounded weights, straight-through gradients
     enc1_int8_activations: bool = False  # enc1's output rounded to 256 levels per channel, straight-through
+    trunk_int8_activations: bool = False  # enc2's output and res2's conv2 output rounded per tensor, straight-through
 
 
 def _conv(cin: int, cout: int, k: int, stride: int = 1) -> nn.Conv2d:
@@ -145,6 +152,23 @@ def uint8_activations_straight_through(y: torch.Tensor, range_c: torch.Tensor) -
     return (yf + (q - yf.detach())).to(y.dtype)
 
 
+def uint8_per_tensor_straight_through(y: torch.Tensor, lo_hi: torch.Tensor) -> torch.Tensor:
+    """y -> nearest of 256 levels of the asymmetric uint8 grid over [lo, hi] (widened to contain 0, zero point
+    rounded so that 0 is exact: onnxruntime's and LiteRT's per-tensor activation rounding; values outside clip) in
+    the forward pass, the identity in the backward pass; computed in fp32."""
+    lo = lo_hi[0].double().clamp(max=0.0)  # the scale and zero point in float64, as onnxruntime computes them
+    hi = lo_hi[1].double().clamp(min=0.0)
+    scale64 = ((hi - lo) / 255.0).clamp_min(1e-8)
+    zero_point = torch.round(-lo / scale64).clamp(0.0, 255.0).float()
+    scale = scale64.float()
+    yf = y.float()
+    q = (torch.clamp(torch.round(yf.detach() / scale) + zero_point, 0.0, 255.0) - zero_point) * scale
+    return (yf + (q - yf.detach())).to(y.dtype)
+
+
+TRUNK_ROUNDED_TENSORS = ("enc2", "res2_conv2")  # spec.trunk_int8_activations: buffers <name>_act_range = [lo, hi]
+
+
 class EdgeFlowNet(nn.Module):
     """(B,6,H,W) raw 0-255 BGR pair, H,W % 16 == 0 -> list of 3 (B,4,h,w) [flow x, flow y, unc x, unc y] in px.
 
@@ -174,6 +198,9 @@ class EdgeFlowNet(nn.Module):
         self.prefilter = Prefilter(spec.prefilter_sigma_px) if spec.prefilter_sigma_px > 0 else None
         if spec.enc1_int8_activations:  # saved with the weights: evaluation and resumes use the trained range
             self.register_buffer("enc1_act_range", torch.zeros(c))
+        if spec.trunk_int8_activations:
+            for name in TRUNK_ROUNDED_TENSORS:
+                self.register_buffer(f"{name}_act_range", torch.zeros(2))
         self._init_weights()
 
     def _init_weights(self) -> None:
@@ -221,10 +248,31 @@ class EdgeFlowNet(nn.Module):
             return y
         return uint8_activations_straight_through(y, r)
 
+    def _round_per_tensor(self, name: str, y: torch.Tensor) -> torch.Tensor:
+        """y rounded as the int8 graph rounds that tensor (spec.trunk_int8_activations): over its running range,
+        [min, max] of recent training batches, both forgotten at ACT_RANGE_DECAY per batch (as enc1's)."""
+        r = getattr(self, f"{name}_act_range")
+        if self.training:
+            with torch.no_grad():
+                yd = y.detach().float()
+                r[0] = torch.minimum(yd.amin(), r[0] * (1.0 - ACT_RANGE_DECAY))
+                r[1] = torch.maximum(yd.amax(), r[1] * (1.0 - ACT_RANGE_DECAY))
+        if not bool(r[1] > r[0]):  # never trained with it: nothing to round to
+            return y
+        return uint8_per_tensor_straight_through(y, r)
+
+    def _res2(self, x: torch.Tensor) -> torch.Tensor:
+        if not self.spec.trunk_int8_activations:
+            return self.res2(x)
+        h = self.res2.conv2(F.relu(self.res2.conv1(x)))
+        return F.relu(x + self._round_per_tensor("res2_conv2", h))
+
     def forward(self, x: torch.Tensor) -> list[torch.Tensor]:
         x = self._enc1_activations(F.relu(self._enc1(self.enc1_input(x))))
         x = F.relu(self.enc2(x))
-        x = self.res2(x)
+        if self.spec.trunk_int8_activations:
+            x = self._round_per_tensor("enc2", x)
+        x = self._res2(x)
         x = self.res3(F.relu(self.enc3(x)))
         x = self.res4(F.relu(self.enc4(x)))
         x = self.dres3(self.up3(x))
@@ -286,7 +334,8 @@ class ExportWrapper(nn.Module):
                 head.bias.mul_(s.flow_scale)
         self.net.spec = NetworkSpec(width=s.width, flow_scale=1.0, input_scale=1.0,
                                     prefilter_sigma_px=s.prefilter_sigma_px)  # enc1 already rounded: plain conv
-        self.net._buffers.pop("enc1_act_range", None)  # the int8 graphs' calibration rounds that tensor
+        for name in ("enc1", *TRUNK_ROUNDED_TENSORS):  # the int8 graphs' calibration rounds those tensors
+            self.net._buffers.pop(f"{name}_act_range", None)
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return self.net(x)[-1]

@@ -52,6 +52,7 @@ class TrainConfig:
     prefilter_sigma_px: float = 0.0
     enc1_int8_weights: bool = False
     enc1_int8_activations: bool = False
+    trunk_int8_activations: bool = False
     parallax_cache: str = "runs/parallax-cache"
     parallax_fraction: float = 0.0
     video_dirs: list[str] = field(default_factory=list)
@@ -107,6 +108,8 @@ class TrainConfig:
             raise ValueError(f"enc1_int8_weights: {self.enc1_int8_weights!r} is not true or false")
         if not isinstance(self.enc1_int8_activations, bool):
             raise ValueError(f"enc1_int8_activations: {self.enc1_int8_activations!r} is not true or false")
+        if not isinstance(self.trunk_int8_activations, bool):
+            raise ValueError(f"trunk_int8_activations: {self.trunk_int8_activations!r} is not true or false")
         if not isinstance(self.uncertainty_stop_grad, bool):
             raise ValueError(f"uncertainty_stop_grad: {self.uncertainty_stop_grad!r} is not true or false")
         if self.bf16 not in (True, False, "auto"):
@@ -352,7 +355,7 @@ class WeightAverage:
     def update(self) -> None:
         torch._foreach_lerp_(self._avg, self._src, 1.0 - self.decay)
         for mine, theirs in zip(self.net.buffers(), self._src_buffers):
-            mine.copy_(theirs)  # running statistics (enc1_act_range) follow the trained net
+            mine.copy_(theirs)  # running statistics (the *_act_range buffers) follow the trained net
 
 
 def _progress(step: int, samples: int, total: int, rate: float, parts: dict, train_epe: float) -> str:
@@ -391,7 +394,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
     run.mkdir(parents=True, exist_ok=True)
     net = EdgeFlowNet(NetworkSpec(width=cfg.width, flow_scale=cfg.flow_scale, prefilter_sigma_px=cfg.prefilter_sigma_px,
                                   enc1_int8_weights=cfg.enc1_int8_weights,
-                                  enc1_int8_activations=cfg.enc1_int8_activations)).to(device)
+                                  enc1_int8_activations=cfg.enc1_int8_activations,
+                                  trunk_int8_activations=cfg.trunk_int8_activations)).to(device)
     net = net.to(memory_format=torch.channels_last)  # 1.45x faster bf16 training on AMX CPUs (measured)
     opt = torch.optim.AdamW(net.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     step = samples = 0
@@ -416,6 +420,9 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
         print("enc1 weights: int8-rounded in the forward pass (straight-through gradients)", flush=True)
     if cfg.enc1_int8_activations:
         print("enc1 output: rounded to 256 levels per channel over its running range (straight-through)", flush=True)
+    if cfg.trunk_int8_activations:
+        print("enc2 output, res2 conv2 output: rounded to 256 levels per tensor over their running ranges "
+              "(straight-through)", flush=True)
     # the committed fp16 checkpoint holds the averaged weights as "model" (see below): resuming from it starts
     # both from them; the local one keeps the raw weights and the average apart
     ema = WeightAverage(net, cfg.ema_decay, blob.get("ema")) if cfg.ema_decay > 0 else None
