@@ -13,7 +13,7 @@ import pytest
 from efn_pilot.sim.autopilot import SimArduCopter, free_udp_port
 from efn_pilot.sim.camera_only import CameraOnlySource
 from efn_pilot.sim.dynamics import QuadDynamics
-from efn_pilot.sim.trials import DetectionStats, grid_epe_px, iou, main, predicted_mask, summarise
+from efn_pilot.sim.trials import DetectionStats, grid_epe_px, iou, main, predicted_mask, summarise, target_flow
 from efn_pilot.types import ConfigError
 
 SMOKE = ["--trials", "2", "--seed", "0", "--backend", "gt", "--width", "160", "--height", "128", "--time-limit", "3"]
@@ -36,10 +36,15 @@ def test_smoke_two_trials_write_a_report_with_the_paper_metrics(scenario: str, t
         assert t["success"] or t["collided"] or t["timed_out"]
         assert t["min_clearance_m"] is not None and math.isfinite(t["min_clearance_m"])
         assert t["flow_epe_px"]["n"] > 0 and t["flow_epe_px"]["mean"] < 1e-3  # gt flow scored against itself
+        tf = t["target_flow"]
+        if tf["frames"]:  # the target's own flow, scored the same way
+            assert tf["epe_px_mean"] < 1e-3 and tf["motion_ratio_mean"] == pytest.approx(1.0, abs=1e-3)
     if scenario == "static":
         assert all(t["path_length_m"] > 0.3 for t in data["trials"])  # it flew forward on its own commands
     if scenario == "dodge":
         assert all(t["detection"]["visible_frames"] > 0 for t in data["trials"])
+        assert all(t["target_flow"]["frames"] > 0 for t in data["trials"])  # the thrown object moves in view
+        assert s["target_motion_ratio_mean"] == pytest.approx(1.0, abs=1e-3)
         assert s["sr"] == 1.0  # with exact flow the thrown ball is dodged
         for t in data["trials"]:  # seen, then detected, then dodged, in that order
             d = t["detection"]
@@ -141,3 +146,26 @@ def test_grid_epe_pools_the_exact_flow_onto_the_estimate_grid() -> None:
     assert grid_epe_px(est, gt, valid) == pytest.approx(3.0 / 99)
     assert grid_epe_px(est, gt, np.zeros_like(valid)) is None
     assert grid_epe_px(gt, gt, None) == 0.0
+
+
+def test_target_flow_scores_the_targets_own_motion_against_the_rest() -> None:
+    gt = np.zeros((40, 60, 2), np.float32)
+    gt[...] = (1.0, -0.5)  # background
+    mask = np.zeros((40, 60), bool)
+    mask[8:20, 12:30] = True  # a target covering whole cells of the 10x10 grid below (4x6 px each)
+    gt[mask] = (9.0, 3.5)  # moving (8, 4) px against the background
+    grid = lambda f: f.reshape(10, 4, 10, 6, 2).mean(axis=(1, 3))  # noqa: E731
+    exact = target_flow(grid(gt), gt, None, mask)
+    assert exact is not None and exact.epe_px == pytest.approx(0.0, abs=1e-6)
+    assert exact.motion_ratio == pytest.approx(1.0) and exact.cells == 3 * 3
+    shrunk = gt.copy()
+    shrunk[mask] = (5.0, 1.5)  # half of the target's motion: what a network that misses small fast objects returns
+    half = target_flow(grid(shrunk), gt, None, mask)
+    assert half.motion_ratio == pytest.approx(0.5) and half.epe_px == pytest.approx(np.hypot(4.0, 2.0))
+    moved = gt + np.float32(3.0)  # a uniform error moves the background too: the motion against it is kept
+    assert target_flow(grid(moved), gt, None, mask).motion_ratio == pytest.approx(1.0)
+    tiny = np.zeros_like(mask)
+    tiny[8:12, 12:18] = True  # one cell: too few to score
+    assert target_flow(grid(gt), gt, None, tiny) is None
+    still = np.zeros_like(gt)
+    assert target_flow(grid(still), still, None, mask) is None  # no motion against the rest: nothing to recover

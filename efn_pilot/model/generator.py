@@ -32,6 +32,14 @@ class GeneratorParams:
     clean_fraction: float = 0.0  # share of pairs with no blur, no noise and no brightness/contrast change (0-1)
     thin_fraction: float = 0.0  # share of foreground objects drawn as thin structures (_thin_mask) (0-1)
     object_flat_fraction: float = 0.0  # share of foreground objects with a textureless surface (flat_texture) (0-1)
+    small_object_fraction: float = 0.0  # share of foreground objects drawn small (SMALL_OBJECT_SIZE) (0-1)
+
+
+# a small object's patch side as a fraction of min(h, w) * 1.5 (the regular objects': 0.15-0.7): 17-49 px at 192 px,
+# silhouettes of about 5-50 px. Why: a thrown box 10-16 px wide moving 9 px per frame in the 240x176 dodge camera
+# (20-32 px moving 17-18 px in the 480x352 work frame) kept 0.25 of its motion in the fp32 network's flow and 0.54 in
+# DIS medium's (sim dodge seed 45, 12 pairs); objects that small were ~5% of the generated ones
+SMALL_OBJECT_SIZE = (0.06, 0.17)
 
 
 @dataclass
@@ -196,7 +204,9 @@ def generate_pair(
         # a flat object only when the share is on, so streams without it are unchanged
         flat = p.object_flat_fraction > 0 and rng.random() < p.object_flat_fraction
         tex = flat_texture(rng, bank.size) if flat else bank.draw()
-        size = int(rng.uniform(0.15, 0.7) * min(h, w) * 1.5)
+        # a small draw only when the share is on, so streams without it are unchanged
+        small = p.small_object_fraction > 0 and rng.random() < p.small_object_fraction
+        size = int(rng.uniform(*(SMALL_OBJECT_SIZE if small else (0.15, 0.7))) * min(h, w) * 1.5)
         size = max(16, min(size, tex.shape[0]))
         ox, oy = rng.integers(0, tex.shape[0] - size + 1, 2)
         patch = tex[oy : oy + size, ox : ox + size]

@@ -159,6 +159,9 @@ class GeneratedBatches(IterableDataset):
         if self.base.thin_fraction and wid == 0:
             print(f"thin objects: fraction {self.base.thin_fraction} of the generated foreground objects (chair-like "
                   f"frames, branches, wires)", file=sys.stderr, flush=True)
+        if self.base.small_object_fraction and wid == 0:
+            print(f"small objects: fraction {self.base.small_object_fraction} of the generated foreground objects",
+                  file=sys.stderr, flush=True)
         if self.base.object_flat_fraction and wid == 0:
             print(f"textureless objects: fraction {self.base.object_flat_fraction} of the generated foreground objects",
                   file=sys.stderr, flush=True)

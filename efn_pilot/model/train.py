@@ -65,6 +65,7 @@ class TrainConfig:
     flat_fraction: float = 0.0
     clean_fraction: float = 0.0
     thin_fraction: float = 0.0
+    small_object_fraction: float = 0.0
     object_flat_fraction: float = 0.0
     sharpen_fraction: float = 0.0
     ema_decay: float = 0.0
@@ -95,6 +96,8 @@ class TrainConfig:
         self.flat_fraction = _share("flat_fraction", self.flat_fraction, "0 = no textureless surfaces")
         self.clean_fraction = _share("clean_fraction", self.clean_fraction, "0 = every pair degraded")
         self.thin_fraction = _share("thin_fraction", self.thin_fraction, "0 = compact silhouettes only")
+        self.small_object_fraction = _share("small_object_fraction", self.small_object_fraction,
+                                            "0 = regular object sizes only")
         self.object_flat_fraction = _share("object_flat_fraction", self.object_flat_fraction,
                                            "0 = objects textured like the rest")
         self.sharpen_fraction = _share("sharpen_fraction", self.sharpen_fraction, "0 = frames as sourced")
@@ -381,6 +384,7 @@ def training_stream(cfg: TrainConfig, stages: list, seed: int, start_samples: in
                             sharpen_fraction=cfg.sharpen_fraction,
                             base=replace(GeneratorParams(), clean_fraction=cfg.clean_fraction,
                                          thin_fraction=cfg.thin_fraction,
+                                         small_object_fraction=cfg.small_object_fraction,
                                          object_flat_fraction=cfg.object_flat_fraction))
 
 

@@ -40,6 +40,7 @@ class TimedPerception:
         self.last_true_mask: Optional[np.ndarray] = None
         self.calls = 0
         self.epe_px: list[float] = []  # per frame: flow error against the simulator's exact flow (see grid_epe_px)
+        self.target_flow: list[TargetFlow] = []  # per frame with the target in view (see target_flow)
 
     @property
     def estimator(self) -> Any:
@@ -61,7 +62,57 @@ class TimedPerception:
             e = grid_epe_px(out.flow, gt, cur.meta.get("gt_valid"))
             if e is not None:
                 self.epe_px.append(e)
+            if self.last_true_mask is not None:
+                o = target_flow(out.flow, gt, cur.meta.get("gt_valid"), self.last_true_mask)
+                if o is not None:
+                    self.target_flow.append(o)
         return out
+
+
+@dataclasses.dataclass(frozen=True)
+class TargetFlow:
+    """One frame's flow on the target's grid cells (the true mask: the thrown object in dodge, the obstacles in
+    static, what is seen through the gap in gap): end-point error px, and the target's motion against the rest of
+    the frame, estimated over true (1 = all of it, < 1 = the flow shrank it: what dodge's residual threshold sees)."""
+
+    epe_px: float
+    motion_ratio: float
+    cells: int
+
+
+TARGET_MIN_CELLS = 2  # grid cells at least half covered by the target before a frame counts
+
+
+def target_flow(flow_px: np.ndarray, gt_px: np.ndarray, gt_valid: Optional[np.ndarray],
+                true_mask: np.ndarray) -> Optional[TargetFlow]:
+    """Flow on the cells of the flow grid that the target's true (H,W) mask covers by at least half -> TargetFlow.
+
+    The motion is the target cells' mean flow minus the median flow of the valid cells outside them, for the
+    estimate and the exact flow alike (the ratio projects the estimate onto the true motion); None when the target
+    covers fewer than TARGET_MIN_CELLS cells or barely moves against the rest (exact motion under 0.05 px).
+    Why: the whole-frame EPE is dominated by the background; a thrown ball is a few dozen cells, and a network
+    whose flow is better on average can still shrink it below dodge's detection threshold (seeds 31 and 45)."""
+    gh, gw = flow_px.shape[:2]
+    gt = np.nan_to_num(np.asarray(gt_px, np.float32))
+    ok = np.ones(gt.shape[:2], np.float32) if gt_valid is None else np.asarray(gt_valid, np.float32)
+    mask = np.asarray(true_mask, np.float32)
+    if gt.shape[:2] != (gh, gw):
+        gt = cv2.resize(gt, (gw, gh), interpolation=cv2.INTER_AREA)
+        ok = cv2.resize(ok, (gw, gh), interpolation=cv2.INTER_AREA)
+    if mask.shape != (gh, gw):
+        mask = cv2.resize(mask, (gw, gh), interpolation=cv2.INTER_AREA)
+    est = np.asarray(flow_px, np.float32)
+    valid = (ok > 0.999) & np.isfinite(est).all(axis=-1)
+    obj, bg = valid & (mask >= 0.5), valid & (mask < 0.01)
+    if int(obj.sum()) < TARGET_MIN_CELLS or not bg.any():
+        return None
+    true_motion = gt[obj].mean(axis=0) - np.median(gt[bg], axis=0)
+    est_motion = est[obj].mean(axis=0) - np.median(est[bg], axis=0)
+    true_px = float(np.hypot(*true_motion))
+    if true_px < 0.05:
+        return None
+    return TargetFlow(float(np.linalg.norm(est[obj] - gt[obj], axis=-1).mean()),
+                      float(np.dot(est_motion, true_motion) / (true_px * true_px)), int(obj.sum()))
 
 
 def grid_epe_px(flow_px: np.ndarray, gt_px: np.ndarray, gt_valid: Optional[np.ndarray]) -> Optional[float]:
@@ -212,6 +263,10 @@ def run_trial(cfg: Any, scenario: str, seed: int, perception: Perception, video:
                       "first_prediction_frame": det.first_prediction_frame, "dodge_frame": det.dodge_frame},
         "flow_epe_px": {"n": len(timed.epe_px), "p50": _pctl(timed.epe_px, 50),
                         "mean": float(np.mean(timed.epe_px)) if timed.epe_px else None},
+        "target_flow": {"frames": len(timed.target_flow),
+                        "epe_px_mean": float(np.mean([o.epe_px for o in timed.target_flow])) if timed.target_flow else None,
+                        "motion_ratio_mean": (float(np.mean([o.motion_ratio for o in timed.target_flow]))
+                                              if timed.target_flow else None)},
         "perception_ms": {"n": len(timed.latencies_ms), "p50": _pctl(timed.latencies_ms, 50),
                           "p99": _pctl(timed.latencies_ms, 99), "mean": float(np.mean(timed.latencies_ms)) if timed.latencies_ms else None},
         "sent_setpoints": res.sent_setpoints, "holds": res.holds, "faults": res.faults,
@@ -229,6 +284,7 @@ def summarise(records: list[dict[str, Any]]) -> dict[str, Any]:
     clear = [r["min_clearance_m"] for r in records if r["min_clearance_m"] is not None]
     lat = [r["perception_ms"]["p50"] for r in records if r["perception_ms"]["p50"] is not None]
     epe = [r["flow_epe_px"]["mean"] for r in records if (r.get("flow_epe_px") or {}).get("mean") is not None]
+    obj = [r["target_flow"] for r in records if (r.get("target_flow") or {}).get("frames")]
     return _clean({
         "trials": n, "successes": len(ok), "sr": len(ok) / n if n else None,
         "pli": float(np.mean(plis)) if plis else None, "dr": hits / preds if preds else None,
@@ -237,6 +293,8 @@ def summarise(records: list[dict[str, Any]]) -> dict[str, Any]:
         "min_clearance_m": min(clear) if clear else None, "mean_min_clearance_m": float(np.mean(clear)) if clear else None,
         "perception_ms_p50": float(np.median(lat)) if lat else None,
         "flow_epe_px_mean": float(np.mean(epe)) if epe else None,
+        "target_epe_px_mean": float(np.mean([o["epe_px_mean"] for o in obj])) if obj else None,
+        "target_motion_ratio_mean": float(np.mean([o["motion_ratio_mean"] for o in obj])) if obj else None,
     })
 
 
@@ -256,6 +314,9 @@ def results_table(records: list[dict[str, Any]], summary: dict[str, Any]) -> str
     lines.append(f"SR {_fmt(s['sr'])} ({s['successes']}/{s['trials']})  PLI {_fmt(s['pli'])}  DR {_fmt(s['dr'])} "
                  f"({s['detections']} detections)  collisions {s['collisions']}  min clearance {_fmt(s['min_clearance_m'])} m  "
                  f"perception p50 {_fmt(s['perception_ms_p50'], '.1f')} ms  flow EPE {_fmt(s.get('flow_epe_px_mean'))} px")
+    if s.get("target_epe_px_mean") is not None:
+        lines.append(f"target (true mask): flow EPE {_fmt(s['target_epe_px_mean'])} px, motion as estimated / true "
+                     f"{_fmt(s['target_motion_ratio_mean'])}")
     return "\n".join(lines)
 
 
