@@ -63,6 +63,14 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (986_000, "a quarter of the generated foreground objects textureless (one colour, some near black or white, "
               "some faintly shaded; object_flat_fraction 0.25): the worst dev FlyingChairs pairs erred inside "
               "black chairs, a black object and a pale sky"),
+    (1_078_000, "enc1 computes with its weights rounded to the int8 grid (enc1_int8_weights, straight-through "
+                "gradients): its rounding at export alone had cost dev Yosemite 0.85 -> 1.00 px"),
+    (1_120_000, "enc1's output rounded to 256 levels per channel over its running range (enc1_int8_activations): "
+                "that tensor's int8 rounding was most of what int8 still lost on dev Middlebury"),
+    (1_170_000, "enc2's output and res2's second conv output rounded per tensor on the uint8 grid over their running "
+                "ranges (trunk_int8_activations): after enc1's, the tensors whose int8 rounding cost most"),
+    (1_192_000, "a fifth of the generated foreground objects small (17-49 px patches, small_object_fraction 0.2): "
+                "in the dodge sim the network kept about a quarter of a thrown box's motion"),
 )
 
 

@@ -10,9 +10,12 @@ def up(img): return cv2.resize(img, (W, H), interpolation=cv2.INTER_LINEAR)
 def stats(flows):
     r = [target_flow(f, g, None, m) for f, g, m in zip(flows, d["gt"], d["mask"])]
     r = [x for x in r if x is not None]
-    return f"EPE {np.mean([x.epe_px for x in r]):.2f} px  ratio {np.mean([x.motion_ratio for x in r]):.2f}  (n {len(r)}, cells {np.mean([x.cells for x in r]):.0f})"
+    ratio = [x.motion_ratio for x in r]
+    return (f"EPE {np.mean([x.epe_px for x in r]):.2f} px  ratio mean {np.mean(ratio):.2f} median {np.median(ratio):.2f}"
+            f"  (n {len(r)}, cells {np.mean([x.cells for x in r]):.0f})")
 true = [np.hypot(*(g[m].mean(0) - np.median(g[~m], 0))) for g, m in zip(d["gt"], d["mask"])]
-print("pairs", len(true), "true target motion px (camera):", np.round(true, 1), "mask px", [int(m.sum()) for m in d["mask"]])
+print("pairs", len(true), "true target motion px (camera): median", np.round(np.median(true), 1),
+      "mask px: median", int(np.median([m.sum() for m in d["mask"]])))
 dis = cv2.DISOpticalFlow_create(cv2.DISOPTICAL_FLOW_PRESET_MEDIUM)
 fl = []
 for a, b in zip(d["img1"], d["img2"]):
