@@ -59,11 +59,12 @@ class TimedPerception:
         gt = cur.meta.get("gt_flow")
         if (gt is not None and getattr(out, "flow", None) is not None
                 and cur.meta.get("gt_from_seq", prev.seq) == prev.seq):
-            e = grid_epe_px(out.flow, gt, cur.meta.get("gt_valid"))
+            exact = exact_on_grid(gt, cur.meta.get("gt_valid"), out.flow.shape[:2])  # once for both scores
+            e = _grid_epe(out.flow, exact)
             if e is not None:
                 self.epe_px.append(e)
             if self.last_true_mask is not None:
-                o = target_flow(out.flow, gt, cur.meta.get("gt_valid"), self.last_true_mask)
+                o = _target_flow(out.flow, exact, self.last_true_mask)
                 if o is not None:
                     self.target_flow.append(o)
         return out
@@ -92,17 +93,17 @@ def target_flow(flow_px: np.ndarray, gt_px: np.ndarray, gt_valid: Optional[np.nd
     covers fewer than TARGET_MIN_CELLS cells or barely moves against the rest (exact motion under 0.05 px).
     Why: the whole-frame EPE is dominated by the background; a thrown ball is a few dozen cells, and a network
     whose flow is better on average can still shrink it below dodge's detection threshold (seeds 31 and 45)."""
-    gh, gw = flow_px.shape[:2]
-    gt = np.nan_to_num(np.asarray(gt_px, np.float32))
-    ok = np.ones(gt.shape[:2], np.float32) if gt_valid is None else np.asarray(gt_valid, np.float32)
+    return _target_flow(flow_px, exact_on_grid(gt_px, gt_valid, flow_px.shape[:2]), true_mask)
+
+
+def _target_flow(flow_px: np.ndarray, exact: tuple[np.ndarray, np.ndarray], true_mask: np.ndarray) -> Optional[TargetFlow]:
+    gt, cells = exact
+    gh, gw = cells.shape
     mask = np.asarray(true_mask, np.float32)
-    if gt.shape[:2] != (gh, gw):
-        gt = cv2.resize(gt, (gw, gh), interpolation=cv2.INTER_AREA)
-        ok = cv2.resize(ok, (gw, gh), interpolation=cv2.INTER_AREA)
     if mask.shape != (gh, gw):
         mask = cv2.resize(mask, (gw, gh), interpolation=cv2.INTER_AREA)
     est = np.asarray(flow_px, np.float32)
-    valid = (ok > 0.999) & np.isfinite(est).all(axis=-1)
+    valid = cells & np.isfinite(est).all(axis=-1)
     obj, bg = valid & (mask >= 0.5), valid & (mask < 0.01)
     if int(obj.sum()) < TARGET_MIN_CELLS or not bg.any():
         return None
@@ -121,13 +122,24 @@ def grid_epe_px(flow_px: np.ndarray, gt_px: np.ndarray, gt_valid: Optional[np.nd
     The exact flow is box-averaged onto the estimate's grid (the daemon's perception hands the behaviours a
     pooled field), counting only grid cells whose pixels are all valid; None when no cell is.
     Why here: it says how much of a trial's outcome is the flow's error, in the domain the vehicle flies in."""
-    gh, gw = flow_px.shape[:2]
+    return _grid_epe(flow_px, exact_on_grid(gt_px, gt_valid, flow_px.shape[:2]))
+
+
+def exact_on_grid(gt_px: np.ndarray, gt_valid: Optional[np.ndarray],
+                  grid_hw: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+    """The exact (H,W,2) flow box-averaged onto a (gh,gw) flow grid, and the (gh,gw) bool cells whose pixels are
+    all valid: what grid_epe_px and target_flow score against."""
+    gh, gw = grid_hw
     gt = np.nan_to_num(np.asarray(gt_px, np.float32))
     ok = np.ones(gt.shape[:2], np.float32) if gt_valid is None else np.asarray(gt_valid, np.float32)
     if gt.shape[:2] != (gh, gw):
         gt = cv2.resize(gt, (gw, gh), interpolation=cv2.INTER_AREA)
         ok = cv2.resize(ok, (gw, gh), interpolation=cv2.INTER_AREA)
-    cells = ok > 0.999
+    return gt, ok > 0.999
+
+
+def _grid_epe(flow_px: np.ndarray, exact: tuple[np.ndarray, np.ndarray]) -> Optional[float]:
+    gt, cells = exact
     if not cells.any():
         return None
     err = np.linalg.norm(np.asarray(flow_px, np.float32) - gt, axis=-1)[cells]
