@@ -71,6 +71,8 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
                 "ranges (trunk_int8_activations): after enc1's, the tensors whose int8 rounding cost most"),
     (1_192_000, "a fifth of the generated foreground objects small (17-49 px patches, small_object_fraction 0.2): "
                 "in the dodge sim the network kept about a quarter of a thrown box's motion"),
+    (1_298_000, "small objects off again (small_object_fraction 0): in 13k steps they had not moved the thrown "
+                "object's motion kept (0.40 on 203 sim pairs) and dev FlyingChairs had risen 0.06 px"),
 )
 
 
