@@ -1,18 +1,17 @@
 """Where 2x2 no-overlap chunks lose accuracy on dev FlyingChairs: per pair full vs 2x2 EPE (fp32), and the 2x2
 excess by distance to the interior seams and by whether the gt endpoint leaves the pixel's chunk."""
-import sys, numpy as np, cv2, torch
+import sys, numpy as np, torch
 from efn_pilot.model.train import load_network
-from efn_pilot.flow import read_flo
-root = "../shared/data/flow-dev/"
+from efn_pilot.model.datasets import pairs_csv
+chairs = next(d for d in pairs_csv("../shared/data/flow-dev/pairs.csv") if d.name == "FlyingChairs")
 net, _ = load_network(sys.argv[1]); net.eval()
 def run(a, b):
     x = torch.from_numpy(np.concatenate([a, b], -1).astype(np.float32)).permute(2, 0, 1)[None]
     with torch.no_grad(): return net(x)[-1][0, :2].permute(1, 2, 0).numpy()
 rows = []
 dist_bins = [0, 8, 16, 32, 64, 1000]; agg = {}
-for i in range(9):
-    a = cv2.imread(f"{root}chairs/{i}-img0.ppm"); b = cv2.imread(f"{root}chairs/{i}-img1.ppm")
-    g = read_flo(f"{root}chairs/{i}-gt.flo"); H, W = g.shape[:2]
+for i in range(len(chairs)):
+    p = chairs[i]; a, b, g = p.img1, p.img2, p.flow; H, W = g.shape[:2]
     full = run(a, b); ch = np.zeros_like(full)
     for r in range(2):
         for c in range(2):
@@ -24,7 +23,6 @@ for i in range(9):
     ey, ex = yy + g[..., 1], xx + g[..., 0]
     cy, cx = yy >= H//2, xx >= W//2
     leaves = ((ey >= H//2) != cy) | ((ex >= W//2) != cx) | (ey < 0) | (ey >= H) | (ex < 0) | (ex >= W)
-    leaves_full = (ey < 0) | (ey >= H) | (ex < 0) | (ex >= W)
     rows.append((i, ef.mean(), ec.mean(), np.hypot(*g.transpose(2,0,1)).mean(), leaves.mean(), ec[leaves].sum()/ec.size, ef[leaves].sum()/ef.size))
     for k in range(len(dist_bins)-1):
         m = (d >= dist_bins[k]) & (d < dist_bins[k+1])
