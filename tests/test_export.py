@@ -95,7 +95,7 @@ def test_tflite_full_integer_matches_the_onnx_graph(exported, tmp_path: Path) ->
 
     net, fp32, _, _ = exported
     path = tmp_path / "m.tflite"
-    rep = convert_tflite(export.weights_nhwc(net), path, calib_frames=4, fp32_onnx=fp32)
+    rep = convert_tflite(export.weights_nhwc(net), path, calib_frames=4, fp32_onnx=fp32, eval_pairs=1)
     assert rep["keras_vs_onnx_max_abs_px"] < 1e-3  # padding, DepthToSpace order and resize ported exactly
     import tensorflow as tf
 
@@ -117,6 +117,77 @@ def test_tflite_full_integer_matches_the_onnx_graph(exported, tmp_path: Path) ->
     ref = export.run_onnx(export.ort_session(fp32), batch.transpose(0, 3, 1, 2).astype(np.float32))
     ref = ref.transpose(0, 2, 3, 1)
     assert np.sqrt(np.mean((y - ref) ** 2)) / np.sqrt(np.mean(ref**2)) < 0.35
+
+
+def _tflite_ranges(path: Path) -> dict[str, tuple[float, float]]:
+    """name -> (lowest, highest) real value each per-tensor quantised activation of a TFLite file can hold."""
+    from efn_pilot.model.tflite_export import _interpreter
+
+    out = {}
+    for d in _interpreter(path).get_tensor_details():
+        q = d["quantization_parameters"]
+        if len(q["scales"]) == 1 and d["dtype"] in (np.int8, np.uint8) and len(d["shape"]) == 4:
+            info = np.iinfo(d["dtype"])
+            s, z = float(q["scales"][0]), int(q["zero_points"][0])
+            out[d["name"]] = ((info.min - z) * s, (info.max - z) * s)
+    return out
+
+
+def test_tflite_percentile_calibration_narrows_features_and_keeps_flow_ranges(exported, tmp_path: Path) -> None:
+    """percentile-P cuts the trunk/decoder activation ranges below min/max's, while the input (raw pixels, scale
+    1) and the flow tensors (a cut would clip fast motion) keep exactly the min/max calibration."""
+    pytest.importorskip("tensorflow", reason="TFLite export needs tensorflow-cpu (export-time tool only)")
+    from efn_pilot.model.quantize import calibration_frames
+    from efn_pilot.model.tflite_export import FLOW_LAYERS, build_keras, to_tflite
+
+    net, _, _, _ = exported
+    model = build_keras(export.weights_nhwc(net))
+    frames = calibration_frames(8, 3, (176, 240))
+    a, b = tmp_path / "minmax.tflite", tmp_path / "pct.tflite"
+    to_tflite(model, frames, a, calibration="minmax")
+    to_tflite(model, frames, b, calibration="percentile-99")
+    ra, rb = _tflite_ranges(a), _tflite_ranges(b)
+    assert set(ra) == set(rb)
+    feature = [n for n in ra if "/dres3_conv2/" in n or "/res4_conv2/" in n]
+    flow = [n for n in ra if any(f"/{k}/" in n for k in FLOW_LAYERS) or n.startswith("StatefulPartitionedCall")]
+    assert feature and flow
+    for n in feature:  # signed tensors: both ends narrower
+        assert rb[n][1] - rb[n][0] < 0.9 * (ra[n][1] - ra[n][0]), n
+    for n in flow:
+        assert rb[n] == pytest.approx(ra[n], abs=1e-6), n
+    inp = [n for n in ra if n.startswith("serving_default")]
+    assert inp and all(rb[n] == ra[n] == (0.0, 255.0) for n in inp)
+
+
+def test_tflite_calibration_is_chosen_by_held_out_epe_and_bad_names_are_refused(exported, tmp_path: Path) -> None:
+    pytest.importorskip("tensorflow", reason="TFLite export needs tensorflow-cpu (export-time tool only)")
+    from efn_pilot.model.tflite_export import convert_tflite, parse_calibration, run_tflite
+
+    assert parse_calibration("minmax") == ("minmax", None)
+    assert parse_calibration("percentile-99.9999") == ("percentile", 99.9999)
+    for bad in ("percentile", "percentile-100", "percentile-50", "entropy", "minmax-1", ""):
+        with pytest.raises(ModelError, match="allowed minmax, percentile-P"):
+            parse_calibration(bad)
+    net, fp32, _, _ = exported
+    path = tmp_path / "m.tflite"
+    with pytest.raises(ModelError, match="TFLite calibration 'kl'"):
+        convert_tflite(export.weights_nhwc(net), path, calib_frames=4, fp32_onnx=fp32, calibrations=("minmax", "kl"))
+    assert not path.exists()  # refused before converting
+    rep = convert_tflite(export.weights_nhwc(net), path, calib_frames=4, fp32_onnx=fp32, eval_pairs=1,
+                         calibrations=("percentile-99.9", "minmax"))
+    scores = rep["calibration_scores"]
+    assert set(scores) == {"percentile-99.9", "minmax"} and rep["calibration"] in scores
+    best = min(v["worst_ratio"] for v in scores.values())
+    assert scores[rep["calibration"]]["worst_ratio"] <= best + 0.01
+    for v in scores.values():
+        assert v["parallax_epe_int8"] > 0 and v["epe_int8"] > 0 and v["int8_vs_fp32_px"] > 0
+    # the file kept is the chosen one: it computes exactly what a conversion with that calibration alone does
+    # (the bytes differ: tensor names carry the Keras model's instance name)
+    again = convert_tflite(export.weights_nhwc(net), tmp_path / "again.tflite", calib_frames=4,
+                           calibrations=(rep["calibration"],))
+    assert again["calibration"] == rep["calibration"] and "calibration_scores" not in again
+    batch = np.random.default_rng(5).integers(0, 256, (4, 176, 240, 6), dtype=np.uint8)
+    np.testing.assert_array_equal(run_tflite(path, batch), run_tflite(tmp_path / "again.tflite", batch))
 
 
 def test_training_history_lists_only_what_the_checkpoint_saw() -> None:

@@ -73,6 +73,9 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
                 "in the dodge sim the network kept about a quarter of a thrown box's motion"),
     (1_298_000, "small objects off again (small_object_fraction 0): in 13k steps they had not moved the thrown "
                 "object's motion kept (0.40 on 203 sim pairs) and dev FlyingChairs had risen 0.06 px"),
+    (1_424_000, "video pairs moved further (video_motion_max_px 40, video_motion_fraction 0.7): a pure translation of "
+                "sharp real frames had 2.2 px EPE at 25 px and 10 px at 40 px, and dev FlyingChairs moves whole "
+                "backgrounds 24-27 px"),
 )
 
 
@@ -111,6 +114,17 @@ def _flow_tail_text(tail: str) -> str:
                 "held-out video pairs 0.225 -> 0.161 px, measured at step 111000). The TFLite file stays "
                 "all-integer for the EdgeTPU")
     return "int8: every op quantised, the flow tensors at the calibrated (or --flow-range-px) range"
+
+
+def _tflite_calibration_text(calibration: str) -> str:
+    """The card's line on how the TFLite file's activation ranges were set (tflite_export.to_tflite)."""
+    if calibration == "minmax":
+        return "minmax (the converter's min/max over the representative data)"
+    return (f"{calibration}: the trunk and decoder tensors' ranges cut to that percentile of their values on the "
+            "calibration frames, the flow tensors and the input at min/max; chosen over minmax by held-out "
+            "EPE as the ONNX method is (scores under measured.tflite.calibration_scores). Why: min/max left "
+            "the decoder's ranges 2-2.5x wider than their 99.9999th percentiles, and low-contrast real frames "
+            "with small motion (dev Middlebury) lost most in int8 there")
 
 
 def _prefilter_text(sigma_px: float) -> str:
@@ -185,7 +199,8 @@ def card_dict(measured: Mapping[str, Any], training: Mapping[str, Any]) -> dict:
                        "positively homogeneous): int8 then keeps the small channels' resolution "
                        "(efn_pilot/model/equalize.py)"},
             "tflite": "TFLiteConverter full-integer (TFLITE_BUILTINS_INT8) from a Keras NHWC rebuild of the "
-                      "same weights, representative dataset from the same calibration frames",
+                      "same weights, representative dataset from the same calibration frames; activation ranges: "
+                      + _tflite_calibration_text((measured.get("tflite") or {}).get("calibration", "minmax")),
         },
         "edgetpu": {
             "command": EDGETPU_COMMAND,

@@ -13,6 +13,8 @@ second int8 output (4,44,60,4): the same tensor box-averaged over 4x4 cells by a
 (0.3 ms on the 2-core CPU); XNNPACK runs the depthwise conv on the freshly written tensor for ~0.14 ms
 (AVERAGE_POOL_2D cost 0.6 ms there: not delegated), and on an EdgeTPU the host then reads 42 KB. The full output
 is unchanged (bit-identical to the model without the pooled output).
+Activation ranges: percentile-99.9999 on the trunk and decoder tensors (the flow tensors and the input keep the
+converter's min/max) when held-out EPE prefers it to plain min/max (convert_tflite, percentile_ranges).
 EdgeTPU: `edgetpu_compiler -s models/edgeflownet-int8.tflite` (not runnable here; see the model card).
 """
 from __future__ import annotations
@@ -27,6 +29,13 @@ SHAPE_NHWC = (4, 176, 240, 6)
 POOL_FACTOR = 4  # k of the in-graph pooled output (0 = none): 480x352 -> the behaviours' 120x88 grid
 _STRIDE2 = ("enc1", "enc2", "enc3", "enc4")
 _UPCONVS = ("up3.conv", "up2.conv", "up1.conv", "head3", "head3_up")  # convs feeding a DepthToSpace
+# Keras layers (build_keras names) whose outputs carry the flow itself or its increments (px), and the outputs:
+# percentile calibration leaves their min/max ranges alone (a cut range clips fast motion)
+FLOW_LAYERS = ("head1", "flow1_up", "head2", "flow2_add", "head3_up", "head3", "flow3_add", "flow_unc",
+               f"flow_unc_pool{POOL_FACTOR}")
+PINNED_PREFIXES = ("frames", "serving_default", "prefilter", "enc1_pad", "tfl.")  # the 0-255 input and its copies
+# tried in this order by convert_tflite, kept by held-out EPE (the first one alone without an fp32 reference)
+TFLITE_CALIBRATIONS = ("percentile-99.9999", "minmax")
 
 
 def _tf():
@@ -62,7 +71,7 @@ def build_keras(w: dict[str, np.ndarray], shape_nhwc: tuple[int, int, int, int] 
         k, _ = _kernel(w, name)
         stride = 2 if name in _STRIDE2 else 1
         if stride == 2:
-            x = L.ZeroPadding2D(k.shape[0] // 2)(x)
+            x = L.ZeroPadding2D(k.shape[0] // 2, name=f"{name}_pad")(x)
         layer = L.Conv2D(k.shape[-1], k.shape[0], strides=stride, padding="valid" if stride == 2 else "same",
                          activation="relu" if relu else None, name=name.replace(".", "_"))
         convs.append((layer, name))
@@ -70,11 +79,12 @@ def build_keras(w: dict[str, np.ndarray], shape_nhwc: tuple[int, int, int, int] 
 
     def res(x, name: str):
         y = conv(conv(x, f"{name}.conv1", relu=True), f"{name}.conv2")
-        return L.ReLU()(L.Add()([x, y]))
+        return L.ReLU(name=f"{name}_relu")(L.Add(name=f"{name}_add")([x, y]))
 
     def up(x, name: str):
         y = conv(x, f"{name}.conv")
-        return L.ReLU()(L.Lambda(lambda t: tf.nn.depth_to_space(t, 2))(y))
+        d2s = L.Lambda(lambda t: tf.nn.depth_to_space(t, 2), name=f"{name}_d2s")
+        return L.ReLU(name=f"{name}_relu")(d2s(y))
 
     def prefilter(x):
         """network.Prefilter: edge-replicated borders as slices + concatenation (EdgeTPU ops), then the fixed
@@ -103,9 +113,9 @@ def build_keras(w: dict[str, np.ndarray], shape_nhwc: tuple[int, int, int, int] 
     t4 = up(x, "up2")
     out1 = conv(t4, "head1")
     t2 = up(t4, "up1")
-    bil = lambda: L.UpSampling2D(2, interpolation="bilinear")  # noqa: E731
-    out2 = L.Add()([bil()(out1), conv(t2, "head2")])
-    fine = L.Add()([conv(out2, "head3_up"), conv(t2, "head3")])  # sub-pixel scale 3 at 1/2 res
+    up1 = L.UpSampling2D(2, interpolation="bilinear", name="flow1_up")
+    out2 = L.Add(name="flow2_add")([up1(out1), conv(t2, "head2")])
+    fine = L.Add(name="flow3_add")([conv(out2, "head3_up"), conv(t2, "head3")])  # sub-pixel scale 3 at 1/2 res
     out = L.Lambda(lambda t: tf.nn.depth_to_space(t, 2), name="flow_unc")(fine)
     pool = None
     if pool_factor > 1:
@@ -133,9 +143,14 @@ def _representative(frames_nchw: list[np.ndarray], batch: int):
     return gen
 
 
-def to_tflite(model, frames_nchw: list[np.ndarray], path: Path, batch: int = SHAPE_NHWC[0]) -> Path:
-    """Full-integer conversion (int8 weights and activations, uint8 input, int8 output) -> path."""
+def to_tflite(model, frames_nchw: list[np.ndarray], path: Path, batch: int = SHAPE_NHWC[0],
+              calibration: str = "minmax") -> Path:
+    """Full-integer conversion (int8 weights and activations, uint8 input, int8 output) -> path.
+
+    calibration: "minmax" (the converter's own ranges: min/max over the representative data) or "percentile-P"
+    (the feature tensors' ranges cut to their P-th percentiles, percentile_ranges; the flow tensors keep min/max)."""
     tf = _tf()
+    kind, pct = parse_calibration(calibration)
     if len(frames_nchw) < batch:
         raise ModelError(f"TFLite calibration needs >= {batch} frames, got {len(frames_nchw)}")
     conv = tf.lite.TFLiteConverter.from_keras_model(model)
@@ -144,9 +159,100 @@ def to_tflite(model, frames_nchw: list[np.ndarray], path: Path, batch: int = SHA
     conv.target_spec.supported_ops = [tf.lite.OpsSet.TFLITE_BUILTINS_INT8]
     conv.inference_input_type = tf.uint8
     conv.inference_output_type = tf.int8
+    if kind == "minmax":
+        flat = conv.convert()
+    else:
+        from tensorflow.lite.python.convert import mlir_quantize
+
+        conv._experimental_calibrate_only = True  # float model + per-tensor min/max statistics, quantised below
+        calibrated = percentile_ranges(conv.convert(), _representative(frames_nchw, batch), pct)
+        # what TFLiteConverter does after its own calibration (experimental_new_quantizer, int8 activations)
+        flat = mlir_quantize(calibrated, False, input_data_type=tf.uint8, output_data_type=tf.int8)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_bytes(pin_pooled_quantisation(conv.convert()))
+    path.write_bytes(pin_pooled_quantisation(flat))
     return path
+
+
+def parse_calibration(name: str) -> tuple[str, float | None]:
+    """'minmax' | 'percentile-P' (90 <= P < 100) -> (kind, P or None); ModelError naming the choices otherwise."""
+    kind, _, value = name.partition("-")
+    if kind == "minmax" and not value:
+        return kind, None
+    if kind == "percentile" and value:
+        try:
+            pct = float(value)
+        except ValueError:
+            pct = float("nan")
+        if 90.0 <= pct < 100.0:
+            return kind, pct
+    raise ModelError(f"TFLite calibration {name!r}: allowed minmax, percentile-P with 90 <= P < 100")
+
+
+def _is_feature_tensor(name: str) -> bool:
+    """A trunk/decoder activation whose range percentile calibration may cut (not input, prefilter or flow)."""
+    layers = [part.split("/")[1] for part in name.split(";") if part.count("/") >= 2]
+    return bool(layers) and not any(l in FLOW_LAYERS or l.startswith(PINNED_PREFIXES) for l in layers)
+
+
+def percentile_ranges(calibrated: bytes, batches, pct: float) -> bytes:
+    """The calibrated float flatbuffer with every feature tensor's min/max replaced by its (100-P)-th / P-th
+    percentile over the representative batches (lo <= 0 <= hi kept).
+
+    Why: min/max over 64 calibration frames is set by a few extreme activations, and the decoder's ranges came out
+    2-2.5x wider than their 99.9999th percentiles (step-173000 average: dres3 conv2 [-13.2, 9.7] vs [-5.7, 3.1]).
+    Low-contrast real frames with small motion use a small part of those ranges: on dev Middlebury the int8
+    decoder tensors were 25-30% off in RMS. With percentile-99.9999 ranges (runs of this module, 480x352 2x2, the
+    step-173000 average): dev FlyingChairs / Middlebury / Yosemite 3.700 / 1.997 / 0.575 -> 3.669 / 1.836 / 0.539
+    px. The flow tensors keep min/max: cutting them would clip fast motion (flow_clip_px), as the ONNX int8
+    history found for percentile calibration (quantize.py)."""
+    from tensorflow.lite.python import schema_py_generated as schema
+    import flatbuffers
+
+    m = schema.ModelT.InitFromObj(schema.Model.GetRootAsModel(calibrated, 0))
+    sub = m.subgraphs[0]
+    targets = {}
+    for i, t in enumerate(sub.tensors):
+        q, name = t.quantization, t.name.decode() if isinstance(t.name, bytes) else str(t.name)
+        if q is not None and q.min is not None and len(q.min) == 1 and _is_feature_tensor(name):
+            targets[i] = name
+    it = _interpreter(calibrated, preserve=True)
+    inp = it.get_input_details()[0]
+    tails: dict[int, tuple[list[np.ndarray], list[np.ndarray]]] = {i: ([], []) for i in targets}
+    counts = dict.fromkeys(targets, 0)
+    for batch in batches():
+        it.set_tensor(inp["index"], batch[0])
+        it.invoke()
+        for i in targets:
+            v = it.get_tensor(i).ravel()
+            counts[i] += v.size
+            k = min(v.size, max(1, int(np.ceil(v.size * (100.0 - pct) / 100.0)) * 2))  # >= this batch's share
+            tails[i][0].append(np.partition(v, k - 1)[:k])
+            tails[i][1].append(np.partition(v, v.size - k)[-k:])
+    for i in targets:
+        k = max(1, int(np.ceil(counts[i] * (100.0 - pct) / 100.0)))
+        lo, hi = np.sort(np.concatenate(tails[i][0]))[k - 1], np.sort(np.concatenate(tails[i][1]))[-k]
+        q = sub.tensors[i].quantization
+        q.min = np.array([min(float(lo), 0.0)], np.float32)
+        q.max = np.array([max(float(hi), 0.0)], np.float32)
+    builder = flatbuffers.Builder(len(calibrated) + 1024)
+    builder.Finish(m.Pack(builder), file_identifier=b"TFL3")
+    return bytes(builder.Output())
+
+
+def _interpreter(model: Path | bytes, threads: int = 2, preserve: bool = False):
+    """A LiteRT interpreter (tensorflow's where ai-edge-litert is absent) on a file or flatbuffer, allocated."""
+    try:
+        from ai_edge_litert.interpreter import Interpreter
+    except ModuleNotFoundError:
+        Interpreter = _tf().lite.Interpreter
+    import warnings
+
+    src = {"model_content": model} if isinstance(model, bytes) else {"model_path": str(model)}
+    with warnings.catch_warnings():  # preserve=True warns that it is for debugging: reading tensors is the point
+        warnings.simplefilter("ignore", UserWarning)
+        it = Interpreter(**src, num_threads=threads, experimental_preserve_all_tensors=preserve)
+    it.allocate_tensors()
+    return it
 
 
 def pin_pooled_quantisation(model: bytes) -> bytes:
@@ -177,11 +283,7 @@ def output_clip_px(path: Path) -> float:
     """The largest flow component (px) the TFLite file's full-resolution int8 output can hold (beyond it: clipped).
 
     Its range comes from the representative dataset (min/max): about +-34 px for the step-47500 file."""
-    try:
-        from ai_edge_litert.interpreter import Interpreter
-    except ModuleNotFoundError:
-        Interpreter = _tf().lite.Interpreter
-    it = Interpreter(model_path=str(path))
+    it = _interpreter(path)
     out = max(it.get_output_details(), key=lambda d: int(np.prod(d["shape"])))
     scale, zero = out["quantization"]
     if not scale:
@@ -190,15 +292,10 @@ def output_clip_px(path: Path) -> float:
     return float(min((zero - info.min) * scale, (info.max - zero) * scale))
 
 
-def run_tflite(path: Path, batch_nhwc_u8: np.ndarray, threads: int = 2, pooled: bool = False):
+def run_tflite(path: Path, batch_nhwc_u8: np.ndarray, threads: int = 2, pooled: bool = False, interpreter=None):
     """(4,176,240,6) u8 -> (4,176,240,4) float32 through the TFLite interpreter, dequantised with its params;
-    pooled=True -> (full, in-graph pooled output or None)."""
-    try:
-        from ai_edge_litert.interpreter import Interpreter
-    except ModuleNotFoundError:
-        Interpreter = _tf().lite.Interpreter
-    it = Interpreter(model_path=str(path), num_threads=threads)
-    it.allocate_tensors()
+    pooled=True -> (full, in-graph pooled output or None); interpreter: one already made for path (reused)."""
+    it = interpreter if interpreter is not None else _interpreter(path, threads)
     inp = it.get_input_details()[0]
     outs = sorted(it.get_output_details(), key=lambda d: -int(np.prod(d["shape"])))  # full-resolution first
     s_in, z_in = inp["quantization"]
@@ -219,11 +316,61 @@ def run_tflite(path: Path, batch_nhwc_u8: np.ndarray, threads: int = 2, pooled: 
     return full, (real(outs[1]) if len(outs) > 1 else None)
 
 
-def convert_tflite(weights: dict[str, np.ndarray], path: Path, calib_frames: int = 64, seed: int = 7,
-                   fp32_onnx: Path | None = None) -> dict:
-    """Build, check the float Keras graph against the fp32 ONNX, convert to full-int8, score it; report dict."""
-    from .quantize import calibration_frames, generator_pairs
+def score_tflite(path: Path, fp32_onnx: Path, pairs: list, parallax: list, videos: list[np.ndarray]) -> dict:
+    """Held-out EPE (px) of the TFLite file and of the fp32 ONNX on generator pairs and rendered parallax pairs,
+    and their mean flow difference on real video pairs (no ground truth needed); the ONNX scorer's keys."""
+    from .export import ort_session, run_onnx
+    from .quantize import _epe
 
+    s32 = ort_session(fp32_onnx)
+    it = _interpreter(path)
+
+    def both(stacks: list[np.ndarray]) -> list[tuple[np.ndarray, np.ndarray]]:
+        """(fp32 (H,W,4), int8 (H,W,4)) per (176,240,6) u8 pair, in batches of the file's fixed 4."""
+        out = []
+        for i in range(0, len(stacks), SHAPE_NHWC[0]):
+            chunk = stacks[i:i + SHAPE_NHWC[0]]
+            x = np.stack(chunk + [chunk[-1]] * (SHAPE_NHWC[0] - len(chunk)))
+            y8 = run_tflite(path, x, interpreter=it)
+            y32 = run_onnx(s32, x.transpose(0, 3, 1, 2).astype(np.float32)).transpose(0, 2, 3, 1)
+            out += [(y32[j], y8[j]) for j in range(len(chunk))]
+        return out
+
+    def epe(y: np.ndarray, gt: np.ndarray, valid: np.ndarray | None = None) -> float:
+        return _epe(y.transpose(2, 0, 1)[None], gt, valid)
+
+    gen = both([np.concatenate([p.img1, p.img2], 2) for p in pairs])
+    rep = {"epe_fp32": float(np.mean([epe(a, p.flow) for (a, _), p in zip(gen, pairs)])),
+           "epe_int8": float(np.mean([epe(b, p.flow) for (_, b), p in zip(gen, pairs)])),
+           "int8_vs_fp32_px": float(np.mean([np.linalg.norm(b[..., :2] - a[..., :2], axis=-1).mean() for a, b in gen]))}
+    if parallax:
+        par = both([np.concatenate([p.img1, p.img2], 2) for p in parallax])
+        rep["parallax_epe_fp32"] = float(np.mean([epe(a, p.flow, p.valid) for (a, _), p in zip(par, parallax)]))
+        rep["parallax_epe_int8"] = float(np.mean([epe(b, p.flow, p.valid) for (_, b), p in zip(par, parallax)]))
+    if videos:
+        rep["video_int8_vs_fp32_px"] = float(np.mean([np.linalg.norm(b[..., :2] - a[..., :2], axis=-1).mean()
+                                                      for a, b in both(videos)]))
+    return rep
+
+
+def convert_tflite(weights: dict[str, np.ndarray], path: Path, calib_frames: int = 64, seed: int = 7,
+                   fp32_onnx: Path | None = None, calibrations: tuple[str, ...] = TFLITE_CALIBRATIONS,
+                   eval_pairs: int = 8) -> dict:
+    """Build, check the float Keras graph against the fp32 ONNX, convert to full-int8, score it; report dict.
+
+    With an fp32 ONNX and several calibrations, each is converted and scored on held-out pairs (score_tflite) and
+    the one kept is chosen as the ONNX int8 method is (quantize.quantize_best): the smallest worst int8/fp32 EPE
+    ratio over the generator and parallax pairs, ties within 0.01 by the int8-vs-fp32 difference on real video
+    pairs. Without an fp32 reference the first calibration is used."""
+    import shutil
+    import tempfile
+
+    from .quantize import calibration_frames, generator_pairs, parallax_pairs, video_pairs, worst_ratio
+
+    for c in calibrations:
+        parse_calibration(c)  # a bad name fails before minutes of conversion
+    if not calibrations:
+        raise ModelError("no TFLite calibration given")
     model = build_keras(weights)
     frames = calibration_frames(max(calib_frames, SHAPE_NHWC[0]), seed, SHAPE_NHWC[1:3])
     pairs = generator_pairs(SHAPE_NHWC[0], seed + 1, SHAPE_NHWC[1:3])
@@ -236,7 +383,29 @@ def convert_tflite(weights: dict[str, np.ndarray], path: Path, calib_frames: int
         keras_out = model(x_u8.astype(np.float32))
         keras_full = np.asarray(keras_out[0] if isinstance(keras_out, (list, tuple)) else keras_out)
         report["keras_vs_onnx_max_abs_px"] = float(np.abs(keras_full - ref).max())
-    to_tflite(model, frames, path)
+    if fp32_onnx is None or len(calibrations) == 1:
+        to_tflite(model, frames, path, calibration=calibrations[0])
+        report["calibration"] = calibrations[0]
+    else:
+        held_out = generator_pairs(eval_pairs, seed + 1, SHAPE_NHWC[1:3])
+        parallax = parallax_pairs(6 * eval_pairs, seed + 2, SHAPE_NHWC[1:3])
+        videos = video_pairs(3 * eval_pairs, SHAPE_NHWC[1:3], offset=3)
+        tie_key = "video_int8_vs_fp32_px" if videos else "int8_vs_fp32_px"
+        scores: dict[str, dict[str, float]] = {}
+        with tempfile.TemporaryDirectory() as tmp:
+            for c in calibrations:
+                cand = Path(tmp) / f"{c}.tflite"
+                to_tflite(model, frames, cand, calibration=c)
+                scores[c] = score_tflite(cand, fp32_onnx, held_out, parallax, videos)
+                scores[c]["worst_ratio"] = worst_ratio(scores[c])
+            best_ratio = min(v["worst_ratio"] for v in scores.values())
+            best = min((c for c in calibrations if scores[c]["worst_ratio"] <= best_ratio + 0.01),
+                       key=lambda c: scores[c][tie_key])
+            path.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(Path(tmp) / f"{best}.tflite", path)
+        report.update(calibration=best, calibration_scores=scores,
+                      selection="smallest worst_ratio (int8/fp32 EPE, generator and parallax pairs), ties within "
+                                "0.01 by " + tie_key)
     y, y_pool = run_tflite(path, x_u8, pooled=True)
     gt = np.stack([p.flow for p in pairs])
     report["epe_int8"] = float(np.linalg.norm(y[..., :2] - gt, axis=-1).mean())
