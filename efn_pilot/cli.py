@@ -1,7 +1,7 @@
 """Entry point `efn-pilot`: the daemon by default, and the tools as subcommands.
 
 Each subcommand lives in its own module with `main(argv) -> int`, imported lazily so the daemon never pays
-for (or needs) another tool's imports; torch is only imported by `train`, `qat` and `export`.
+for (or needs) another tool's imports; torch is only imported by `train`, `qat`, `export` and `average`.
 Library code raises EfnError subclasses; this is the one place that turns them into one line and an exit code.
 """
 from __future__ import annotations
@@ -27,6 +27,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "train": ("efn_pilot.model.train", "train EdgeFlowNet (needs the [train] extra)"),
     "export": ("efn_pilot.model.export", "ONNX + int8 + TFLite export of a checkpoint (needs [train])"),
     "qat": ("efn_pilot.model.qat_train", "quantisation-aware fine-tune of a checkpoint before export (needs [train])"),
+    "average": ("efn_pilot.model.average", "the uniform weight average of several checkpoints (needs [train])"),
 }
 
 

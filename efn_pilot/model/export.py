@@ -191,6 +191,8 @@ def export_all(checkpoint: Path, out_dir: Path, calib_frames: int = 64, tflite: 
                     "fp32_ops": graph_summary(fp32), "equalisation": eq}
     if "qat" in blob:  # a quantisation-aware fine-tune (efn-pilot qat) made these weights: the card says so
         report["qat"] = blob["qat"]
+    if "average_of" in blob:  # efn-pilot average made these weights from several checkpoints
+        report["average_of"] = blob["average_of"]
     frames = _test_frames(seed + 1000, 2, (176, 240))
     report["fp32_max_abs_diff_px"] = verify_fp32(net, fp32, frames)
     report["fp32_max_abs_diff_px_480x352"] = verify_fp32(net, fp32, _test_frames(seed + 1001, 1, (352, 480)))
@@ -333,6 +335,8 @@ def _write_card(path: Path, report: dict, eval_report: Path | None, argv: list[s
                 "data": training_history(int(report["samples"]))}
     if "qat" in report:
         training["qat"] = report["qat"]
+    if "average_of" in report:
+        training["weight_average_of"] = report["average_of"]
     write_card(path, measured, training)
 
 
