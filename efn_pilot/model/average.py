@@ -45,8 +45,8 @@ def average_checkpoints(paths: list[Path]) -> dict:
             model[k] = v.clone()
     return {"model": model, "step": int(latest.get("step", 0)), "samples": int(latest.get("samples", 0)),
             "spec": latest.get("spec", {}),
-            "average_of": [{"file": Path(paths[i]).name, "step": int(blobs[i].get("step", 0)),
-                            "samples": int(blobs[i].get("samples", 0))} for i in order]}
+            "average_of": [{"step": int(blobs[i].get("step", 0)), "samples": int(blobs[i].get("samples", 0))}
+                           for i in order]}
 
 
 def main(argv: list[str] | None = None) -> int:
