@@ -1,6 +1,6 @@
 # EdgeFlowNet model card, written by efn_pilot/model/card.py (do not edit by hand)
 name: EdgeFlowNet (efn-pilot int8 layout)
-written: '2026-12-20'
+written: '2026-12-21'
 files:
   fp32_onnx: models/edgeflownet-fp32.onnx
   int8_onnx: models/edgeflownet-int8.onnx
@@ -29,6 +29,9 @@ quantisation:
   onnx_int8: onnxruntime quantize_static, QDQ, per-channel symmetric int8 weights, asymmetric uint8 activations
     (uint8 = U8S8, ~3x faster than S8S8 in onnxruntime on x86); quant_pre_process(skip_symbolic_shape=True); every
     ReLU moved before its DepthToSpace (exact) so it fuses with the Conv
+  enc1_weights: 'trained on its int8-rounded weights (symmetric per output channel, straight-through gradients;
+    the exports'' rounding is then exact): behind the prefilter enc1 learned high-gain deblurring kernels whose
+    rounding at export alone cost dev Yosemite 0.85 -> 1.00 px (step 130000)'
   onnx_flow_tail: 'float: the coarse flow head (head1), both upsamplings and both adds stay fp32 in the QDQ file
     (4-16 channel tensors, under 1% of the multiply-adds); 8-bit flow tensors over the calibrated +-35 px have 0.27
     px steps and the chain rounded to them five times (int8-vs-fp32 flow on held-out video pairs 0.225 -> 0.161
@@ -45,14 +48,18 @@ quantisation:
     layers: enc1 -> enc2
     alpha: 1.0
     scale_min: 1.0
-    scale_max: 7.845970630645752
+    scale_max: 7.630475044250488
     channels: 32
-    fp32_max_abs_change_px: 3.147125244140625e-05
+    fp32_max_abs_change_px: 12.75626277923584
     why: 'before both int8 exports, enc1''s output channels are scaled to a common range on the calibration frames
       and enc2''s input channels inversely (the same fp32 function, ReLU is positively homogeneous): int8 then keeps
       the small channels'' resolution (efn_pilot/model/equalize.py)'
-  tflite: TFLiteConverter full-integer (TFLITE_BUILTINS_INT8) from a Keras NHWC rebuild of the same weights, representative
-    dataset from the same calibration frames
+  tflite: 'TFLiteConverter full-integer (TFLITE_BUILTINS_INT8) from a Keras NHWC rebuild of the same weights, representative
+    dataset from the same calibration frames; activation ranges: percentile-99.9999: the trunk and decoder tensors''
+    ranges cut to that percentile of their values on the calibration frames, the flow tensors and the input at min/max;
+    chosen over minmax by held-out EPE as the ONNX method is (scores under measured.tflite.calibration_scores).
+    Why: min/max left the decoder''s ranges 2-2.5x wider than their 99.9999th percentiles, and low-contrast real
+    frames with small motion (dev Middlebury) lost most in int8 there'
 edgetpu:
   command: edgetpu_compiler -s -o models models/edgeflownet-int8.tflite
   note: 'Coral''s edgetpu_compiler is not on PyPI/Debian and cannot run on the build machines; run it on a host
@@ -80,11 +87,28 @@ network_deviations:
   input channels comes first (Prefilter: edge-replicated borders, separable depthwise, not trained), in training
   and in both exported graphs: real cameras'' frames are sharper than any training frame and the network shrank
   their flow.'
+- 'with NetworkSpec.enc1_int8_weights the first conv computes with its weights rounded to the int8 grid (symmetric,
+  per output channel, the exporters'' rounding) and passes gradients straight through to the float weights: behind
+  the prefilter enc1 learned high-gain deblurring kernels whose rounding alone cost int8 Yosemite 0.85 -> 1.00 px
+  at step 130000 (results/train/weight-rounding-130000.json). The exports round the same way, so the int8 file''s
+  enc1 equals the trained one.'
+- 'with NetworkSpec.enc1_int8_activations enc1''s output (after its ReLU) is rounded to 256 levels per channel over
+  [0, the channel''s running maximum] in training and evaluation, straight-through gradients: with the weights trained
+  rounded, this tensor''s int8 rounding was most of what int8 still lost (step 139000, 2x2: Middlebury 1.789 px
+  int8, 1.671 with only this tensor in float, 1.616 fp32; results/train/activation_quant_probe.py). The export equalises
+  enc1''s channels to a common range (equalize.py), so its one per-tensor scale is a per-channel step there too.'
+- 'with NetworkSpec.trunk_int8_activations two more tensors are rounded the same way, per tensor (one range, as
+  the int8 graphs quantise them): enc2''s output (after its ReLU) and res2''s second conv output (signed, before
+  the skip add), each to 256 levels with a zero point over [running minimum, running maximum], straight-through
+  gradients. With enc1''s output trained rounded, these two were what int8 still lost most on (step 143750, 2x2
+  Middlebury: int8 1.785 px; 1.753 with only enc2''s output in float, 1.727 with only res2''s second conv in float;
+  every other tensor within 0.01 of the int8 file). Neither can be equalised: enc2''s output also feeds the skip
+  add.'
 training:
   command: efn-pilot train --config params/train.yaml
   checkpoint: models/shipped-fp16.pt
-  step: 117000
-  samples: 936000
+  step: 177500
+  samples: 1420000
   params: 3765816
   width: 32
   data:
@@ -120,12 +144,39 @@ training:
     legs, branches, wires; thin_fraction 0.25): dev FlyingChairs'' error sat on chair legs and fast chairs'
   - 'from 930k samples: the fixed input low-pass (network.Prefilter, sigma 1 px) in front of the network in training
     too: the weights before it were trained on unfiltered frames'
+  - 'from 960k samples: half of all training pairs sharpened: both frames through the same random unsharp mask (sigma
+    0.7-1.5 px, amount 0.5-2.5; sharpen_fraction 0.5): the training frames were smoother than real cameras'' (Laplacian/gradient
+    0.12-0.19 against 0.23-0.26 on flow-dev)'
+  - 'from 986k samples: a quarter of the generated foreground objects textureless (one colour, some near black or
+    white, some faintly shaded; object_flat_fraction 0.25): the worst dev FlyingChairs pairs erred inside black
+    chairs, a black object and a pale sky'
+  - 'from 1078k samples: enc1 computes with its weights rounded to the int8 grid (enc1_int8_weights, straight-through
+    gradients): its rounding at export alone had cost dev Yosemite 0.85 -> 1.00 px'
+  - 'from 1120k samples: enc1''s output rounded to 256 levels per channel over its running range (enc1_int8_activations):
+    that tensor''s int8 rounding was most of what int8 still lost on dev Middlebury'
+  - 'from 1170k samples: enc2''s output and res2''s second conv output rounded per tensor on the uint8 grid over
+    their running ranges (trunk_int8_activations): after enc1''s, the tensors whose int8 rounding cost most'
+  - 'from 1192k samples: a fifth of the generated foreground objects small (17-49 px patches, small_object_fraction
+    0.2): in the dodge sim the network kept about a quarter of a thrown box''s motion'
+  - 'from 1298k samples: small objects off again (small_object_fraction 0): in 13k steps they had not moved the
+    thrown object''s motion kept (0.40 on 203 sim pairs) and dev FlyingChairs had risen 0.06 px'
+  weight_average_of:
+  - step: 173000
+    samples: 1384000
+  - step: 173500
+    samples: 1388000
+  - step: 174000
+    samples: 1392000
+  - step: 174250
+    samples: 1394000
+  - step: 177500
+    samples: 1420000
 export:
   command: efn-pilot export --checkpoint models/shipped-fp16.pt --out-dir models
 measured:
   export_command: efn-pilot export --checkpoint models/shipped-fp16.pt --out-dir models --calib-frames 64 --report
-    results/eval/export.json --eval-report results/eval/flow-dev.json
-  fp32_onnx_vs_torch_max_abs_px: 3.4332275390625e-05
+    results/eval/export.json
+  fp32_onnx_vs_torch_max_abs_px: 2.863593578338623
   int8:
     method: percentile
     activations: uint8
@@ -140,219 +191,242 @@ measured:
     tie_break: video_int8_vs_fp32_px
     scores:
       minmax:
-        epe_fp32: 2.684655226767063
-        epe_int8: 2.6826928444206715
-        int8_vs_fp32_px: 0.17993892915546894
-        video_int8_vs_fp32_px: 0.2719089365140958
-        parallax_epe_fp32: 0.8248231696585814
-        parallax_epe_int8: 0.8315121506651243
-        worst_ratio: 1.00810959397432
+        epe_fp32: 2.7038886696100235
+        epe_int8: 2.701954387128353
+        int8_vs_fp32_px: 0.17560450825840235
+        video_int8_vs_fp32_px: 0.18420801260931927
+        parallax_epe_fp32: 0.7773016051699718
+        parallax_epe_int8: 0.7906000117460886
+        worst_ratio: 1.0171084254653107
       percentile:
-        epe_fp32: 2.684655226767063
-        epe_int8: 2.691444233059883
-        int8_vs_fp32_px: 0.14852056186646223
-        video_int8_vs_fp32_px: 0.19916777532886376
-        parallax_epe_fp32: 0.8248231696585814
-        parallax_epe_int8: 0.83104642915229
-        worst_ratio: 1.0075449620265695
+        epe_fp32: 2.7038886696100235
+        epe_int8: 2.706475432962179
+        int8_vs_fp32_px: 0.1280818530358374
+        video_int8_vs_fp32_px: 0.14505513926798647
+        parallax_epe_fp32: 0.7773016051699718
+        parallax_epe_int8: 0.7849075378229221
+        worst_ratio: 1.0097850468883145
       percentile-99.99:
-        epe_fp32: 2.684655226767063
-        epe_int8: 2.681794047355652
-        int8_vs_fp32_px: 0.18297690153121948
-        video_int8_vs_fp32_px: 0.18794601275162262
-        parallax_epe_fp32: 0.8248231696585814
-        parallax_epe_int8: 0.8756371705482403
-        worst_ratio: 1.0616059329549294
+        epe_fp32: 2.7038886696100235
+        epe_int8: 2.6995560713112354
+        int8_vs_fp32_px: 0.16162053309381008
+        video_int8_vs_fp32_px: 0.13078958168625832
+        parallax_epe_fp32: 0.7773016051699718
+        parallax_epe_int8: 0.8269661106169224
+        worst_ratio: 1.063893481136052
       entropy:
-        epe_fp32: 2.684655226767063
-        epe_int8: 2.6826928444206715
-        int8_vs_fp32_px: 0.17993892915546894
-        video_int8_vs_fp32_px: 0.2719089365140958
-        parallax_epe_fp32: 0.8248231696585814
-        parallax_epe_int8: 0.8315121506651243
-        worst_ratio: 1.00810959397432
+        epe_fp32: 2.7038886696100235
+        epe_int8: 2.701954387128353
+        int8_vs_fp32_px: 0.17560450825840235
+        video_int8_vs_fp32_px: 0.18420801260931927
+        parallax_epe_fp32: 0.7773016051699718
+        parallax_epe_int8: 0.7906000117460886
+        worst_ratio: 1.0171084254653107
     size_bytes: 3854687
   prefilter_sigma_px: 1.0
+  enc1_int8_weights: true
   equalisation:
     layers: enc1 -> enc2
     alpha: 1.0
     scale_min: 1.0
-    scale_max: 7.845970630645752
+    scale_max: 7.630475044250488
     channels: 32
-    fp32_max_abs_change_px: 3.147125244140625e-05
+    fp32_max_abs_change_px: 12.75626277923584
   tflite:
     shape_in:
     - 4
     - 176
     - 240
     - 6
-    keras_vs_onnx_max_abs_px: 4.1961669921875e-05
-    epe_int8: 3.0133395195007324
+    keras_vs_onnx_max_abs_px: 4.9591064453125e-05
+    calibration: percentile-99.9999
+    calibration_scores:
+      percentile-99.9999:
+        epe_fp32: 2.7038886696100235
+        epe_int8: 2.7329964339733124
+        int8_vs_fp32_px: 0.27077725529670715
+        parallax_epe_fp32: 0.7773016051699718
+        parallax_epe_int8: 0.838736946384112
+        video_int8_vs_fp32_px: 0.26438573002815247
+        worst_ratio: 1.0790366838374226
+      minmax:
+        epe_fp32: 2.7038886696100235
+        epe_int8: 2.7396378703415394
+        int8_vs_fp32_px: 0.28876131772994995
+        parallax_epe_fp32: 0.7773016051699718
+        parallax_epe_int8: 0.8470947438230118
+        video_int8_vs_fp32_px: 0.301322340965271
+        worst_ratio: 1.0897890062092157
+    selection: smallest worst_ratio (int8/fp32 EPE, generator and parallax pairs), ties within 0.01 by video_int8_vs_fp32_px
+    epe_int8: 2.9889581203460693
     pool_factor: 4
-    pooled_vs_host_pool_max_abs_px: 0.1833820343017578
-    epe_fp32: 2.948617458343506
-    int8_vs_fp32_px: 0.280005544424057
-    flow_clip_px: 44.37735244631767
-    size_bytes: 3855112
+    pooled_vs_host_pool_max_abs_px: 0.18655967712402344
+    epe_fp32: 2.9796206951141357
+    int8_vs_fp32_px: 0.2909170985221863
+    flow_clip_px: 46.26544737815857
+    size_bytes: 3855096
+    command: efn-pilot export --checkpoint models/shipped-fp16.pt --out-dir models --calib-frames 64 --tflite-only
+      --report results/eval/export.json --eval-report results/eval/flow-dev.json
+    step: 177500
   eval:
     command: efn-pilot eval --data ../shared/data/flow-dev --models-dir models --report results/eval/flow-dev.json
     datasets:
       FlyingChairs:
         pairs: 9
         epe:
-          fp32-full: 3.3236580822202892
-          fp32-2x2+0: 3.624204251501295
-          fp32-2x2+16: 3.5401857826444836
-          fp32-2x2+32: 3.457457012600369
-          fp32-2x2+64: 3.327932940589057
-          int8-full: 3.3407622708214655
-          int8-2x2+0: 3.624796907107035
-          int8-2x2+16: 3.5380219750934176
-          int8-2x2+32: 3.4792058865229287
-          int8-2x2+64: 3.3446141878763833
-          int8-2x2@480x352: 3.6972296237945557
-          tflite-2x2@480x352: 3.7707455688052707
+          fp32-full: 3.2248019774754844
+          fp32-2x2+0: 3.541349516974555
+          fp32-2x2+16: 3.457366850641039
+          fp32-2x2+32: 3.3548104763031006
+          fp32-2x2+64: 3.2312751611073813
+          int8-full: 3.2631156577004328
+          int8-2x2+0: 3.5728969838884144
+          int8-2x2+16: 3.483055339919196
+          int8-2x2+32: 3.394474400414361
+          int8-2x2+64: 3.269576655493842
+          int8-2x2@480x352: 3.6394600205951266
+          tflite-2x2@480x352: 3.6644120348824396
           dis-fast: 4.069361527760823
           dis-medium: 3.6987739933861628
         fps:
-          fp32-full: 2.4533847633496704
-          fp32-2x2+0: 2.5502560701119377
-          fp32-2x2+16: 2.0935201484409665
-          fp32-2x2+32: 1.9047922302633826
-          fp32-2x2+64: 1.6150388657940131
-          int8-full: 2.4619555587147794
-          int8-2x2+0: 2.2854479275706807
-          int8-2x2+16: 2.238143652783786
-          int8-2x2+32: 1.8728969887418843
-          int8-2x2+64: 1.4726724267622837
-          int8-2x2@480x352: 2.7548509575181686
-          tflite-2x2@480x352: 3.703143247454029
-          dis-fast: 42.204960456637465
-          dis-medium: 14.16059840836081
+          fp32-full: 5.991375961520025
+          fp32-2x2+0: 6.502252802241074
+          fp32-2x2+16: 5.487526744074931
+          fp32-2x2+32: 5.290986873618443
+          fp32-2x2+64: 4.091198519056091
+          int8-full: 7.37514595132338
+          int8-2x2+0: 8.237742266949127
+          int8-2x2+16: 6.533257395734398
+          int8-2x2+32: 4.979072119006842
+          int8-2x2+64: 4.398178731772394
+          int8-2x2@480x352: 6.768298321228926
+          tflite-2x2@480x352: 20.553824256108737
+          dis-fast: 72.32964786519425
+          dis-medium: 34.311717078401614
         int8_vs_fp32_rel:
-          full: 0.005146193795527307
-          2x2+0: 0.00016352709853330267
-          2x2+16: -0.0006112129938699403
-          2x2+32: 0.006290424969362765
-          2x2+64: 0.005012495018716842
+          full: 0.011880940439928045
+          2x2+0: 0.008908317793158968
+          2x2+16: 0.007430073344225618
+          2x2+32: 0.011822999955266877
+          2x2+64: 0.011853368245288836
         ratio_to_dis_medium:
-          fp32-full: 0.8985837167027171
-          fp32-2x2+0: 0.979839335407298
-          fp32-2x2+16: 0.9571241143618796
-          fp32-2x2+32: 0.9347575761002709
-          fp32-2x2+64: 0.8997394667908305
-          int8-full: 0.9032080026503745
-          int8-2x2+0: 0.9799995656908459
-          int8-2x2+16: 0.9565391076664354
-          int8-2x2+32: 0.940637598497273
-          int8-2x2+64: 0.9042494063862625
-          int8-2x2@480x352: 0.9995824644613679
-          tflite-2x2@480x352: 1.0194582246841255
+          fp32-full: 0.8718569945722028
+          fp32-2x2+0: 0.9574387414064496
+          fp32-2x2+16: 0.9347331999260329
+          fp32-2x2+32: 0.9070060734453879
+          fp32-2x2+64: 0.8736070835593839
+          int8-full: 0.8822154755968498
+          int8-2x2+0: 0.9659679099823804
+          int8-2x2+16: 0.941678336158766
+          int8-2x2+32: 0.9177296062111595
+          int8-2x2+64: 0.883962270022506
+          int8-2x2@480x352: 0.9839638829252351
+          tflite-2x2@480x352: 0.9907099058863379
           dis-fast: 1.1001919920052736
           dis-medium: 1.0
       Middlebury:
         pairs: 4
         epe:
-          fp32-full: 1.6595092862844467
-          fp32-2x2+0: 1.7419124096632004
-          fp32-2x2+16: 1.687345340847969
-          fp32-2x2+32: 1.6683239787817001
-          fp32-2x2+64: 1.659130945801735
-          int8-full: 1.7658003270626068
-          int8-2x2+0: 1.8634385764598846
-          int8-2x2+16: 1.802200049161911
-          int8-2x2+32: 1.7868371605873108
-          int8-2x2+64: 1.7676200568675995
-          int8-2x2@480x352: 1.8128501623868942
-          tflite-2x2@480x352: 1.9099909663200378
+          fp32-full: 1.6800312399864197
+          fp32-2x2+0: 1.755273848772049
+          fp32-2x2+16: 1.7071243077516556
+          fp32-2x2+32: 1.6924314349889755
+          fp32-2x2+64: 1.6801228523254395
+          int8-full: 1.7161885052919388
+          int8-2x2+0: 1.8091859221458435
+          int8-2x2+16: 1.7452404648065567
+          int8-2x2+32: 1.728365644812584
+          int8-2x2+64: 1.7175516188144684
+          int8-2x2@480x352: 1.7697167992591858
+          tflite-2x2@480x352: 1.825132593512535
           dis-fast: 1.0679696425795555
           dis-medium: 0.9537476524710655
         fps:
-          fp32-full: 1.6103656940025037
-          fp32-2x2+0: 1.5445390453548757
-          fp32-2x2+16: 1.4537168602494288
-          fp32-2x2+32: 1.3188297045617734
-          fp32-2x2+64: 1.0016271209707308
-          int8-full: 1.5688008680668133
-          int8-2x2+0: 1.63845353180271
-          int8-2x2+16: 1.4202931832956858
-          int8-2x2+32: 1.3755056951230011
-          int8-2x2+64: 1.0896167048561505
-          int8-2x2@480x352: 2.6179413160185896
-          tflite-2x2@480x352: 3.19826386469903
-          dis-fast: 26.20335278370696
-          dis-medium: 10.723682915670377
+          fp32-full: 4.723909687073006
+          fp32-2x2+0: 4.783904703722119
+          fp32-2x2+16: 4.846564298955198
+          fp32-2x2+32: 4.150088605992674
+          fp32-2x2+64: 3.1377555253199416
+          int8-full: 5.786758088801114
+          int8-2x2+0: 6.745129475216501
+          int8-2x2+16: 3.8746578711255366
+          int8-2x2+32: 5.373291680805683
+          int8-2x2+64: 3.940022157761113
+          int8-2x2@480x352: 8.56240985243113
+          tflite-2x2@480x352: 31.386555547149648
+          dis-fast: 79.14780920596475
+          dis-medium: 23.80433092255792
         int8_vs_fp32_rel:
-          full: 0.06404968122603284
-          2x2+0: 0.06976594582053722
-          2x2+16: 0.06806828782080979
-          2x2+32: 0.07103727052592948
-          2x2+64: 0.0653891191291353
+          full: 0.0215217815269979
+          2x2+0: 0.03071433748728739
+          2x2+16: 0.022327698622662973
+          2x2+32: 0.02123229873938289
+          2x2+64: 0.02227739860643178
         ratio_to_dis_medium:
-          fp32-full: 1.7399878070313701
-          fp32-2x2+0: 1.8263871005606966
-          fp32-2x2+16: 1.7691737814255424
-          fp32-2x2+32: 1.749229971323377
-          fp32-2x2+64: 1.7395911187860764
-          int8-full: 1.8514334714089133
-          int8-2x2+0: 1.9538067240657424
-          int8-2x2+16: 1.8895984115846467
-          int8-2x2+32: 1.8734904940083397
-          int8-2x2+64: 1.853341449688365
-          int8-2x2@480x352: 1.9007650060159826
-          tflite-2x2@480x352: 2.002616689405673
+          fp32-full: 1.7615049805193497
+          fp32-2x2+0: 1.8403965076341824
+          fp32-2x2+16: 1.7899119366938057
+          fp32-2x2+32: 1.7745065275956944
+          fp32-2x2+64: 1.7616010356328615
+          int8-full: 1.7994157058688058
+          int8-2x2+0: 1.8969230670800838
+          int8-2x2+16: 1.829876550977412
+          int8-2x2+32: 1.812183380304591
+          int8-2x2+64: 1.8008449240891578
+          int8-2x2@480x352: 1.855539874382941
+          tflite-2x2@480x352: 1.9136430782123528
           dis-fast: 1.11976122804869
           dis-medium: 1.0
       Yosemite:
         pairs: 1
         epe:
-          fp32-full: 0.8711146712303162
-          fp32-2x2+0: 0.8828065395355225
-          fp32-2x2+16: 0.8866192698478699
-          fp32-2x2+32: 0.8696466684341431
-          fp32-2x2+64: 0.8778973817825317
-          int8-full: 0.8536366820335388
-          int8-2x2+0: 0.8662552833557129
-          int8-2x2+16: 0.8425974249839783
-          int8-2x2+32: 0.8568561673164368
-          int8-2x2+64: 0.866205632686615
-          int8-2x2@480x352: 0.5663295984268188
-          tflite-2x2@480x352: 0.5639899373054504
+          fp32-full: 0.7686285376548767
+          fp32-2x2+0: 0.7780861854553223
+          fp32-2x2+16: 0.7879830002784729
+          fp32-2x2+32: 0.7773638963699341
+          fp32-2x2+64: 0.7759791612625122
+          int8-full: 0.8332793712615967
+          int8-2x2+0: 0.845172643661499
+          int8-2x2+16: 0.8465554714202881
+          int8-2x2+32: 0.8421596884727478
+          int8-2x2+64: 0.8409210443496704
+          int8-2x2@480x352: 0.5922675728797913
+          tflite-2x2@480x352: 0.5400433540344238
           dis-fast: 0.6123946309089661
           dis-medium: 0.5637086629867554
         fps:
-          fp32-full: 4.7283576274169485
-          fp32-2x2+0: 4.9226955883446815
-          fp32-2x2+16: 4.209952361837383
-          fp32-2x2+32: 2.9930041939144494
-          fp32-2x2+64: 2.2565559466040357
-          int8-full: 6.545145181675672
-          int8-2x2+0: 5.834661686439564
-          int8-2x2+16: 5.764304461786207
-          int8-2x2+32: 3.7846880664224907
-          int8-2x2+64: 2.306388126817934
-          int8-2x2@480x352: 2.686907167045294
-          tflite-2x2@480x352: 5.043104472963816
-          dis-fast: 146.56831539880096
-          dis-medium: 27.764278939573163
+          fp32-full: 13.660705398454901
+          fp32-2x2+0: 12.585757622207204
+          fp32-2x2+16: 12.335136125170953
+          fp32-2x2+32: 8.380979762048018
+          fp32-2x2+64: 9.442743480854993
+          int8-full: 27.48918712861262
+          int8-2x2+0: 14.934730522842873
+          int8-2x2+16: 12.808101606132338
+          int8-2x2+32: 13.426175515670778
+          int8-2x2+64: 7.369166672803173
+          int8-2x2@480x352: 13.888028217752153
+          tflite-2x2@480x352: 29.866901144835396
+          dis-fast: 342.2066370855194
+          dis-medium: 145.74310621852246
         int8_vs_fp32_rel:
-          full: -0.020063936211856422
-          2x2+0: -0.018748452167694413
-          2x2+16: -0.0496513513308199
-          2x2+32: -0.014707698634361988
-          2x2+64: -0.013317899493192667
+          full: 0.08411193501086081
+          2x2+0: 0.08621982944848064
+          2x2+16: 0.07433215072040349
+          2x2+32: 0.0833532305853043
+          2x2+64: 0.08369024109036415
         ratio_to_dis_medium:
-          fp32-full: 1.545327805705167
-          fp32-2x2+0: 1.5660687825126869
-          fp32-2x2+16: 1.5728324364401358
-          fp32-2x2+32: 1.5427236186621738
-          fp32-2x2+64: 1.557360103588045
-          int8-full: 1.5143224471850905
-          int8-2x2+0: 1.5367074168524282
-          int8-2x2+16: 1.4947391805539372
-          int8-2x2+32: 1.5200337046027783
-          int8-2x2+64: 1.5366193382537514
-          int8-2x2@480x352: 1.0046494503493644
-          tflite-2x2@480x352: 1.0004989710770182
+          fp32-full: 1.3635208896424855
+          fp32-2x2+0: 1.380298435246158
+          fp32-2x2+16: 1.3978550482148382
+          fp32-2x2+32: 1.3790171189691272
+          fp32-2x2+64: 1.3765606459745754
+          int8-full: 1.4782092700980454
+          int8-2x2+0: 1.4993075309210864
+          int8-2x2+16: 1.5017606203440204
+          int8-2x2+32: 1.493962650867643
+          int8-2x2+64: 1.491765338311695
+          int8-2x2@480x352: 1.050662535043757
+          tflite-2x2@480x352: 0.9580185466248767
           dis-fast: 1.086367251594561
           dis-medium: 1.0
