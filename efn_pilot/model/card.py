@@ -76,6 +76,8 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (1_424_000, "video pairs moved further (video_motion_max_px 40, video_motion_fraction 0.7): a pure translation of "
                 "sharp real frames had 2.2 px EPE at 25 px and 10 px at 40 px, and dev FlyingChairs moves whole "
                 "backgrounds 24-27 px"),
+    (1_474_000, "video pairs as before 1424k again (16 px, half of them): in 50k samples the translation error had not "
+                "moved and dev Middlebury had risen 0.1-0.15 px"),
 )
 
 
