@@ -199,12 +199,12 @@ def percentile_ranges(calibrated: bytes, batches, pct: float) -> bytes:
     percentile over the representative batches (lo <= 0 <= hi kept).
 
     Why: min/max over 64 calibration frames is set by a few extreme activations, and the decoder's ranges came out
-    2-2.5x wider than their 99.9999th percentiles (step-173000 average: dres3 conv2 [-13.2, 9.7] vs [-5.7, 3.1]).
-    Low-contrast real frames with small motion use a small part of those ranges: on dev Middlebury the int8
-    decoder tensors were 25-30% off in RMS. With percentile-99.9999 ranges (runs of this module, 480x352 2x2, the
-    step-173000 average): dev FlyingChairs / Middlebury / Yosemite 3.700 / 1.997 / 0.575 -> 3.669 / 1.836 / 0.539
-    px. The flow tensors keep min/max: cutting them would clip fast motion (flow_clip_px), as the ONNX int8
-    history found for percentile calibration (quantize.py)."""
+    2-2.5x wider than their 99.9999th percentiles (the average of steps 173000-177500: dres3 conv2 [-13.2, 9.7] vs
+    [-5.7, 3.1]). Low-contrast real frames with small motion use a small part of those ranges: on dev Middlebury
+    the int8 decoder tensors were 25-31% off in RMS (results/eval/tflite_tensor_error.py). With percentile-99.9999
+    ranges (efn-pilot eval, TFLite 2x2 at 480x352, those weights): dev FlyingChairs / Middlebury / Yosemite 3.700 /
+    1.997 / 0.575 -> 3.664 / 1.825 / 0.540 px. The flow tensors keep min/max: cutting them would clip fast motion
+    (flow_clip_px), as the ONNX int8 history found for percentile calibration (quantize.py)."""
     from tensorflow.lite.python import schema_py_generated as schema
     import flatbuffers
 
