@@ -315,6 +315,13 @@ def worst_ratio(score: dict[str, float]) -> float:
     return float(max(ratios))
 
 
+def choose_method(scores: dict[str, dict[str, float]], order: tuple[str, ...], tie_key: str) -> str:
+    """The method with the smallest worst_ratio; those within 0.01 of it go to the smallest scores[m][tie_key]
+    (the rule of both int8 exports: this module's ONNX methods and tflite_export's calibrations)."""
+    best_ratio = min(scores[m]["worst_ratio"] for m in order)
+    return min((m for m in order if scores[m]["worst_ratio"] <= best_ratio + 0.01), key=lambda m: scores[m][tie_key])
+
+
 def quantize_best(fp32_path: Path, out_path: Path, calib_frames: int = 64, seed: int = 7,
                   methods: tuple[str, ...] = METHODS, eval_pairs: int = 8, activations: str = "uint8",
                   flow_range_px: float = 0.0, flow_tail: str = "int8") -> dict:
@@ -341,9 +348,7 @@ def quantize_best(fp32_path: Path, out_path: Path, calib_frames: int = 64, seed:
             quantize_int8(fp32_path, cand, frames, m, activations, flow_range_px, flow_tail)
             scores[m] = score_int8(fp32_path, cand, held_out, videos, parallax)
             scores[m]["worst_ratio"] = worst_ratio(scores[m])
-        best_ratio = min(s["worst_ratio"] for s in scores.values())
-        near = [m for m in methods if scores[m]["worst_ratio"] <= best_ratio + 0.01]
-        best = min(near, key=lambda m: scores[m][tie_key])
+        best = choose_method(scores, methods, tie_key)
         shutil.copyfile(Path(tmp) / f"{best}.onnx", out_path)
     return {"method": best, "activations": activations, "flow_tail": flow_tail,
             "flow_range_px": flow_range_px or ("none (float tail)" if flow_tail == "float" else "calibrated"),

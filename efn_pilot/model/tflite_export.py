@@ -174,17 +174,17 @@ def to_tflite(model, frames_nchw: list[np.ndarray], path: Path, batch: int = SHA
 
 
 def parse_calibration(name: str) -> tuple[str, float | None]:
-    """'minmax' | 'percentile-P' (90 <= P < 100) -> (kind, P or None); ModelError naming the choices otherwise."""
-    kind, _, value = name.partition("-")
-    if kind == "minmax" and not value:
-        return kind, None
-    if kind == "percentile" and value:
-        try:
-            pct = float(value)
-        except ValueError:
-            pct = float("nan")
-        if 90.0 <= pct < 100.0:
-            return kind, pct
+    """'minmax' | 'percentile-P' (90 <= P < 100) -> (kind, P or None); ModelError naming the choices otherwise.
+
+    The ONNX method names' parser (quantize.parse_method), less entropy and the bare 'percentile' default."""
+    from .quantize import parse_method
+
+    try:
+        kind, pct = parse_method(name)
+    except ModelError:
+        kind, pct = "", None
+    if kind == "minmax" or (kind == "percentile" and "-" in name):
+        return kind, pct
     raise ModelError(f"TFLite calibration {name!r}: allowed minmax, percentile-P with 90 <= P < 100")
 
 
@@ -365,7 +365,7 @@ def convert_tflite(weights: dict[str, np.ndarray], path: Path, calib_frames: int
     import shutil
     import tempfile
 
-    from .quantize import calibration_frames, generator_pairs, parallax_pairs, video_pairs, worst_ratio
+    from .quantize import calibration_frames, choose_method, generator_pairs, parallax_pairs, video_pairs, worst_ratio
 
     for c in calibrations:
         parse_calibration(c)  # a bad name fails before minutes of conversion
@@ -398,9 +398,7 @@ def convert_tflite(weights: dict[str, np.ndarray], path: Path, calib_frames: int
                 to_tflite(model, frames, cand, calibration=c)
                 scores[c] = score_tflite(cand, fp32_onnx, held_out, parallax, videos)
                 scores[c]["worst_ratio"] = worst_ratio(scores[c])
-            best_ratio = min(v["worst_ratio"] for v in scores.values())
-            best = min((c for c in calibrations if scores[c]["worst_ratio"] <= best_ratio + 0.01),
-                       key=lambda c: scores[c][tie_key])
+            best = choose_method(scores, calibrations, tie_key)
             path.parent.mkdir(parents=True, exist_ok=True)
             shutil.copyfile(Path(tmp) / f"{best}.tflite", path)
         report.update(calibration=best, calibration_scores=scores,
