@@ -7,6 +7,7 @@ Library code raises EfnError subclasses; this is the one place that turns them i
 from __future__ import annotations
 
 import importlib
+import os
 import sys
 
 from .types import EfnError
@@ -39,7 +40,17 @@ def _usage() -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    argv = list(sys.argv[1:] if argv is None else argv)
+    """Run the daemon or a subcommand; a closed stdout (`efn-pilot eval ... | head`) ends it quietly."""
+    try:
+        return _dispatch(list(sys.argv[1:] if argv is None else argv))
+    except BrokenPipeError:
+        # The reader went away: point stdout at /dev/null so the interpreter's final flush cannot raise again.
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return EXIT_ERROR
+
+
+def _dispatch(argv: list[str]) -> int:
     if argv and argv[0] in ("-h", "--help"):
         print(_usage())
         return EXIT_OK
