@@ -204,8 +204,15 @@ def resolve_bf16(setting: bool | str, device: str, flags: set[str] | None = None
 
 
 def load_train_config(path: str | Path) -> TrainConfig:
-    """Read the YAML; unknown keys are an error naming the key."""
-    raw = yaml.safe_load(Path(path).read_text()) or {}
+    """Read the YAML; a missing or unparsable file and unknown keys are ValueErrors naming the file and key."""
+    try:
+        raw = yaml.safe_load(Path(path).read_text()) or {}
+    except OSError as exc:
+        raise ValueError(f"{path}: cannot read the train config ({exc.strerror or exc})") from None
+    except yaml.YAMLError as exc:
+        raise ValueError(f"{path}: not valid YAML ({str(exc).splitlines()[0]})") from None
+    if not isinstance(raw, dict):
+        raise ValueError(f"{path}: the train config must be a mapping of key: value, got {type(raw).__name__}")
     known = set(TrainConfig.__dataclass_fields__)
     unknown = sorted(set(raw) - known)
     if unknown:
