@@ -47,10 +47,31 @@ def test_average_refuses_one_checkpoint_a_missing_file_and_mixed_layouts(tmp_pat
     wide, _ = _ckpt(tmp_path, "wide.pt", 2, 200, width=16)
     with pytest.raises(ModelError, match="at least 2 checkpoints"):
         average_checkpoints([a])
-    with pytest.raises(ModelError, match="nope.pt: no such file"):
+    with pytest.raises(ModelError, match="nope.pt: checkpoint not found"):
         average_checkpoints([a, tmp_path / "nope.pt"])
     with pytest.raises(ModelError, match="wide.pt: network spec differs"):
         average_checkpoints([a, wide])
     assert cli.main(["average", str(tmp_path / "o.pt"), str(a), str(wide)]) != 0
     assert "network spec differs" in capsys.readouterr().err
     assert not (tmp_path / "o.pt").exists()
+
+
+def test_damaged_or_foreign_checkpoints_are_one_line_naming_the_file(tmp_path: Path, capsys) -> None:
+    a, _ = _ckpt(tmp_path, "a.pt", 1, 100)
+    truncated = tmp_path / "truncated.pt"
+    truncated.write_bytes(a.read_bytes()[:2000])  # an interrupted copy
+    foreign = tmp_path / "foreign.pt"
+    torch.save({"state_dict": {}}, foreign)
+    misfit = tmp_path / "misfit.pt"
+    blob = torch.load(a, weights_only=False)
+    blob["model"]["enc2.weight"] = blob["model"]["enc2.weight"][:, :3]
+    torch.save(blob, misfit)
+    with pytest.raises(ModelError, match="truncated.pt: not a readable checkpoint"):
+        average_checkpoints([a, truncated])
+    with pytest.raises(ModelError, match="foreign.pt: not an efn-pilot checkpoint"):
+        load_network(foreign)
+    with pytest.raises(ModelError, match="misfit.pt: weights do not fit"):
+        load_network(misfit)
+    assert cli.main(["export", "--checkpoint", str(truncated), "--out-dir", str(tmp_path / "exp")]) == 1
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("error: ") and "truncated.pt" in err and "\n" not in err

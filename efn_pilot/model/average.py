@@ -15,6 +15,7 @@ from pathlib import Path
 import torch
 
 from ..types import ModelError
+from .train import read_checkpoint
 
 
 def average_checkpoints(paths: list[Path]) -> dict:
@@ -23,12 +24,7 @@ def average_checkpoints(paths: list[Path]) -> dict:
         raise ModelError(f"averaging needs at least 2 checkpoints, got {len(paths)}")
     blobs = []
     for p in paths:
-        if not Path(p).is_file():
-            raise ModelError(f"checkpoint {p}: no such file")
-        blob = torch.load(p, map_location="cpu", weights_only=False)
-        if not isinstance(blob, dict) or "model" not in blob:
-            raise ModelError(f"checkpoint {p}: not an efn-pilot checkpoint (no 'model' weights)")
-        blobs.append(blob)
+        blobs.append(read_checkpoint(p))
     ref = blobs[0]
     for p, b in zip(paths[1:], blobs[1:]):
         if b.get("spec") != ref.get("spec"):

@@ -17,6 +17,7 @@ import torch.nn.functional as F
 import yaml
 
 from ..flow import read_flo
+from ..types import ModelError
 from .generator import GeneratorParams
 from .loss import epe, multiscale_loss
 from .network import EdgeFlowNet, NetworkSpec, count_parameters
@@ -322,11 +323,33 @@ def keep_best(run: Path, net: EdgeFlowNet, step: int, samples: int, dev: dict[st
     return True
 
 
+def read_checkpoint(path: str | Path, device: str = "cpu") -> dict:
+    """The checkpoint blob at `path`; ModelError naming the file when it is missing, corrupt or not ours.
+
+    Why one reader: export, qat, average and a resumed run all load checkpoints, and a truncated copy (a full disk,
+    an interrupted scp) should be one line naming the file, not an unpickling traceback.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ModelError(f"{path}: checkpoint not found")
+    try:
+        blob = torch.load(path, map_location=device, weights_only=False)
+    except Exception as exc:  # torch.load raises pickle, zip, EOF and runtime errors alike for a damaged file
+        raise ModelError(f"{path}: not a readable checkpoint ({type(exc).__name__}: {str(exc)[:120]})") from None
+    if not isinstance(blob, dict) or not isinstance(blob.get("model"), dict):
+        raise ModelError(f"{path}: not an efn-pilot checkpoint (no 'model' weights)")
+    return blob
+
+
 def load_network(path: str | Path) -> tuple[EdgeFlowNet, dict]:
-    """Build the network from a checkpoint file (fp16 or fp32)."""
-    blob = torch.load(path, map_location="cpu", weights_only=False)
-    net = EdgeFlowNet(NetworkSpec(**blob.get("spec", {})))
-    net.load_state_dict({k: v.float() if v.is_floating_point() else v for k, v in blob["model"].items()})
+    """Build the network from a checkpoint file (fp16 or fp32); ModelError when it does not fit the network."""
+    blob = read_checkpoint(path)
+    try:
+        net = EdgeFlowNet(NetworkSpec(**blob.get("spec", {})))
+        net.load_state_dict({k: v.float() if v.is_floating_point() else v for k, v in blob["model"].items()})
+    except (TypeError, RuntimeError, ValueError) as exc:
+        raise ModelError(f"{path}: weights do not fit this version's network ({str(exc).splitlines()[0][:160]})") \
+            from None
     return net, blob
 
 
@@ -414,7 +437,7 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
     src = local if (resume and local.exists()) else (shipped if resume and shipped.exists() else None)
     blob: dict = {}
     if src is not None:
-        blob = torch.load(src, map_location=device, weights_only=False)
+        blob = read_checkpoint(src, device)
         reinit = load_matching(net, blob["model"])
         params = {n for n, _ in net.named_parameters()}
         if "optimizer" in blob and not params.intersection(reinit):  # a new buffer leaves the optimiser's state valid
