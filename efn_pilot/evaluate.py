@@ -19,7 +19,7 @@ from typing import Callable, Optional
 
 import numpy as np
 
-from .backends import litert_available, make_backend
+from .backends import litert_available, make_backend, resolve_model_path
 from .chunker import ChunkLayout
 from .estimator import FlowEstimator
 from .flow import SPEED_BANDS_PX, endpoint_error, endpoint_error_sums_by_speed, speed_band_masks
@@ -233,7 +233,9 @@ def main(argv: list[str] | None = None) -> int:
                     help="a pairs.csv folder, a FlyingChairs2/FlyingThings3D/Sintel/KITTI root, or a folder of them")
     ap.add_argument("--pairs", type=Path, default=None, help="pairs csv (relative to --data if not found)")
     ap.add_argument("--report", type=Path, default=None, help="write the JSON report here")
-    ap.add_argument("--models-dir", type=Path, default=Path("models"))
+    ap.add_argument("--models-dir", type=Path, default=None,
+                    help="folder of the fp32/int8 ONNX and the TFLite file (default: models/ in the current folder "
+                         "if there, else the installed package's, as the daemon finds its model)")
     ap.add_argument("--quick", action="store_true", help="2 pairs per dataset, overlaps 0 and 32 only")
     ap.add_argument("--max-pairs", type=int, default=None, help="at most this many pairs per dataset")
     ap.add_argument("--threads", type=int, default=2)
@@ -241,7 +243,7 @@ def main(argv: list[str] | None = None) -> int:
     if a.max_pairs is not None and a.max_pairs < 1:
         raise ConfigError(f"--max-pairs {a.max_pairs}: must be >= 1")
     datasets = _datasets_from_args(a.data, a.pairs)
-    configs, skipped = default_configs(a.models_dir, a.quick)
+    configs, skipped = default_configs(a.models_dir or resolve_model_path("models"), a.quick)
     for name, why in skipped.items():
         print(f"skip {name}: {why}", file=sys.stderr)
     max_pairs = a.max_pairs or (2 if a.quick else None)

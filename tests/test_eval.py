@@ -191,3 +191,17 @@ def test_tflite_operating_point_is_evaluated_when_the_file_exists(tmp_path: Path
     rep = evaluate.evaluate(detect_datasets(tmp_path / "kitti"), [c for c in configs if c.kind == "tflite"],
                             log=lambda s: None)
     assert np.isfinite(rep["datasets"]["KITTI-2015"]["epe"]["tflite-2x2@480x352"])
+
+
+SHIPPED_INT8 = Path(__file__).resolve().parents[1] / "models" / "edgeflownet-int8.onnx"
+
+
+@pytest.mark.skipif(not SHIPPED_INT8.is_file(), reason="shipped model absent")
+def test_without_models_dir_eval_finds_the_installed_models_from_any_folder(tmp_path: Path, monkeypatch) -> None:
+    _kitti_shift_tree(tmp_path / "kitti")
+    monkeypatch.chdir(tmp_path)  # no models/ here: the daemon's lookup (beside the package) must apply
+    out = tmp_path / "r.json"
+    assert evaluate.main(["--data", str(tmp_path / "kitti"), "--quick", "--report", str(out)]) == 0
+    rep = json.loads(out.read_text())
+    assert "int8-2x2+0" in [c["name"] for c in rep["configs"]]
+    assert "int8-2x2+0" not in rep["skipped"]
