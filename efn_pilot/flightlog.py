@@ -4,6 +4,7 @@ from __future__ import annotations
 import json
 import logging
 import math
+import os
 from dataclasses import dataclass
 from datetime import datetime
 from pathlib import Path
@@ -12,7 +13,7 @@ from typing import Any, Mapping, Optional, TextIO
 import numpy as np
 
 from .params_schema import param
-from .types import Command
+from .types import Command, ConfigError
 
 log = logging.getLogger("efn_pilot.flightlog")
 
@@ -42,7 +43,12 @@ def run_paths(p: LoggingParams, stamp: str | None = None) -> RunPaths:
     if not p.log_dir:
         return RunPaths(None, None)
     folder = Path(p.log_dir)
-    folder.mkdir(parents=True, exist_ok=True)
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise ConfigError(f"logging.log_dir {p.log_dir}: cannot create the folder ({exc.strerror or exc})") from None
+    if not os.access(folder, os.W_OK):
+        raise ConfigError(f"logging.log_dir {p.log_dir}: folder is not writable")
     stamp = stamp or datetime.now().strftime("%Y%m%d-%H%M%S")
     return RunPaths(folder / f"flight-{stamp}.jsonl" if p.flight_log else None,
                     folder / f"mavlink-{stamp}.tlog" if p.tlog else None)

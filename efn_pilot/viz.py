@@ -6,6 +6,7 @@ arrow (body y right -> image x, body z down -> image y; velocity, else accelerat
 from __future__ import annotations
 
 import logging
+import os
 from pathlib import Path
 from typing import Any, Mapping, Optional
 
@@ -13,7 +14,7 @@ import cv2
 import numpy as np
 
 from .flow import FlowField, flow_to_colour
-from .types import Command, Frame
+from .types import Command, ConfigError, Frame
 
 log = logging.getLogger("efn_pilot.viz")
 
@@ -83,6 +84,12 @@ class Viz:
         self._size: Optional[tuple[int, int]] = None
         self.frames = 0
         self._failed = False
+        try:  # at startup, so a bad --viz path is a one-line config error rather than a failure in flight
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise ConfigError(f"logging.viz_path {path}: cannot create its folder ({exc.strerror or exc})") from None
+        if not os.access(self.path.parent, os.W_OK):
+            raise ConfigError(f"logging.viz_path {path}: folder {self.path.parent} is not writable")
 
     def write(self, frame: Frame, flow: FlowField, cmd: Optional[Command], debug: Mapping[str, Any] | None,
               label: str = "") -> None:
@@ -91,7 +98,6 @@ class Viz:
         pic = compose(frame.image, flow.flow, cmd, debug, label, flow_image_hw=flow.pixel_hw)
         size = (pic.shape[1], pic.shape[0])
         if self._writer is None:
-            self.path.parent.mkdir(parents=True, exist_ok=True)
             self._writer = cv2.VideoWriter(str(self.path), cv2.VideoWriter_fourcc(*"mp4v"), self.fps, size)
             self._size = size
             if not self._writer.isOpened():

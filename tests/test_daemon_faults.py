@@ -88,6 +88,17 @@ def test_invalid_config_exits_2_before_touching_anything(capsys) -> None:
     assert len(err) == 1 and "mavlink.setpoint_rate_hz: 0 is out of range" in err[0]
 
 
+@pytest.mark.parametrize("flag, key", [("--log-dir", "logging.log_dir"), ("--viz", "logging.viz_path")])
+def test_unusable_log_or_viz_path_exits_2_before_flying(tmp_path: Path, capsys, flag: str, key: str) -> None:
+    blocker = tmp_path / "a-file"
+    blocker.write_text("x")  # a path under a regular file can never be created
+    target = blocker / "logs" if flag == "--log-dir" else blocker / "viz.mp4"
+    assert daemon_cli.main(["--mode", "dodge", "--source", "sim:dodge?seed=2", "--max-frames", "4",
+                            flag, str(target)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1].startswith(f"error: {key} {target}: cannot create")
+
+
 def test_unreachable_camera_fails_startup(capsys) -> None:
     assert daemon_cli.main(daemon_args("/dev/video-missing", 9)) == 3
     assert "v4l2:/dev/video-missing: cannot open" in capsys.readouterr().err
