@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import math
 import os
 import signal
 import sys
@@ -31,6 +32,28 @@ def _choices(dotted: str) -> Optional[list[str]]:
     return [str(c) for c in ch] if ch else None
 
 
+def positive_seconds(text: str) -> float:
+    """argparse type of --max-seconds: a finite number of seconds > 0 (0 or less would end the run unflown)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds") from None
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"{text}: must be a finite number of seconds > 0")
+    return value
+
+
+def positive_count(text: str) -> int:
+    """argparse type of --max-frames: a whole number >= 1."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number of frames") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"{text}: must be at least 1 frame")
+    return value
+
+
 def build_parser(prog: str = "efn-pilot run") -> argparse.ArgumentParser:
     """The daemon's options; choices and help of the shortcut options come from the config schema."""
     ap = argparse.ArgumentParser(prog=prog, description="EdgeFlowNet optical flow -> ArduPilot GUIDED setpoints")
@@ -46,8 +69,9 @@ def build_parser(prog: str = "efn-pilot run") -> argparse.ArgumentParser:
                     help="override one key, value parsed as YAML (repeatable; see --list-params)")
     ap.add_argument("--viz", metavar="OUT.mp4", help=field_of("logging.viz_path").metadata["doc"])
     ap.add_argument("--log-dir", metavar="DIR", help=field_of("logging.log_dir").metadata["doc"])
-    ap.add_argument("--max-seconds", type=float, metavar="S", help="stop after S seconds (of the source's clock)")
-    ap.add_argument("--max-frames", type=int, metavar="N", help="stop after N frames")
+    ap.add_argument("--max-seconds", type=positive_seconds, metavar="S",
+                    help="stop after S seconds (of the source's clock; > 0)")
+    ap.add_argument("--max-frames", type=positive_count, metavar="N", help="stop after N frames (>= 1)")
     ap.add_argument("--list-params", action="store_true", help="print every key: default, unit, range, doc")
     ap.add_argument("--print-config", action="store_true", help="print the merged config as documented YAML")
     return ap

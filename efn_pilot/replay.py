@@ -19,8 +19,8 @@ from pathlib import Path
 from typing import Any
 
 from .config import load_config, standard_param_files
-from .daemon_cli import (EXIT_USAGE, PLATFORMS, SignalStop, _choices, _yaml_quote, run_daemon,
-                         setup_logging)
+from .daemon_cli import (EXIT_USAGE, PLATFORMS, SignalStop, _choices, _yaml_quote, positive_count,
+                         positive_seconds, run_daemon, setup_logging)
 from .pilot import PilotResult
 from .types import ConfigError, Mode
 
@@ -43,8 +43,8 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--platform", choices=PLATFORMS)
     ap.add_argument("--loop", action="store_true", help="restart the video at its end (soak run)")
     ap.add_argument("--asap", action="store_true", help="as fast as consumed instead of the video's own fps")
-    ap.add_argument("--max-seconds", type=float, metavar="S")
-    ap.add_argument("--max-frames", type=int, metavar="N")
+    ap.add_argument("--max-seconds", type=positive_seconds, metavar="S", help="stop after S seconds of video (> 0)")
+    ap.add_argument("--max-frames", type=positive_count, metavar="N", help="stop after N frames (>= 1)")
     ap.add_argument("--viz", metavar="OUT.mp4")
     ap.add_argument("--log-dir", metavar="DIR")
     ap.add_argument("--report", metavar="OUT.json", help="write counters and latencies as JSON")

@@ -99,6 +99,14 @@ def test_unusable_log_or_viz_path_exits_2_before_flying(tmp_path: Path, capsys, 
     assert err[-1].startswith(f"error: {key} {target}: cannot create")
 
 
+@pytest.mark.parametrize("flag, value", [("--max-seconds", "-1"), ("--max-seconds", "nan"), ("--max-frames", "0")])
+def test_run_limits_that_would_end_the_run_unflown_are_usage_errors(capsys, flag: str, value: str) -> None:
+    with pytest.raises(SystemExit) as done:
+        daemon_cli.main(["--source", "sim:dodge", flag, value])
+    assert done.value.code == 2
+    assert f"argument {flag}: {value}: must be" in capsys.readouterr().err
+
+
 def test_unreachable_camera_fails_startup(capsys) -> None:
     assert daemon_cli.main(daemon_args("/dev/video-missing", 9)) == 3
     assert "v4l2:/dev/video-missing: cannot open" in capsys.readouterr().err
