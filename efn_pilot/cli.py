@@ -10,7 +10,7 @@ import importlib
 import os
 import sys
 
-from .types import EfnError
+from .types import ConfigError, EfnError
 
 EXIT_OK = 0
 EXIT_ERROR = 1  # runtime failure
@@ -68,7 +68,7 @@ def _dispatch(argv: list[str]) -> int:
         return int(module.main(rest) or 0)
     except EfnError as exc:
         print(f"error: {exc}", file=sys.stderr)
-        return getattr(exc, "exit_code", EXIT_ERROR)
+        return getattr(exc, "exit_code", EXIT_USAGE if isinstance(exc, ConfigError) else EXIT_ERROR)
     except KeyboardInterrupt:
         return 130
 

@@ -25,3 +25,8 @@ def test_closed_stdout_ends_without_a_traceback() -> None:
         os.close(write_fd)
     assert done.returncode == cli.EXIT_ERROR
     assert "Traceback" not in done.stderr
+
+
+def test_config_errors_of_a_tool_exit_2_like_the_daemons(capsys) -> None:
+    assert cli.main(["maxspeed", "--dr", "-1"]) == cli.EXIT_USAGE
+    assert capsys.readouterr().err.strip() == "error: --dr -1.0: allowed range (0, 1)"
