@@ -66,6 +66,17 @@ def load_pair(video: Path | None, hw: tuple[int, int] = WORK_HW) -> tuple[np.nda
     return a, b, "generated pair (3, 2) px shift"
 
 
+def _readable_pair(video: Path) -> bool:
+    """True when the file opens and yields two frames (what load_pair needs)."""
+    if not Path(video).is_file():
+        return False
+    cap = cv2.VideoCapture(str(video))
+    try:
+        return bool(cap.read()[0] and cap.read()[0])
+    finally:
+        cap.release()
+
+
 @dataclass(frozen=True)
 class Engine:
     """One network engine to benchmark: label, kind ('onnx' | 'tflite'), model file, backend keyword options
@@ -227,7 +238,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--frames", type=int, default=100, help="timed frames per case")
     p.add_argument("--warmup", type=int, default=10, help="untimed frames per case first")
     p.add_argument("--threads", type=int, default=2, help="backend intra-op threads")
-    p.add_argument("--video", type=Path, default=DEFAULT_VIDEO, help="video whose first two frames are used")
+    p.add_argument("--video", type=Path, default=None,
+                   help="video whose first two frames are used (default: the shared bikes.mp4 if present, else a "
+                        "generated pair)")
     p.add_argument("--report", type=Path, default=None, help="write the report JSON here")
     p.add_argument("--variants", action="store_true",
                    help="also 2x2 runs of onnxruntime session options, the S8S8 model and LiteRT without XNNPACK")
@@ -256,10 +269,19 @@ def main(argv: list[str]) -> int:
                                    resolve_model_path(args.model_onnx_s8) if args.model_onnx_s8 else None)
     if args.only:
         keep = {x.strip() for x in args.only.split(",") if x.strip()}
+        unknown = sorted(keep - {e.label for e in engines})
+        if unknown:
+            raise ConfigError(f"bench: --only {', '.join(unknown)}: no such engine; allowed: "
+                              f"{', '.join(e.label for e in engines)} (DIS always runs as the baseline)")
         engines = [e for e in engines if e.label in keep]
+    video = args.video
+    if video is not None and not _readable_pair(video):
+        raise ConfigError(f"bench: --video {video}: missing or has fewer than two readable frames")
+    if video is None and DEFAULT_VIDEO.is_file():
+        video = DEFAULT_VIDEO
     if args.grid_width < 0:
         raise ConfigError(f"bench: --grid-width {args.grid_width} must be >= 0 (0 = full resolution)")
-    report = run_bench(engines, args.frames, args.warmup, args.threads, args.video, args.grid_width, args.mode)
+    report = run_bench(engines, args.frames, args.warmup, args.threads, video, args.grid_width, args.mode)
     if args.note:
         report["note"] = args.note
     print(format_table(report))

@@ -160,6 +160,17 @@ def test_bench_skips_missing_models_and_fails_without_any(tmp_path, capsys):
     assert rc != 0 and "--grid-width -1 must be >= 0" in _one_error_line(capsys)
 
 
+def test_bench_names_an_unknown_engine_and_an_unreadable_video(tmp_path, capsys):
+    int8 = pointwise_model(tmp_path / "only.onnx")
+    rc = main(["bench", "--model-onnx", str(int8), "--only", "onnx-int8,dis-medium", "--frames", "1"])
+    assert rc == 2
+    assert "--only dis-medium: no such engine; allowed: onnx-fp32, onnx-int8" in _one_error_line(capsys)
+    broken = tmp_path / "broken.mp4"
+    broken.write_bytes(b"\x00" * 64)
+    rc = main(["bench", "--model-onnx", str(int8), "--video", str(broken), "--frames", "1"])
+    assert rc == 2 and f"--video {broken}: missing or has fewer than two readable frames" in _one_error_line(capsys)
+
+
 def test_bench_full_resolution_without_behaviour(tmp_path):
     int8 = pointwise_model(tmp_path / "only.onnx")
     report = tmp_path / "r.json"
