@@ -169,3 +169,20 @@ def test_target_flow_scores_the_targets_own_motion_against_the_rest() -> None:
     assert target_flow(grid(gt), gt, None, tiny) is None
     still = np.zeros_like(gt)
     assert target_flow(grid(still), still, None, mask) is None  # no motion against the rest: nothing to recover
+
+
+@pytest.mark.parametrize("args, match", [
+    (["--fps", "0"], "camera.fps: 0.0 is out of range"),
+    (["--width", "0"], "camera.width: 0 is out of range"),
+])
+def test_camera_options_out_of_range_name_the_key(args: list[str], match: str) -> None:
+    with pytest.raises(ConfigError, match=match):
+        main(["--scenario", "gap", "--trials", "1", *args])
+
+
+def test_unwritable_report_is_refused_before_any_trial_runs(tmp_path: Path, capsys) -> None:
+    blocker = tmp_path / "a-file"
+    blocker.write_text("x")
+    with pytest.raises(ConfigError, match="--report .*cannot create its folder"):
+        main(["--scenario", "gap", "--trials", "50", "--report", str(blocker / "r.json")])
+    assert "seed 0:" not in capsys.readouterr().err  # refused before the first trial's progress line

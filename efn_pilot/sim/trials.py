@@ -13,6 +13,7 @@ import argparse
 import dataclasses
 import json
 import math
+import os
 import sys
 import time
 from pathlib import Path
@@ -21,7 +22,8 @@ from typing import Any, Callable, Optional
 import cv2
 import numpy as np
 
-from ..types import ConfigError, Frame, Mode, Perception
+from ..daemon_cli import positive_seconds
+from ..types import ConfigError, EfnError, Frame, Mode, Perception
 from .scenes import SCENARIOS
 
 MODE_OF = {"static": Mode.FREE_SPACE, "gap": Mode.GAP, "dodge": Mode.DODGE}
@@ -355,10 +357,11 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--width", type=int, default=None, help="rendered camera width (px)")
     ap.add_argument("--height", type=int, default=None, help="rendered camera height (px)")
     ap.add_argument("--fps", type=float, default=None, help="simulated camera rate (Hz)")
-    ap.add_argument("--time-limit", type=float, default=None, help="cap each trial's simulated time (s)")
+    ap.add_argument("--time-limit", type=positive_seconds, default=None, help="cap each trial's simulated time (s, > 0)")
     ap.add_argument("--camera-only", action="store_true", help="render for a real autopilot's pose (needs --mavlink)")
     ap.add_argument("--mavlink", default=None, help="with --camera-only: the autopilot's MAVLink URL")
-    ap.add_argument("--max-seconds", type=float, default=None, help="with --camera-only: stop after this long")
+    ap.add_argument("--max-seconds", type=positive_seconds, default=None,
+                    help="with --camera-only: stop after this long (s, > 0)")
     return ap
 
 
@@ -373,13 +376,13 @@ def load_trial_config(args: argparse.Namespace) -> Any:
         sets.append(f"perception.backend={args.backend}")
     if args.chunks:
         sets.append(f"perception.chunks={args.chunks}")
-    if args.width:
+    if args.width is not None:  # 0 or less goes to the config check, which names the key and its range
         sets.append(f"camera.width={args.width}")
-    if args.height:
+    if args.height is not None:
         sets.append(f"camera.height={args.height}")
-    if args.fps:
+    if args.fps is not None:
         sets.append(f"camera.fps={args.fps}")
-    if not args.width and not args.height:
+    if args.width is None and args.height is None:
         sets += ["camera.width=480", "camera.height=352"]
     if args.camera_only and args.mavlink:
         sets.append(f"mavlink.url={args.mavlink}")
@@ -391,6 +394,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.trials < 1:
         raise ConfigError(f"--trials {args.trials}: must be at least 1")
     cfg = load_trial_config(args)
+    if args.report:
+        _check_writable(args.report)  # before the trials, not after an hour of them
     if args.camera_only:
         if not args.mavlink:
             raise ConfigError("--camera-only needs --mavlink URL (the autopilot to follow)")
@@ -412,11 +417,23 @@ def main(argv: list[str] | None = None) -> int:
     summary = summarise(records)
     print(results_table(records, summary))
     if args.report:
-        args.report.parent.mkdir(parents=True, exist_ok=True)
         report = {"scenario": args.scenario, "backend": args.backend, "mode": cfg.mode.value,
                   "camera": {"width": cfg.camera.width, "height": cfg.camera.height, "fps": cfg.camera.fps},
                   "perception": dataclasses.asdict(cfg.perception),
                   "sim_vehicle": dataclasses.asdict(cfg.sim_vehicle) if cfg.sim_vehicle is not None else None,
                   "summary": summary, "trials": records}
-        args.report.write_text(json.dumps(_clean(report), indent=2))
+        try:
+            args.report.write_text(json.dumps(_clean(report), indent=2))
+        except OSError as exc:
+            raise EfnError(f"--report {args.report}: cannot write ({exc.strerror or exc})") from None
     return 0
+
+
+def _check_writable(path: Path) -> None:
+    """ConfigError naming --report when its folder cannot be made or written."""
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise ConfigError(f"--report {path}: cannot create its folder ({exc.strerror or exc})") from None
+    if not os.access(path.parent, os.W_OK) or path.is_dir():
+        raise ConfigError(f"--report {path}: not a writable file path")
