@@ -390,8 +390,11 @@ class Commander:
                 self.parse_errors += 1
                 continue
             if self._tlog is not None:
-                self._tlog.write_msg(msg)
-            self._handle(msg)
+                self._tlog.write_msg(msg)  # never raises: a failed write closes the tlog
+            try:
+                self._handle(msg)
+            except Exception:  # a message with fields we cannot use must not end telemetry for the whole flight
+                self.parse_errors += 1
 
     def _handle(self, msg: Any) -> None:
         p = self.params

@@ -16,6 +16,7 @@ mavutil earlier as MAVLink1, the dialect is re-selected), which signing needs.
 """
 from __future__ import annotations
 
+import logging
 import os
 import re
 import struct
@@ -32,6 +33,8 @@ if getattr(mavutil.mavlink, "WIRE_PROTOCOL_VERSION", "1.0") != "2.0":
     mavutil.set_dialect(mavutil.current_dialect or "ardupilotmega")
 
 from .types import Command, ConfigError, LinkError, VehicleState  # noqa: E402
+
+log = logging.getLogger(__name__)
 
 mavlink = mavutil.mavlink  # the selected (v2, ardupilotmega) dialect module
 MavConnection = Any  # pymavlink's mavfile subclasses carry no type information
@@ -126,9 +129,14 @@ class TlogWriter:
         except OSError as exc:
             raise ConfigError(f"tlog path {str(self.path)!r}: cannot open for writing ({exc.strerror})") from exc
         self.messages = 0
+        self.failed = False  # True after a write error closed the file
 
     def write_msg(self, msg: Any, *_args: Any) -> None:
-        """Send/receive callback: one message -> one record (silently skipped once closed)."""
+        """Send/receive callback: one message -> one record (silently skipped once closed).
+
+        A failed write (full disk, removed card) closes the tlog with one error line and never raises: the tlog
+        is a record of the flight, and the reader thread and the setpoint sends that call this must go on.
+        """
         buf = msg.get_msgbuf()
         if not buf:
             return
@@ -136,13 +144,28 @@ class TlogWriter:
         with self._lock:
             if self._fh is None:
                 return
-            self._fh.write(struct.pack(">Q", usec) + bytes(buf))
+            try:
+                self._fh.write(struct.pack(">Q", usec) + bytes(buf))
+            except (OSError, ValueError) as exc:
+                log.error("tlog %s: write failed (%s); MAVLink recording stopped", self.path, exc)
+                self.failed = True
+                try:
+                    self._fh.close()
+                except OSError:
+                    pass
+                self._fh = None
+                return
             self.messages += 1
 
     def close(self) -> None:
+        """Flush and close; a failing final flush (full disk) is logged, not raised, at shutdown too."""
         with self._lock:
             if self._fh is not None:
-                self._fh.close()
+                try:
+                    self._fh.close()
+                except OSError as exc:
+                    log.error("tlog %s: final write failed (%s)", self.path, exc)
+                    self.failed = True
                 self._fh = None
 
 

@@ -326,3 +326,16 @@ def test_tlog_replays_through_mavutil(lockstep, tmp_path) -> None:
     log.close()
     assert types.get("HEARTBEAT", 0) >= 2 and types.get("SET_POSITION_TARGET_LOCAL_NED", 0) >= 5
     assert masks == {MASK_VELOCITY} and types.get("COMMAND_LONG", 0) >= 2
+
+
+@pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs Linux /dev/full (every write fails: disk full)")
+def test_a_full_disk_stops_the_tlog_not_the_telemetry_or_the_setpoints(lockstep) -> None:
+    loop = lockstep(tlog_path=Path("/dev/full"), start_armed_guided=True, start_alt_m=1.5)
+    loop.run(3.0, velocity)  # tens of kB of records: the file buffer flushes, and fails, several times
+    tlog = loop.c._tlog
+    assert tlog is not None and tlog.failed
+    sent_before = loop.c.sent_setpoints
+    loop.run(1.0, velocity)
+    assert loop.c.link_ok()  # the reader thread survived the failed writes
+    assert loop.c.sent_setpoints > sent_before
+    loop.c.close(final_hold=True)  # the final flush fails too, quietly
