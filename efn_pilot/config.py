@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import dataclasses
 import importlib
+import math
 from dataclasses import dataclass
 from enum import Enum
 from pathlib import Path
@@ -171,6 +172,8 @@ def _coerce(f: dataclasses.Field, value: Any, where: str, key: str) -> Any:
     nums = value if isinstance(value, (list, tuple)) else [value]
     for v in nums:
         if isinstance(v, (int, float)) and not isinstance(v, bool):
+            if not math.isfinite(v):  # NaN passes every comparison: a NaN age limit would never trip
+                raise bad("must be a finite number")
             if (lo is not None and v < lo) or (hi is not None and v > hi):
                 raise bad("is out of range")
     return value
@@ -231,9 +234,11 @@ class _Builder:
 def read_params_file(path: Path) -> Mapping[str, Any]:
     """One YAML params file -> mapping; ConfigError naming the file for missing/invalid YAML."""
     try:
-        text = Path(path).read_text()
+        text = Path(path).read_text(encoding="utf-8")
     except OSError as exc:
         raise ConfigError(f"{path}: cannot read params file ({exc.strerror})") from None
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"{path}: not a text params file (byte {exc.start} is not UTF-8)") from None
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as exc:

@@ -60,6 +60,8 @@ def test_merge_order_and_overrides(tmp_path: Path) -> None:
     ("camera: 3\n", r"bad\.yaml: section 'camera' must be a mapping"),
     ("camera:\n  width: [1\n", r"bad\.yaml: invalid YAML at line \d"),
     ("- 1\n- 2\n", r"bad\.yaml: a params file must be a mapping"),
+    ("failsafe:\n  max_age_ms: .nan\n", r"bad\.yaml: failsafe\.max_age_ms: nan must be a finite number"),
+    ("camera:\n  fps: .inf\n", r"bad\.yaml: camera\.fps: inf must be a finite number; allowed 1-240 Hz"),
 ])
 def test_bad_files_name_file_key_and_range(tmp_path: Path, text: str, match: str) -> None:
     with pytest.raises(ConfigError, match=match):
@@ -73,6 +75,12 @@ def test_bad_overrides_and_missing_file(tmp_path: Path) -> None:
         load_config([], ["camera.fps"])
     with pytest.raises(ConfigError, match=r"nope\.yaml: cannot read params file"):
         load_config([tmp_path / "nope.yaml"])
+    binary = tmp_path / "photo.yaml"
+    binary.write_bytes(b"camera:\n  fps: \xff\xd8\xff\n")  # e.g. a JPEG passed as --params
+    with pytest.raises(ConfigError, match=r"photo\.yaml: not a text params file"):
+        load_config([binary])
+    with pytest.raises(ConfigError, match=r"failsafe\.hold_validity_s: nan must be a finite number"):
+        load_config([], ["failsafe.hold_validity_s=.nan"])
 
 
 def test_rendered_yaml_documents_every_key_and_round_trips(tmp_path: Path) -> None:
