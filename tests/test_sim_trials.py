@@ -186,3 +186,15 @@ def test_unwritable_report_is_refused_before_any_trial_runs(tmp_path: Path, caps
     with pytest.raises(ConfigError, match="--report .*cannot create its folder"):
         main(["--scenario", "gap", "--trials", "50", "--report", str(blocker / "r.json")])
     assert "seed 0:" not in capsys.readouterr().err  # refused before the first trial's progress line
+
+
+def test_negative_seed_is_a_usage_error_naming_it(capsys) -> None:
+    with pytest.raises(ConfigError, match=r"--seed -1: must be >= 0"):
+        main(["--scenario", "gap", "--trials", "1", "--seed", "-1"])
+    assert "seed -1:" not in capsys.readouterr().err  # refused before the first trial
+
+
+def test_report_that_is_a_folder_is_refused_before_any_trial_runs(tmp_path: Path, capsys) -> None:
+    with pytest.raises(ConfigError, match="--report .*is a folder"):
+        main(["--scenario", "gap", "--trials", "50", "--report", str(tmp_path)])
+    assert "seed 0:" not in capsys.readouterr().err

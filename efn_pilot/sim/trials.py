@@ -13,7 +13,6 @@ import argparse
 import dataclasses
 import json
 import math
-import os
 import sys
 import time
 from pathlib import Path
@@ -23,7 +22,8 @@ import cv2
 import numpy as np
 
 from ..daemon_cli import positive_seconds
-from ..types import ConfigError, EfnError, Frame, Mode, Perception
+from ..outputs import check_writable, write_text
+from ..types import ConfigError, Frame, Mode, Perception
 from .scenes import SCENARIOS
 
 MODE_OF = {"static": Mode.FREE_SPACE, "gap": Mode.GAP, "dodge": Mode.DODGE}
@@ -393,9 +393,11 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     if args.trials < 1:
         raise ConfigError(f"--trials {args.trials}: must be at least 1")
+    if args.seed < 0:  # numpy's default_rng refuses negative seeds, deep inside the first trial's scene
+        raise ConfigError(f"--seed {args.seed}: must be >= 0")
     cfg = load_trial_config(args)
     if args.report:
-        _check_writable(args.report)  # before the trials, not after an hour of them
+        check_writable(args.report, "--report")  # before the trials, not after an hour of them
     if args.camera_only:
         if not args.mavlink:
             raise ConfigError("--camera-only needs --mavlink URL (the autopilot to follow)")
@@ -422,18 +424,5 @@ def main(argv: list[str] | None = None) -> int:
                   "perception": dataclasses.asdict(cfg.perception),
                   "sim_vehicle": dataclasses.asdict(cfg.sim_vehicle) if cfg.sim_vehicle is not None else None,
                   "summary": summary, "trials": records}
-        try:
-            args.report.write_text(json.dumps(_clean(report), indent=2))
-        except OSError as exc:
-            raise EfnError(f"--report {args.report}: cannot write ({exc.strerror or exc})") from None
+        write_text(args.report, json.dumps(_clean(report), indent=2), "--report")
     return 0
-
-
-def _check_writable(path: Path) -> None:
-    """ConfigError naming --report when its folder cannot be made or written."""
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise ConfigError(f"--report {path}: cannot create its folder ({exc.strerror or exc})") from None
-    if not os.access(path.parent, os.W_OK) or path.is_dir():
-        raise ConfigError(f"--report {path}: not a writable file path")
