@@ -58,7 +58,10 @@ class FolderCapture:
     """Sorted image files of a folder as a Capture; unreadable images are skipped with a log line."""
 
     def __init__(self, folder: Path, fps: float) -> None:
-        self.files = sorted(p for p in Path(folder).iterdir() if p.suffix.lower() in IMAGE_SUFFIXES)
+        try:
+            self.files = sorted(p for p in Path(folder).iterdir() if p.suffix.lower() in IMAGE_SUFFIXES)
+        except OSError as exc:
+            raise SourceError(f"{folder}: cannot list the image folder ({exc.strerror or exc})") from None
         self.index, self.fps, self.skipped = 0, fps, 0
 
     def isOpened(self) -> bool:
@@ -198,6 +201,20 @@ class CaptureSource:
         return None
 
     def _grab_loop(self) -> None:
+        """The grabber thread: any failure it cannot recover from ends the source with its reason.
+
+        Why: an exception that killed this thread silently (a looping file deleted under it, a folder that became
+        unreadable) left read() returning None forever, so the daemon held in CRITICAL instead of ending with
+        "source failed" for systemd to restart it.
+        """
+        try:
+            self._grab_frames()
+        except Exception as exc:  # noqa: BLE001 - reported to the consumer, which decides
+            with self._cond:
+                self._error = f"{self.name}: grabber stopped: {exc}"
+                self._cond.notify_all()
+
+    def _grab_frames(self) -> None:
         backoff_s = self.reconnect_initial_s
         t0 = self._clock()
         n_played = 0

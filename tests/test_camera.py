@@ -214,3 +214,23 @@ def test_live_device_vanishes_and_reconnects_with_backoff(tmp_path: Path, caplog
     assert "device lost" in caplog.text and "reconnected" in caplog.text
     gaps = np.diff(opens[1:])  # delays between failed reopen attempts grow, capped at reconnect_max_s
     assert len(gaps) >= 3 and gaps[-1] >= gaps[0]
+
+
+def test_a_looping_file_deleted_under_the_grabber_ends_the_source_with_its_reason(tmp_path: Path) -> None:
+    clip = write_clip(tmp_path / "clip.mp4", 3)
+    src = open_source(str(clip), CameraParams(file_pacing="realtime", loop=True), time.monotonic)
+    src.start()
+    clip.unlink()  # the grabber's re-open at the end of the clip now fails
+    with pytest.raises(SourceError, match="clip.mp4: grabber stopped: .*cannot open"):
+        deadline = time.monotonic() + 10.0
+        while time.monotonic() < deadline:
+            src.read(0.1)
+    src.stop()
+
+
+def test_an_unlistable_image_folder_is_a_source_error(tmp_path: Path, monkeypatch) -> None:
+    def refuse(self):  # what a folder without read permission does for a non-root user
+        raise PermissionError(13, "Permission denied")
+    monkeypatch.setattr(Path, "iterdir", refuse)
+    with pytest.raises(SourceError, match="cannot list the image folder"):
+        FolderCapture(tmp_path, 10.0)
