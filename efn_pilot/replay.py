@@ -21,6 +21,7 @@ from typing import Any
 from .config import load_config, standard_param_files
 from .daemon_cli import (EXIT_USAGE, PLATFORMS, SignalStop, _choices, _yaml_quote, positive_count,
                          positive_seconds, run_daemon, setup_logging)
+from .outputs import check_writable, write_text
 from .pilot import PilotResult
 from .types import ConfigError, Mode
 
@@ -124,6 +125,8 @@ def main(argv: list[str] | None = None) -> int:
         overrides.append(f"logging.log_dir={_yaml_quote(args.log_dir)}")
     try:
         cfg = load_config(standard_param_files(args.mode, args.platform, [Path(p) for p in args.params]), overrides)
+        if args.report:
+            check_writable(args.report, "--report")  # before the replay: a soak run can last hours
     except ConfigError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_USAGE
@@ -144,6 +147,5 @@ def main(argv: list[str] | None = None) -> int:
         data = {"video": args.video, "mode": args.mode, "rss_start_mib": rss_start, "rss_end_mib": rss_end,
                 "rss_warm_mib": rss_warm, "rss_growth_pct": growth_pct, "rss_warmup_s": args.rss_warmup_s,
                 "rss_samples": rss.samples, "overrides": overrides, **result.to_dict()}
-        Path(args.report).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.report).write_text(json.dumps(_json_safe(data), indent=2) + "\n")
+        write_text(args.report, json.dumps(_json_safe(data), indent=2) + "\n", "--report")
     return code
