@@ -24,6 +24,7 @@ from .chunker import ChunkLayout
 from .estimator import FlowEstimator
 from .flow import SPEED_BANDS_PX, endpoint_error, endpoint_error_sums_by_speed, speed_band_masks
 from .model.datasets import FlowDataset, detect_datasets
+from .outputs import check_writable, write_text
 from .types import ConfigError
 
 OVERLAPS_PX = (0, 16, 32, 64)
@@ -238,10 +239,14 @@ def main(argv: list[str] | None = None) -> int:
                          "if there, else the installed package's, as the daemon finds its model)")
     ap.add_argument("--quick", action="store_true", help="2 pairs per dataset, overlaps 0 and 32 only")
     ap.add_argument("--max-pairs", type=int, default=None, help="at most this many pairs per dataset")
-    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--threads", type=int, default=2, help="inference threads per backend (>= 1)")
     a = ap.parse_args(argv)
     if a.max_pairs is not None and a.max_pairs < 1:
         raise ConfigError(f"--max-pairs {a.max_pairs}: must be >= 1")
+    if a.threads < 1:  # the backends quietly ran 0 or -3 as 1 thread: the report's FPS would be of another setting
+        raise ConfigError(f"--threads {a.threads}: must be >= 1")
+    if a.report:
+        check_writable(a.report, "--report")  # before the evaluation, which can take an hour
     datasets = _datasets_from_args(a.data, a.pairs)
     configs, skipped = default_configs(a.models_dir or resolve_model_path("models"), a.quick)
     for name, why in skipped.items():
@@ -252,8 +257,7 @@ def main(argv: list[str] | None = None) -> int:
     report["command"] = "efn-pilot eval " + " ".join(argv if argv is not None else sys.argv[1:])
     print(format_table(report))
     if a.report:
-        a.report.parent.mkdir(parents=True, exist_ok=True)
-        a.report.write_text(json.dumps(to_json(report), indent=2, allow_nan=False) + "\n")
+        write_text(a.report, json.dumps(to_json(report), indent=2, allow_nan=False) + "\n", "--report")
     return 0
 
 

@@ -205,3 +205,38 @@ def test_without_models_dir_eval_finds_the_installed_models_from_any_folder(tmp_
     rep = json.loads(out.read_text())
     assert "int8-2x2+0" in [c["name"] for c in rep["configs"]]
     assert "int8-2x2+0" not in rep["skipped"]
+
+
+@pytest.mark.parametrize("threads", ["0", "-2"])
+def test_threads_below_one_is_a_usage_error(tmp_path: Path, capsys, threads: str) -> None:
+    assert cli.main(["eval", "--data", str(tmp_path), "--threads", threads]) == cli.EXIT_USAGE
+    assert capsys.readouterr().err.strip() == f"error: --threads {threads}: must be >= 1"
+
+
+def test_unwritable_report_is_refused_before_the_evaluation(tmp_path: Path, capsys, monkeypatch) -> None:
+    _kitti_shift_tree(tmp_path / "kitti")
+    blocker = tmp_path / "a-file"
+    blocker.write_text("x")
+    monkeypatch.setattr(evaluate, "evaluate", lambda *a, **k: pytest.fail("evaluated before the --report check"))
+    assert cli.main(["eval", "--data", str(tmp_path / "kitti"), "--models-dir", str(tmp_path / "none"),
+                     "--report", str(blocker / "r.json")]) == cli.EXIT_USAGE
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("error: --report ") and "cannot create its folder" in err and "\n" not in err
+
+
+def test_a_report_write_that_fails_after_the_evaluation_is_one_line(tmp_path: Path, capsys, monkeypatch) -> None:
+    _kitti_shift_tree(tmp_path / "kitti")
+    report = tmp_path / "out" / "r.json"
+    real = evaluate.evaluate
+
+    def evaluate_then_lose_the_folder(*args, **kwargs):
+        rep = real(*args, **kwargs)
+        (tmp_path / "out").rmdir()
+        (tmp_path / "out").write_text("now a file")  # the folder went away during the run
+        return rep
+
+    monkeypatch.setattr(evaluate, "evaluate", evaluate_then_lose_the_folder)
+    assert cli.main(["eval", "--data", str(tmp_path / "kitti"), "--models-dir", str(tmp_path / "none"),
+                     "--report", str(report)]) == cli.EXIT_ERROR
+    err = capsys.readouterr().err.strip().splitlines()[-1]  # after the skip lines of the absent models
+    assert err.startswith(f"error: --report {report}: cannot write (") and "\n" not in err
