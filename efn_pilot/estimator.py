@@ -53,7 +53,8 @@ class PerceptionParams:
                              "same latency; 1 = consecutive frames", unit="frames", lo=1, hi=10)
     work_interpolation: str = param("auto", "how frames are resized to the work size: area (box average when "
                                     "shrinking), linear (bilinear), auto = area only when shrinking 2x or more "
-                                    "(a 640x480 camera -> 480x352: linear, 0.3 ms instead of 1.5 ms per frame)",
+                                    "(a 640x480 camera -> 480x352: linear, 0.3 ms instead of 1.5 ms per frame; flow-dev "
+                                    "Middlebury 640x480 EPE 4.99 vs 4.96 with area)",
                                     choices=WORK_INTERPOLATIONS)
     dis_preset: str = param("medium", "OpenCV DIS preset when backend is dis (or auto falls back to it)",
                             choices=tuple(DIS_PRESETS))

@@ -11,6 +11,8 @@ type_mask values and their bit arithmetic: see efn_pilot.mavlink_link (MASK_*, t
 """
 from __future__ import annotations
 
+import dataclasses
+import logging
 import math
 import os
 import threading
@@ -30,6 +32,8 @@ from .types import Clock, Command, ConfigError, LinkError, VehicleState  # noqa:
 COPTER_MODE_BRAKE = 17
 COPTER_MODE_LAND = 9
 INTERVAL_RETRY_S = 2.0  # re-request telemetry streams when none arrived this long after asking
+
+log = logging.getLogger(__name__)
 
 
 class CommandRejected(LinkError):
@@ -61,6 +65,23 @@ class MavlinkParams:
     brake_after_s: float = param(2.0, "seconds of hold (failed health) before the pilot switches to BRAKE; 0 = "
                                  "never", "s", 0.0, 60.0)
     ack_timeout_s: float = param(3.0, "how long to wait for a COMMAND_ACK", "s", 0.1, 30.0)
+    max_speed_m_s: float = param(10.0, "last-line envelope: a commanded velocity longer than this is scaled down to "
+                                 "it, direction kept (the behaviours' own limits are lower; this catches a bug or a "
+                                 "bad tune before it reaches the vehicle)", "m/s", 0.1, 50.0)
+    max_accel_m_s2: float = param(30.0, "last-line envelope on the commanded acceleration vector (the dodge "
+                                  "governor's A_max defaults to 19.62)", "m/s^2", 0.1, 100.0)
+    max_yaw_rate_rad_s: float = param(6.0, "last-line envelope on the commanded yaw rate", "rad/s", 0.1, 20.0)
+
+
+def _scaled_to(v: Optional[tuple[float, float, float]], limit: float) -> Optional[tuple[float, float, float]]:
+    """v unchanged when its length is within limit, else v scaled to that length (same direction)."""
+    if v is None:
+        return None
+    norm = math.sqrt(sum(float(x) * float(x) for x in v))
+    if norm <= limit:
+        return v
+    k = limit / norm
+    return (float(v[0]) * k, float(v[1]) * k, float(v[2]) * k)
 
 
 def _vec3(v: Optional[tuple[float, float, float]]) -> tuple[float, float, float]:
@@ -104,6 +125,7 @@ class Commander:
         self.sent_setpoints = 0
         self.expired_drops = 0
         self.invalid_commands = 0
+        self.clamped_commands = 0  # commands scaled into the envelope (max_speed_m_s, ...)
         self.parse_errors = 0
         self.link_losses = 0
         self.last_sent_mask: Optional[int] = None
@@ -187,12 +209,19 @@ class Commander:
         self._health = int(mav_state)
 
     def submit(self, cmd: Command) -> None:
-        """Make cmd the current setpoint (sent by tick()); non-finite or empty commands become a hold."""
+        """Make cmd the current setpoint (sent by tick()).
+
+        Non-finite values (a NaN deadline included) or empty commands become a hold; a command outside the
+        envelope (max_speed_m_s, max_accel_m_s2, max_yaw_rate_rad_s) is scaled into it, direction kept.
+        """
         now = self._clock()
         if not cmd.is_finite() or (cmd.velocity_frd_m_s is None and cmd.accel_frd_m_s2 is None):
             self.invalid_commands += 1
-            validity_s = cmd.valid_until_s - now if math.isfinite(cmd.valid_until_s) else 0.0
+            # a NaN deadline: the hold still goes out, for two setpoint periods (then the caller's next command)
+            validity_s = (cmd.valid_until_s - now if math.isfinite(cmd.valid_until_s)
+                          else 2.0 / self.params.setpoint_rate_hz)
             cmd = Command.hold(now, max(validity_s, 0.0), f"hold: invalid command ({cmd.reason})")
+        cmd = self._within_envelope(cmd)
         if self._cmd is not None and not self._cmd_expired_counted and self._cmd.valid_until_s <= now:
             self.expired_drops += 1
         self._cmd = cmd
@@ -201,6 +230,23 @@ class Commander:
         if cmd.valid_until_s <= now:
             self.expired_drops += 1
             self._cmd_expired_counted = True
+
+    def _within_envelope(self, cmd: Command) -> Command:
+        """cmd with each vector no longer than its envelope limit and |yaw rate| within its own; counts changes."""
+        p = self.params
+        vel = _scaled_to(cmd.velocity_frd_m_s, p.max_speed_m_s)
+        acc = _scaled_to(cmd.accel_frd_m_s2, p.max_accel_m_s2)
+        yaw = cmd.yaw_rate_rad_s
+        if yaw is not None and abs(yaw) > p.max_yaw_rate_rad_s:
+            yaw = math.copysign(p.max_yaw_rate_rad_s, yaw)
+        if vel == cmd.velocity_frd_m_s and acc == cmd.accel_frd_m_s2 and yaw == cmd.yaw_rate_rad_s:
+            return cmd
+        self.clamped_commands += 1
+        if self.clamped_commands == 1 or self.clamped_commands % 100 == 0:
+            log.warning("command %r outside the envelope (%.1f m/s, %.1f m/s^2, %.1f rad/s): scaled into it (%d so "
+                        "far)", cmd.reason, p.max_speed_m_s, p.max_accel_m_s2, p.max_yaw_rate_rad_s,
+                        self.clamped_commands)
+        return dataclasses.replace(cmd, velocity_frd_m_s=vel, accel_frd_m_s2=acc, yaw_rate_rad_s=yaw)
 
     def tick(self) -> None:
         """Every loop iteration: heartbeat when due, stream requests after (re)connection, the setpoint when due."""

@@ -78,6 +78,9 @@ class Command:
         return Command((0.0, 0.0, 0.0), None, 0.0, now_s + validity_s, reason, is_hold=True)
 
     def is_finite(self) -> bool:
+        """Every commanded value and the deadline are finite (a NaN deadline would never expire)."""
+        if not np.isfinite(self.valid_until_s):
+            return False
         vals = list(self.velocity_frd_m_s or ()) + list(self.accel_frd_m_s2 or ())
         if self.yaw_rate_rad_s is not None:
             vals.append(self.yaw_rate_rad_s)

@@ -42,6 +42,9 @@ mavlink:
   takeoff_alt_m: 1.5  # m, 0.3-50: takeoff altitude for sitl_arm_takeoff
   brake_after_s: 2.0  # s, 0-60: seconds of hold (failed health) before the pilot switches to BRAKE; 0 = never
   ack_timeout_s: 3.0  # s, 0.1-30: how long to wait for a COMMAND_ACK
+  max_speed_m_s: 10.0  # m/s, 0.1-50: last-line envelope: a commanded velocity longer than this is scaled down to it, direction kept (the behaviours' own limits are lower; this catches a bug or a bad tune before it reaches the vehicle)
+  max_accel_m_s2: 30.0  # m/s^2, 0.1-100: last-line envelope on the commanded acceleration vector (the dodge governor's A_max defaults to 19.62)
+  max_yaw_rate_rad_s: 6.0  # rad/s, 0.1-20: last-line envelope on the commanded yaw rate
 failsafe:
   max_age_ms: 200.0  # ms, 20-2000: oldest perception (capture -> setpoint) the behaviour may act on; older or no new frame for this long -> hold
   startup_grace_s: 5.0  # s, 0-120: BOOT state after start: hold without alarm while camera, model and link come up
@@ -101,6 +104,8 @@ gap:
   allow_border_gap: false  # -, true/false: accept regions touching the image border (e.g. above the wall)
   confirm_frames: 3  # -, 1-100: consecutive detections that confirm the gap
   lost_frames: 10  # -, 1-1000: consecutive failed detections (with parallax) that lose it
+  miss_min_speed_m_s: 0.3  # m/s, 0-5: with velocity telemetry: a failed detection counts toward lost_frames only while moving across the view at least this fast (aligning is slow, and a learned estimator's gap fades below its noise well before exact flow's)
+  align_gate_rad: 0.1  # rad, 0.005-3: while aligning, a detection whose safe point is farther than this from the tracked one is a miss, not an update (a wrong region must not yank the target)
   safe_point_blend: 0.5  # -, 0-1: weight of a new detection in the tracked safe point
   k_lateral_m_s_rad: 1.5  # m/s/rad, 0-20: K2: lateral speed per rad of horizontal safe-point error
   k_vertical_m_s_rad: 1.5  # m/s/rad, 0-20: K1: vertical speed per rad of vertical safe-point error
@@ -108,6 +113,7 @@ gap:
   align_forward_m_s: 0.0  # m/s, 0-3: K3*V: forward speed while aligning
   centre_tol_rad: 0.03  # rad, 0.001-0.5: safe point within this of the image centre counts as centred
   settle_frames: 5  # -, 1-100: consecutive centred frames before traversing
+  settle_speed_m_s: 0.15  # m/s, 0.01-5: with velocity telemetry: a frame counts as centred only while the speed across the view is below this (the drift while braking would carry the vehicle off the safe point)
   traverse_speed_m_s: 1.0  # m/s, 0-10: forward speed through the gap (capped by the governor)
   traverse_s: 3.0  # s, 0.1-60: forward flight through the gap when the wall distance is unknown
   traverse_margin_m: 1.0  # m, 0-20: flight past the wall distance estimated from parallax and speed
@@ -118,6 +124,7 @@ gap:
   min_valid_frac: 0.3  # -, 0-1: hold when less of the flow than this is finite
   grid_width_px: 120  # px, 0-4096: flow is box-averaged to about this width first (0 = full resolution)
   command_validity_s: 0.3  # s, 0.02-3: validity of each command
+  max_accel_m_s2: 1.5  # m/s^2, 0.1-50: slew limit of the commanded velocity (holds are immediate): a velocity step tilts the vehicle in one frame, and the flow of that frame (rates of several rad/s) is useless for detection and for tracking the gap
 dodge:
   residual_min_px_s: 60.0  # px/s, 1-100000: obstacle pixels: flow minus the background median above this
   residual_mad_k: 4.0  # -, 0-50: ... and above k times the residual's median absolute deviation
@@ -162,7 +169,7 @@ sim_vehicle:
   accel_z_max_m_s2: 8.0  # m/s^2, 0.1-50: limit on |vertical acceleration|
   tilt_max_deg: 45.0  # deg, 1-80: lean-angle limit; caps horizontal accel at g*tan(tilt)
   latency_s: 0.03  # s, 0-1: control latency: a target takes effect this long after it is given
-  attitude_tau_s: 0.1  # s, 0-1: lean-angle lag behind a velocity target's acceleration demand, like ArduCopter's ATC_INPUT_TC (Copter default 0.15 s, freestyle tunes 0.04 s; 0.1 = a crisp small quad). 0 = at once, as every trial before session 17 flew: a braking step from 1 m/s then pitches the camera up to 20 deg in one 33 ms frame (image flow 30+ px at 240 px width), and the trials' flow error was 2-4x what it is at 0.1 on the same seeds (results/sim/inloop-probe-s17.json, results/sim/README.md session 17)
+  attitude_tau_s: 0.1  # s, 0-1: time constant of the lean angle (and so the horizontal acceleration) following a velocity target's demand, like ArduCopter's ATC_INPUT_TC (Copter default 0.15 s, freestyle tunes 0.04 s; 0.1 = a crisp small quad); 0 = at once, as every trial before session 17 flew: a braking step from 1 m/s then pitches the camera up to 20 deg in one 33 ms frame (image flow 30+ px at 240 px width), which no flight controller does, and the trials' flow error was 2-4x what it is at 0.1 on the same seeds (results/sim/inloop-probe-s17.json)
   yaw_rate_max_rad_s: 3.5  # rad/s, 0.01-20: limit on |yaw rate|
   yaw_p_per_s: 4.0  # 1/s, 0.1-50: gain from yaw error to yaw rate for absolute yaw targets
   ground: true  # -, true/false: clamp the vehicle at the ground plane z = 0 (NED)

@@ -92,6 +92,14 @@ def test_rendered_yaml_documents_every_key_and_round_trips(tmp_path: Path) -> No
     assert n_keys == len(schema_rows())
 
 
+def test_default_params_file_is_the_rendered_schema() -> None:
+    """params/default.yaml is generated: every schema key with its default and doc, nothing drifted or missing."""
+    lines = lambda text: [ln for ln in text.splitlines() if not ln.lstrip().startswith("#")]  # noqa: E731
+    shipped = lines((PARAMS_DIR / "default.yaml").read_text())
+    rendered = lines(render_yaml(load_config([], [])))
+    assert shipped == rendered, "regenerate params/default.yaml from config.render_yaml(default_config())"
+
+
 def _key_lines(path: Path):
     """(dotted key, value text, comment or '') for each line of a params file that sets a key."""
     section = None

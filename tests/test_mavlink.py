@@ -189,6 +189,23 @@ def test_invalid_command_becomes_hold_and_close_sends_final_hold(lockstep) -> No
     assert len(loop.sim.accepted) == n + 1 and loop.sim.last_setpoint.vel_m_s == (0.0, 0.0, 0.0)
 
 
+def test_commands_outside_the_envelope_are_scaled_into_it_and_nan_deadlines_become_holds(lockstep) -> None:
+    params = MavlinkParams(max_speed_m_s=2.0, max_accel_m_s2=5.0, max_yaw_rate_rad_s=1.0)
+    loop = lockstep(params=params, start_armed_guided=True, start_alt_m=1.5)
+    loop.run(0.1, lambda now: Command((30.0, 40.0, 0.0), None, 9.0, now + 0.5, "runaway"))
+    sp = loop.sim.last_setpoint
+    assert sp.vel_m_s == pytest.approx((1.2, 1.6, 0.0), abs=1e-5)  # length 2 m/s, direction of (3, 4, 0)
+    assert sp.yaw_rate_rad_s == pytest.approx(1.0)
+    loop.run(0.1, lambda now: Command(None, (0.0, -50.0, 0.0), None, now + 0.5, "dodge"))
+    assert loop.sim.last_setpoint.accel_m_s2 == pytest.approx((0.0, -5.0, 0.0), abs=1e-5)
+    assert loop.c.clamped_commands >= 2
+    loop.run(0.1, lambda now: velocity(now, (1.0, 0.0, 0.0)))
+    assert loop.sim.last_setpoint.vel_m_s == (1.0, 0.0, 0.0)  # inside the envelope: untouched
+    invalid = loop.c.invalid_commands
+    loop.run(0.1, lambda now: Command((1.0, 0.0, 0.0), None, None, float("nan"), "nan deadline"))
+    assert loop.c.invalid_commands > invalid and loop.sim.last_setpoint.vel_m_s == (0.0, 0.0, 0.0)
+
+
 def test_statustext_reaches_the_vehicle(lockstep) -> None:
     loop = lockstep()
     loop.c.statustext("efn-pilot: perception stale", severity=4)

@@ -36,7 +36,9 @@ class QuadParams:
                                   "following a velocity target's demand, like ArduCopter's ATC_INPUT_TC (Copter default "
                                   "0.15 s, freestyle tunes 0.04 s; 0.1 = a crisp small quad); 0 = at once, as every trial "
                                   "before session 17 flew: a braking step from 1 m/s then pitches the camera up to 20 deg "
-                                  "in one 33 ms frame (image flow 30+ px at 240 px width), which no flight controller does",
+                                  "in one 33 ms frame (image flow 30+ px at 240 px width), which no flight controller does, and "
+                                  "the trials' flow error was 2-4x what it is at 0.1 on the same seeds "
+                                  "(results/sim/inloop-probe-s17.json)",
                                   "s", 0.0, 1.0)
     yaw_rate_max_rad_s: float = param(3.5, "limit on |yaw rate|", "rad/s", 0.01, 20.0)
     yaw_p_per_s: float = param(4.0, "gain from yaw error to yaw rate for absolute yaw targets", "1/s", 0.1, 50.0)
