@@ -75,3 +75,39 @@ def test_damaged_or_foreign_checkpoints_are_one_line_naming_the_file(tmp_path: P
     assert cli.main(["export", "--checkpoint", str(truncated), "--out-dir", str(tmp_path / "exp")]) == 1
     err = capsys.readouterr().err.strip()
     assert err.startswith("error: ") and "truncated.pt" in err and "\n" not in err
+
+
+def test_an_uncreatable_out_folder_is_one_line_before_the_members_are_read(tmp_path: Path, capsys) -> None:
+    a, _ = _ckpt(tmp_path, "a.pt", 1, 100)
+    blocker = tmp_path / "a-file"
+    blocker.write_text("x")
+    out = blocker / "avg.pt"
+    assert cli.main(["average", str(out), str(a), str(tmp_path / "nope.pt")]) == cli.EXIT_USAGE
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"error: OUT {out}: cannot create its folder") and "\n" not in err
+
+
+def test_a_failed_write_keeps_the_old_out_and_leaves_no_partial_file(tmp_path: Path, capsys, monkeypatch) -> None:
+    from efn_pilot.model import average
+
+    a, _ = _ckpt(tmp_path, "a.pt", 1, 100)
+    b, _ = _ckpt(tmp_path, "b.pt", 2, 200)
+    out = tmp_path / "out" / "avg.pt"
+    out.parent.mkdir()
+    out.write_bytes(b"the previous average")
+    real_save = torch.save
+
+    def full_disk(obj, path, *args, **kwargs):
+        Path(path).write_bytes(b"PK half a zip")
+        raise RuntimeError("[enforce fail at inline_container.cc:595] . PytorchStreamWriter failed writing file "
+                           "data/3: file write failed\nmore lines")
+
+    monkeypatch.setattr(average.torch, "save", full_disk)
+    assert cli.main(["average", str(out), str(a), str(b)]) == cli.EXIT_ERROR
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"error: OUT {out}: cannot write (") and "file write failed" in err and "\n" not in err
+    assert out.read_bytes() == b"the previous average"
+    assert sorted(p.name for p in out.parent.iterdir()) == ["avg.pt"]  # no temporary file left beside it
+    monkeypatch.setattr(average.torch, "save", real_save)
+    assert cli.main(["average", str(out), str(a), str(b)]) == 0
+    assert load_network(out)[1]["step"] == 200

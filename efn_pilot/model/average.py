@@ -14,6 +14,7 @@ from pathlib import Path
 
 import torch
 
+from ..outputs import check_writable, replace_atomically
 from ..types import ModelError
 from .train import read_checkpoint
 
@@ -45,14 +46,22 @@ def average_checkpoints(paths: list[Path]) -> dict:
                            for i in order]}
 
 
+def _save(blob: dict, path: Path) -> None:
+    """torch.save, whose zip writer reports a full disk as a RuntimeError: an OSError here, for one line."""
+    try:
+        torch.save(blob, path)
+    except RuntimeError as exc:
+        raise OSError(str(exc).splitlines()[0][:160]) from None
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="efn-pilot average", description=__doc__.split("\n\n")[0])
     ap.add_argument("out", type=Path, help="the averaged checkpoint to write (fp16 weights)")
     ap.add_argument("checkpoints", type=Path, nargs="+", help="two or more checkpoints of the same network")
     a = ap.parse_args(argv)
+    check_writable(a.out, "OUT")  # before reading the members: a typo'd folder is one line, not a traceback
     blob = average_checkpoints(a.checkpoints)
-    a.out.parent.mkdir(parents=True, exist_ok=True)
-    torch.save(blob, a.out)
+    replace_atomically(a.out, lambda tmp: _save(blob, tmp), "OUT", ModelError)
     steps = ", ".join(str(m["step"]) for m in blob["average_of"])
     print(f"wrote {a.out}: the average of steps {steps} (step {blob['step']}, {blob['samples']} samples)")
     return 0
