@@ -202,7 +202,7 @@ def test_export_cli_writes_models_and_card(tmp_path: Path) -> None:
     ckpt = tmp_path / "ckpt.pt"
     save_checkpoint(ckpt, small_net(1), None, step=12, samples=96, half=True)
     out = tmp_path / "models"
-    rc = export.main(["--checkpoint", str(ckpt), "--out-dir", str(out), "--calib-frames", "4",
+    rc = export.main(["--checkpoint", str(ckpt), "--out-dir", str(out), "--calib-frames", "8",
                       "--methods", "minmax", "--no-tflite", "--report", str(tmp_path / "r.json")])
     assert rc == 0
     assert (out / export.FP32_NAME).is_file() and (out / export.INT8_NAME).is_file()
@@ -228,12 +228,12 @@ def test_tflite_only_reconverts_and_patches_the_card(tmp_path: Path) -> None:
     ckpt = tmp_path / "ckpt.pt"
     save_checkpoint(ckpt, small_net(2), None, step=7, samples=56, half=True)
     out, report = tmp_path / "models", tmp_path / "r.json"
-    assert export.main(["--checkpoint", str(ckpt), "--out-dir", str(out), "--calib-frames", "4", "--methods",
+    assert export.main(["--checkpoint", str(ckpt), "--out-dir", str(out), "--calib-frames", "8", "--methods",
                         "minmax", "--no-tflite", "--report", str(report)]) == 0
     onnx_bytes = (out / export.INT8_NAME).read_bytes()
     ev = tmp_path / "eval.json"
     ev.write_text(json.dumps({"command": "efn-pilot eval --data D", "datasets": {"D": {"pairs": 2, "epe": {"x": 1.5}}}}))
-    assert export.main(["--checkpoint", str(ckpt), "--out-dir", str(out), "--calib-frames", "4", "--tflite-only",
+    assert export.main(["--checkpoint", str(ckpt), "--out-dir", str(out), "--calib-frames", "8", "--tflite-only",
                         "--report", str(report), "--eval-report", str(ev)]) == 0
     assert (out / export.TFLITE_NAME).is_file() and (out / export.INT8_NAME).read_bytes() == onnx_bytes
     card = yaml.safe_load((out / export.CARD_NAME).read_text())
@@ -246,10 +246,10 @@ def test_tflite_only_reconverts_and_patches_the_card(tmp_path: Path) -> None:
     save_checkpoint(other, small_net(2), None, step=8, samples=64, half=True)
     tfl_bytes = (out / export.TFLITE_NAME).read_bytes()
     with pytest.raises(ModelError, match="step 7, checkpoint is step 8"):
-        export.main(["--checkpoint", str(other), "--out-dir", str(out), "--calib-frames", "4", "--tflite-only",
+        export.main(["--checkpoint", str(other), "--out-dir", str(out), "--calib-frames", "8", "--tflite-only",
                      "--report", str(report)])
     with pytest.raises(ModelError, match="card is of step 7, checkpoint is step 8"):
-        export.main(["--checkpoint", str(other), "--out-dir", str(out), "--calib-frames", "4", "--tflite-only"])
+        export.main(["--checkpoint", str(other), "--out-dir", str(out), "--calib-frames", "8", "--tflite-only"])
     assert (out / export.TFLITE_NAME).read_bytes() == tfl_bytes  # refused before anything was written
 
 
@@ -390,3 +390,56 @@ def test_calibration_is_chosen_by_the_worst_held_out_domain(exported) -> None:
     assert worst_ratio({"epe_fp32": 2.0, "epe_int8": 2.02, "parallax_epe_fp32": 1.0, "parallax_epe_int8": 1.18}) \
         == pytest.approx(1.18)
     assert worst_ratio({"epe_fp32": 2.0, "epe_int8": 2.2}) == pytest.approx(1.1)  # no parallax scored
+
+
+@pytest.mark.parametrize("frames", ["0", "-3", "7", "5000"])
+def test_calib_frames_out_of_range_is_a_usage_error_before_anything_runs(tmp_path: Path, capsys, frames) -> None:
+    from efn_pilot import cli
+
+    out = tmp_path / "models"
+    assert cli.main(["export", "--checkpoint", str(tmp_path / "nope.pt"), "--out-dir", str(out),
+                     "--calib-frames", frames]) == cli.EXIT_USAGE
+    assert capsys.readouterr().err.strip() == f"error: --calib-frames {frames}: allowed 8-4096"
+    assert not out.exists()
+
+
+def _bad_export(tmp_path: Path, capsys, *extra: str) -> str:
+    """Run a real export that must be refused up front: exit 2, one line, and no model file written."""
+    from efn_pilot import cli
+
+    ckpt = tmp_path / "ckpt.pt"
+    save_checkpoint(ckpt, small_net(1), None, step=12, samples=96, half=True)
+    out = tmp_path / "models"
+    rc = cli.main(["export", "--checkpoint", str(ckpt), "--out-dir", str(out), "--calib-frames", "8",
+                   "--methods", "minmax", "--no-tflite", *extra])
+    err = capsys.readouterr().err.strip()
+    assert rc == cli.EXIT_USAGE and "\n" not in err, err
+    assert not any(out.glob("*")) if out.is_dir() else True
+    return err
+
+
+@pytest.mark.parametrize("content, match", [
+    (None, "cannot read"),
+    ('{"datasets": {"D": ', "not JSON"),
+    ("[1, 2]", "not an `efn-pilot eval --report` file"),
+    ('{"datasets": {"D": 3}}', "not an `efn-pilot eval --report` file"),
+])
+def test_a_bad_eval_report_is_refused_before_the_export(tmp_path: Path, capsys, content, match) -> None:
+    ev = tmp_path / "eval.json"
+    if content is not None:
+        ev.write_text(content)
+    err = _bad_export(tmp_path, capsys, "--eval-report", str(ev))
+    assert err.startswith(f"error: --eval-report {ev}: ") and match in err
+
+
+def test_an_unwritable_report_or_out_dir_is_refused_before_the_export(tmp_path: Path, capsys) -> None:
+    blocker = tmp_path / "a-file"
+    blocker.write_text("x")
+    err = _bad_export(tmp_path, capsys, "--report", str(blocker / "r.json"))
+    assert err.startswith("error: --report ") and "cannot create its folder" in err
+    from efn_pilot import cli
+
+    assert cli.main(["export", "--checkpoint", str(tmp_path / "ckpt.pt"), "--out-dir", str(blocker / "models"),
+                     "--calib-frames", "8", "--no-tflite"]) == cli.EXIT_USAGE
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("error: --out-dir ") and "cannot create the folder" in err and "\n" not in err

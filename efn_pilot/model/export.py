@@ -16,7 +16,8 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from ..types import ModelError
+from ..outputs import check_writable, check_writable_dir, write_text
+from ..types import ConfigError, ModelError
 from .network import EdgeFlowNet, ExportWrapper, count_parameters
 from .quantize import FLOW_TAILS, METHODS, parse_method
 
@@ -28,6 +29,8 @@ INT8_NAME = "edgeflownet-int8.onnx"
 TFLITE_NAME = "edgeflownet-int8.tflite"
 CARD_NAME = "edgeflownet.yaml"
 CHUNK_SHAPE_NHWC = (4, 176, 240, 6)  # the 2x2-chunk operating point of a 480x352 frame
+CALIB_FRAMES_RANGE = (8, 4096)  # --calib-frames, as `efn-pilot qat` allows: the activation ranges of fewer are noise
+EVAL_KEYS = ("pairs", "epe", "fps", "int8_vs_fp32_rel", "ratio_to_dis_medium")  # per dataset, into the card
 
 
 def export_onnx(net: EdgeFlowNet, path: Path, sample_hw: tuple[int, int] = (176, 240)) -> Path:
@@ -238,9 +241,11 @@ def main(argv: list[str] | None = None) -> int:
                     help="re-convert only the TFLite file from the checkpoint (the ONNX files in OUT_DIR stay; its "
                          "fp32 ONNX is the reference): updates the card's and the --report JSON's tflite entry")
     a = ap.parse_args(argv)
+    _check_arguments(a)
+    eval_measured = read_eval_report(a.eval_report) if a.eval_report is not None else None
     torch.set_num_threads(2)
     if a.tflite_only:
-        return _tflite_only(a, argv if argv is not None else sys.argv[1:])
+        return _tflite_only(a, argv if argv is not None else sys.argv[1:], eval_measured)
     methods = tuple(m.strip() for m in a.methods.split(",") if m.strip())
     for m in methods:
         parse_method(m)  # a bad name is an error before the export starts
@@ -251,33 +256,63 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: --flow-range-px {a.flow_range_px} needs --flow-tail int8 (a float tail quantises no flow "
               "tensor)", file=sys.stderr)
         return 2
+    _check_outputs(a)
     report = export_all(a.checkpoint, a.out_dir, a.calib_frames, not a.no_tflite, a.seed, methods, a.activations,
                         not a.no_equalise, a.flow_range_px, a.flow_tail)
     text = json.dumps(report, indent=2, default=float)
     if a.report:
-        a.report.write_text(text + "\n")
+        write_text(a.report, text + "\n", "--report")
     print(text)
     if not a.no_card:
-        _write_card(a.out_dir / CARD_NAME, report, a.eval_report, argv if argv is not None else sys.argv[1:])
+        _write_card(a.out_dir / CARD_NAME, report, eval_measured, argv if argv is not None else sys.argv[1:])
     return 0
 
 
-def _eval_measured(eval_report: Path) -> dict:
-    """The card's measured.eval section from an `efn-pilot eval --report` JSON: command and per-dataset numbers."""
-    if not eval_report.is_file():
-        raise ModelError(f"{eval_report}: eval report not found")
-    ev = json.loads(eval_report.read_text())
+def _check_arguments(a: argparse.Namespace) -> None:
+    """ConfigError naming the option whose value the export cannot use, before anything is loaded or written.
+
+    Why here: --calib-frames 0 failed in np.concatenate (ValueError traceback) and a negative --seed in numpy's
+    default_rng, both after the checkpoint was loaded."""
+    lo, hi = CALIB_FRAMES_RANGE
+    if not lo <= a.calib_frames <= hi:
+        raise ConfigError(f"--calib-frames {a.calib_frames}: allowed {lo}-{hi}")
+    if a.seed < 0:
+        raise ConfigError(f"--seed {a.seed}: must be >= 0")
+
+
+def _check_outputs(a: argparse.Namespace) -> None:
+    """--out-dir and --report must be writable before the export: it replaces the model files one by one over
+    minutes, and an unwritable --report used to fail after all of them (ConfigError naming the option)."""
+    check_writable_dir(a.out_dir, "--out-dir")
+    if a.report:
+        check_writable(a.report, "--report")
+
+
+def read_eval_report(path: Path) -> dict:
+    """The card's measured.eval section (command and per-dataset numbers) from an `efn-pilot eval --report` JSON.
+
+    Read before the export starts: parsed only when the card was written, a broken file was a JSONDecodeError
+    traceback after every model file had been replaced. ConfigError naming --eval-report and the file otherwise.
+    """
+    try:
+        ev = json.loads(Path(path).read_text())
+    except OSError as exc:
+        raise ConfigError(f"--eval-report {path}: cannot read ({exc.strerror or exc})") from None
+    except ValueError as exc:  # JSONDecodeError, UnicodeDecodeError
+        raise ConfigError(f"--eval-report {path}: not JSON ({str(exc).splitlines()[0][:120]})") from None
+    datasets = ev.get("datasets") if isinstance(ev, dict) else None
+    if not isinstance(datasets, dict) or not all(isinstance(d, dict) for d in datasets.values()):
+        raise ConfigError(f"--eval-report {path}: not an `efn-pilot eval --report` file (no 'datasets' mapping of "
+                          "per-dataset results)")
     return {"command": ev.get("command"), "datasets": {
-        name: {k: d[k] for k in ("pairs", "epe", "fps", "int8_vs_fp32_rel", "ratio_to_dis_medium") if k in d}
-        for name, d in ev.get("datasets", {}).items()}}
+        name: {k: d[k] for k in EVAL_KEYS if k in d} for name, d in datasets.items()}}
 
 
-def _tflite_only(a: argparse.Namespace, argv: list[str]) -> int:
+def _tflite_only(a: argparse.Namespace, argv: list[str], eval_measured: dict | None) -> int:
     """--tflite-only: convert the checkpoint's weights to OUT_DIR's TFLite; patch the existing report and card
-    (and the card's eval section from --eval-report)."""
+    (and the card's eval section from --eval-report, already read: eval_measured)."""
     import yaml
 
-    from .card import training_history, write_card
     from .tflite_export import convert_tflite
 
     if not a.checkpoint.exists():
@@ -285,10 +320,11 @@ def _tflite_only(a: argparse.Namespace, argv: list[str]) -> int:
     fp32 = a.out_dir / FP32_NAME
     if not fp32.is_file():
         raise ModelError(f"{fp32}: --tflite-only needs the fp32 ONNX of the same checkpoint in --out-dir")
+    _check_outputs(a)
     net, blob, _ = load_for_export(a.checkpoint, a.calib_frames, a.seed, not a.no_equalise)
     step = int(blob.get("step", 0))
     # refuse a report or card of another checkpoint before anything is written
-    full = json.loads(a.report.read_text()) if a.report and a.report.is_file() else {}
+    full = _read_report(a.report) if a.report and a.report.is_file() else {}
     if int(full.get("step", step)) != step:
         raise ModelError(f"{a.report}: report is of step {full.get('step')}, checkpoint is step {step}")
     card = a.out_dir / CARD_NAME
@@ -306,19 +342,32 @@ def _tflite_only(a: argparse.Namespace, argv: list[str]) -> int:
     print(json.dumps(rep, indent=2, default=float))
     if a.report:
         full["tflite"] = rep
-        a.report.write_text(json.dumps(full, indent=2, default=float) + "\n")
+        write_text(a.report, json.dumps(full, indent=2, default=float) + "\n", "--report")
     if old is not None:
         measured = dict(old.get("measured", {}))
         measured["tflite"] = rep
-        if a.eval_report is not None:
-            measured["eval"] = _eval_measured(a.eval_report)
-        write_card(card, measured, {k: v for k, v in training.items() if k != "command"})
+        if eval_measured is not None:
+            measured["eval"] = eval_measured
+        _save_card(card, measured, {k: v for k, v in training.items() if k != "command"})
     return 0
 
 
-def _write_card(path: Path, report: dict, eval_report: Path | None, argv: list[str]) -> None:
-    """Model card from the export report (+ an eval report's per-dataset numbers)."""
-    from .card import training_history, write_card
+def _read_report(path: Path) -> dict:
+    """An existing export --report JSON that --tflite-only patches; ConfigError naming it when it is not one."""
+    try:
+        full = json.loads(path.read_text())
+    except OSError as exc:
+        raise ConfigError(f"--report {path}: cannot read ({exc.strerror or exc})") from None
+    except ValueError as exc:
+        raise ConfigError(f"--report {path}: not JSON ({str(exc).splitlines()[0][:120]})") from None
+    if not isinstance(full, dict):
+        raise ConfigError(f"--report {path}: not an export report (a JSON object)")
+    return full
+
+
+def _write_card(path: Path, report: dict, eval_measured: dict | None, argv: list[str]) -> None:
+    """Model card from the export report (+ an eval report's per-dataset numbers, read by read_eval_report)."""
+    from .card import training_history
 
     measured: dict = {"export_command": "efn-pilot export " + " ".join(argv),
                       "fp32_onnx_vs_torch_max_abs_px": report["fp32_max_abs_diff_px"],
@@ -328,8 +377,8 @@ def _write_card(path: Path, report: dict, eval_report: Path | None, argv: list[s
         measured["equalisation"] = report["equalisation"]
     if "tflite" in report:
         measured["tflite"] = report["tflite"]
-    if eval_report is not None:
-        measured["eval"] = _eval_measured(eval_report)
+    if eval_measured is not None:
+        measured["eval"] = eval_measured
     training = {"checkpoint": report["checkpoint"], "step": report["step"], "samples": report["samples"],
                 "params": report["params"], "width": report["width"],
                 "data": training_history(int(report["samples"]))}
@@ -337,7 +386,17 @@ def _write_card(path: Path, report: dict, eval_report: Path | None, argv: list[s
         training["qat"] = report["qat"]
     if "average_of" in report:
         training["weight_average_of"] = report["average_of"]
-    write_card(path, measured, training)
+    _save_card(path, measured, training)
+
+
+def _save_card(path: Path, measured: dict, training: dict) -> None:
+    """card.write_card, with an OSError (full disk, folder gone) as one line naming the card: it comes last."""
+    from .card import write_card
+
+    try:
+        write_card(path, measured, training)
+    except OSError as exc:
+        raise ModelError(f"{path}: cannot write the model card ({exc.strerror or exc})") from None
 
 
 if __name__ == "__main__":
