@@ -123,8 +123,43 @@ def test_export_of_a_fine_tuned_checkpoint_puts_the_fine_tune_in_the_card(tmp_pa
     tr.save_checkpoint(src, _net(), None, step=7, samples=56, half=True)
     qat_train.finetune(_cfg(tmp_path), src, out, steps=1, lr=1e-5, calib_frames=8, evaluate=False, calib_hw=(32, 48))
     models = tmp_path / "models"
-    assert export.main(["--checkpoint", str(out), "--out-dir", str(models), "--calib-frames", "4",
+    assert export.main(["--checkpoint", str(out), "--out-dir", str(models), "--calib-frames", "8",
                         "--methods", "minmax", "--no-tflite"]) == 0
     card = yaml.safe_load((models / export.CARD_NAME).read_text())
     assert card["training"]["qat"]["run"]["steps"] == 1 and card["training"]["qat"]["run"]["lr"] == 1e-5
     assert card["training"]["samples"] == 56 + 2
+
+
+def test_an_unwritable_out_is_refused_before_the_fine_tune(tmp_path, capsys, monkeypatch):
+    from pathlib import Path
+
+    from efn_pilot import cli
+
+    blocker = tmp_path / "a-file"
+    blocker.write_text("x")
+    monkeypatch.setattr(qat_train, "finetune", lambda *a, **k: pytest.fail("fine-tuned before the --out check"))
+    config = Path(__file__).resolve().parents[1] / "params" / "train.yaml"
+    assert cli.main(["qat", "--out", str(blocker / "o.pt"), "--config", str(config)]) == cli.EXIT_USAGE
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"error: --out {blocker / 'o.pt'}: cannot create its folder") and "\n" not in err
+
+
+def test_a_checkpoint_that_cannot_be_written_is_one_line_and_keeps_the_old_file(tmp_path, monkeypatch):
+    from efn_pilot.types import ModelError
+
+    blocker = tmp_path / "a-file"
+    blocker.write_text("x")
+    with pytest.raises(ModelError, match=r"a-file/o.pt: cannot write the checkpoint \("):
+        tr.save_checkpoint(blocker / "o.pt", _net(), None, step=1, samples=8)
+    out = tmp_path / "o.pt"
+    out.write_bytes(b"the previous checkpoint")
+
+    def full_disk(obj, path, *args, **kwargs):
+        open(path, "wb").write(b"PK half")
+        raise RuntimeError("PytorchStreamWriter failed writing file data/0: file write failed\nmore")
+
+    monkeypatch.setattr(tr.torch, "save", full_disk)
+    with pytest.raises(ModelError, match=r"o.pt: cannot write the checkpoint \(PytorchStreamWriter failed"):
+        tr.save_checkpoint(out, _net(), None, step=1, samples=8)
+    assert out.read_bytes() == b"the previous checkpoint" and sorted(p.name for p in tmp_path.iterdir()) == [
+        "a-file", "o.pt"]

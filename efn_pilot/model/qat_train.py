@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from ..outputs import check_writable
 from ..types import ModelError
 from .equalize import equalise_enc1
 from .loss import multiscale_loss
@@ -137,6 +138,7 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    check_writable(a.out, "--out")  # before the fine-tune, not after it (ConfigError naming --out)
     finetune(cfg, a.checkpoint, a.out, a.steps, a.lr, a.calib_frames, evaluate=not a.no_eval)
     return 0
 

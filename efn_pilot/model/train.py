@@ -281,7 +281,8 @@ def save_checkpoint(path: Path, net: EdgeFlowNet, opt: torch.optim.Optimizer | N
     """Atomic save: full fp32 state with optimizer (local resume) or fp16 weights only (committed).
 
     ema: the averaged weights, stored beside the raw ones under "ema" (local resume); extra: more top-level
-    records (e.g. "qat" from efn-pilot qat)."""
+    records (e.g. "qat" from efn-pilot qat). A failed write (full disk, folder not writable) is one ModelError line
+    naming the file, and the old file stays."""
     state = {k: (v.half() if half and v.is_floating_point() else v) for k, v in net.state_dict().items()}
     blob = {"model": state, "step": step, "samples": samples,
             "spec": asdict(net.spec)}  # every NetworkSpec field: load_network rebuilds the same net
@@ -290,10 +291,21 @@ def save_checkpoint(path: Path, net: EdgeFlowNet, opt: torch.optim.Optimizer | N
     if ema is not None:
         blob["ema"] = ema.state_dict()
     blob.update(extra or {})
-    path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(".tmp")
-    torch.save(blob, tmp)
-    os.replace(tmp, path)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        torch.save(blob, tmp)
+        os.replace(tmp, path)
+    except (OSError, RuntimeError) as exc:  # torch's zip writer reports a full disk as a RuntimeError
+        if tmp.is_file():
+            tmp.unlink()
+        raise ModelError(f"{path}: cannot write the checkpoint ({_first_line(exc)})") from None
+
+
+def _first_line(exc: BaseException) -> str:
+    """The reason of an OSError, or the first line of another error's message (torch's are many lines)."""
+    text = getattr(exc, "strerror", None) or str(exc)
+    return text.splitlines()[0][:160] if text else type(exc).__name__
 
 
 BEST_NAME = "best-fp16.pt"  # in run_dir: the evaluated weights with the lowest summed dev EPE so far
