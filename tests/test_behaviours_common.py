@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from efn_pilot.behaviours import make_behaviour
-from efn_pilot.behaviours.common import (_scale_xy, clean_flow, confidence_weights, fast_median, median_divergence,
+from efn_pilot.behaviours.common import (_scale_xy, clean_flow, safe_command, confidence_weights, fast_median, median_divergence,
                                          pool_edges, pool_grid, sub_median)
 from efn_pilot.behaviours.dodge import _residual_px_s
 from efn_pilot.behaviours.free_space import _smooth3
@@ -155,3 +155,15 @@ def test_per_shape_caches_follow_a_change_of_input_size(mode, keys):
         fresh.update(ff, state, 0.04 * i + 0.01)
         for k in keys:
             np.testing.assert_array_equal(np.asarray(b.debug[k]), np.asarray(fresh.debug[k]), err_msg=f"{k} frame {i}")
+
+
+def test_safe_command_limits_each_unit_by_its_own_number_and_keeps_direction() -> None:
+    cmd = safe_command((3.0, 4.0, 0.0), None, 5.0, 10.0, 0.2, "t", max_speed_m_s=1.0, max_yaw_rate_rad_s=0.5)
+    assert cmd.velocity_frd_m_s == pytest.approx((0.6, 0.8, 0.0))  # length 1 m/s, direction of (3, 4)
+    assert cmd.yaw_rate_rad_s == pytest.approx(0.5)  # not the speed limit's number
+    assert cmd.valid_until_s == pytest.approx(10.2) and not cmd.is_hold
+    acc = safe_command(None, (0.0, -8.0, 6.0), None, 10.0, 0.2, "t", max_accel_m_s2=5.0)
+    assert acc.accel_frd_m_s2 == pytest.approx((0.0, -4.0, 3.0))
+    inside = safe_command((0.3, -0.2, 0.1), None, 0.1, 0.0, 0.2, "t", max_speed_m_s=1.0, max_yaw_rate_rad_s=1.0)
+    assert inside.velocity_frd_m_s == pytest.approx((0.3, -0.2, 0.1)) and inside.yaw_rate_rad_s == pytest.approx(0.1)
+    assert safe_command((float("nan"), 0.0, 0.0), None, None, 0.0, 0.2, "t", max_speed_m_s=1.0).is_hold

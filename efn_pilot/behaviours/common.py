@@ -329,13 +329,29 @@ def state_or_default(state: VehicleState | None) -> VehicleState:
 
 
 def safe_command(vel: Sequence[float] | None, acc: Sequence[float] | None, yaw_rate: float | None,
-                 now_s: float, validity_s: float, reason: str, limit: float) -> Command:
-    """Build a Command with every value clamped to +-limit; non-finite now_s or values -> hold."""
+                 now_s: float, validity_s: float, reason: str, *, max_speed_m_s: float = 0.0,
+                 max_accel_m_s2: float = 0.0, max_yaw_rate_rad_s: float = 0.0) -> Command:
+    """A Command within the behaviour's own limits; non-finite now_s or values -> hold.
+
+    The velocity vector is scaled to at most max_speed_m_s (m/s) and the acceleration vector to max_accel_m_s2
+    (m/s^2), direction kept; |yaw rate| is clamped to max_yaw_rate_rad_s (rad/s). One limit per unit: a shared
+    number let a yaw rate reach the cruise speed's value and a diagonal speed sqrt(3) times the limit.
+    """
     now = now_s if math.isfinite(now_s) else 0.0
     vals = list(vel or ()) + list(acc or ()) + ([yaw_rate] if yaw_rate is not None else [])
     if not math.isfinite(now_s) or not all(math.isfinite(float(v)) for v in vals):
         return Command.hold(now, validity_s, f"hold: non-finite command ({reason})")
-    v = tuple(clampf(x, -limit, limit) for x in vel) if vel is not None else None
-    a = tuple(clampf(x, -limit, limit) for x in acc) if acc is not None else None
-    y = clampf(yaw_rate, -limit, limit) if yaw_rate is not None else None
+    v = _norm_clamped(vel, max_speed_m_s)
+    a = _norm_clamped(acc, max_accel_m_s2)
+    y = clampf(yaw_rate, -max_yaw_rate_rad_s, max_yaw_rate_rad_s) if yaw_rate is not None else None
     return Command(v, a, y, now + validity_s, reason)  # type: ignore[arg-type]
+
+
+def _norm_clamped(vec: Sequence[float] | None, limit: float) -> tuple[float, float, float] | None:
+    """vec as a 3-tuple of floats, scaled down to length `limit` when longer."""
+    if vec is None:
+        return None
+    x, y, z = (float(c) for c in vec)
+    norm = math.sqrt(x * x + y * y + z * z)
+    k = limit / norm if norm > limit else 1.0
+    return (x * k, y * k, z * k)

@@ -200,14 +200,14 @@ class DodgeBehaviour:
             "latency_s": self.governor.latency_s,
         }
         if self.state == DodgeState.DODGE:
-            lim = max(p.accel_m_s2, 1.0)
             return safe_command(None, self._accel, None, now, p.command_validity_s,
-                                f"dodge {self._accel_name()}" + (f" (bad frame: {reason})" if reason else ""), lim)
+                                f"dodge {self._accel_name()}" + (f" (bad frame: {reason})" if reason else ""),
+                                max_accel_m_s2=p.accel_m_s2)
         if cf is None:
             return Command.hold(now, p.command_validity_s, f"hold: {reason}")
         if self.state == DodgeState.HOLD:
             return Command.hold(now, p.command_validity_s, "dodge: brake and hold")
-        return safe_command((0.0, 0.0, 0.0), None, 0.0, now, p.command_validity_s, "dodge watch", 1.0)
+        return safe_command((0.0, 0.0, 0.0), None, 0.0, now, p.command_validity_s, "dodge watch")
 
     def _watch(self, obs: Obstacle | None, cf: CleanFlow, now: float) -> None:
         if self._window.maxlen != self.window_frames:

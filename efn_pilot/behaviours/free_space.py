@@ -227,6 +227,7 @@ class FreeSpaceBehaviour:
             "latency_s": self.governor.latency_s, "derotated": derotated, "foe": foe,
             "safe_point_px": cf.to_input_xy(float(col_x[best]), 0.5 * (r0 + r1) - 0.5),
         }
-        limit = max(p.cruise_speed_m_s, p.max_lateral_m_s, p.max_yaw_rate_rad_s)
         return safe_command((vx, vy, 0.0), None, yaw, now_s, p.command_validity_s,
-                            f"free_space {state_name} {side}", limit)
+                            f"free_space {state_name} {side}",
+                            max_speed_m_s=math.hypot(p.cruise_speed_m_s, p.max_lateral_m_s),
+                            max_yaw_rate_rad_s=p.max_yaw_rate_rad_s)

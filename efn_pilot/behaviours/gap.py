@@ -442,21 +442,23 @@ class GapBehaviour:
 
     def _state_command(self, cf: CleanFlow, now: float) -> Command:
         p = self.params
-        lim = max(p.explore_speed_m_s, p.max_align_m_s, p.traverse_speed_m_s, p.align_forward_m_s)
+        lim = max(p.explore_speed_m_s, math.sqrt(p.align_forward_m_s ** 2 + 2.0 * p.max_align_m_s ** 2),
+                  p.traverse_speed_m_s)  # m/s: the longest velocity any state commands
         if self.state in (GapState.EXPLORE, GapState.DETECT):
             phase = ((now - (self._start_s or 0.0)) / p.explore_period_s) % 1.0
             vy = p.explore_speed_m_s if phase < 0.5 else -p.explore_speed_m_s
             return safe_command((0.0, vy, 0.0), None, 0.0, now, p.command_validity_s,
-                                f"gap {self.state.value}", lim)
+                                f"gap {self.state.value}", max_speed_m_s=lim)
         if self.state == GapState.ALIGN:
             ex, ey = self._error_rad(cf)
             vy = min(max(p.k_lateral_m_s_rad * ex, -p.max_align_m_s), p.max_align_m_s)
             vz = min(max(p.k_vertical_m_s_rad * ey, -p.max_align_m_s), p.max_align_m_s)
             return safe_command((p.align_forward_m_s, vy, vz), None, 0.0, now, p.command_validity_s,
-                                "gap align", lim)
+                                "gap align", max_speed_m_s=lim)
         if self.state == GapState.TRAVERSE:
             vx = min(p.traverse_speed_m_s, self.governor.cap_m_s())
-            return safe_command((vx, 0.0, 0.0), None, 0.0, now, p.command_validity_s, "gap traverse", lim)
+            return safe_command((vx, 0.0, 0.0), None, 0.0, now, p.command_validity_s, "gap traverse",
+                                max_speed_m_s=lim)
         if self.state == GapState.DONE:
             return Command.hold(now, p.command_validity_s, "gap: done, holding")
         return Command.hold(now, p.command_validity_s, f"hold: no gap centred within {p.give_up_s:g} s")
