@@ -194,3 +194,28 @@ def test_unknown_layout_and_size_mismatch_are_typed_errors(tmp_path: Path) -> No
     write_flo(tmp_path / "val" / "0000000-flow_01.flo", np.zeros((H + 1, W, 2), np.float32))
     with pytest.raises(DatasetError, match="flow_01.flo: flow"):
         flying_chairs2(tmp_path)[0]
+
+
+@pytest.mark.parametrize("body, message", [
+    (b"p0,a.png,b.png,f.flo,flo,D\np1,a.png\n", "pairs.csv line 3: no img2, flow, dataset (short row?)"),
+    (b"p0,a.png,b.png,f.flo,flo,D\np1,a\x00.png,b.png,f.flo,flo,D\n", "pairs.csv line 3: NUL byte"),
+    (b"p0,a.png,b.png,f.flo,flo,D\np1,caf\xe9.png,b.png,f.flo,flo,D\n", "pairs.csv line 3: not UTF-8 text (byte 0xe9)"),
+    (b'p0,a.png,b.png,f.flo,flo,D\np1,"' + b"x" * 200_000 + b"\n", "pairs.csv after line 2: not valid csv ("),
+], ids=["short-row", "nul", "not-utf8", "csv-error"])
+def test_a_malformed_pairs_csv_is_one_line_naming_the_file_and_line(tmp_path: Path, capsys, body, message) -> None:
+    from efn_pilot import cli
+
+    path = tmp_path / "pairs.csv"
+    path.write_bytes(b"id,img1,img2,flow,flow_format,dataset\n" + body)
+    with pytest.raises(DatasetError, match="^" + str(tmp_path).replace(".", r"\.") + "/"):
+        pairs_csv(path)
+    assert cli.main(["eval", "--data", str(path), "--models-dir", str(tmp_path / "none")]) == cli.EXIT_ERROR
+    err = capsys.readouterr().err.strip().splitlines()[-1]  # after the skip lines of the absent models
+    assert err == f"error: {tmp_path}/{message}" or err.startswith(f"error: {tmp_path}/{message}"), err
+
+
+def test_a_pairs_csv_written_by_a_spreadsheet_keeps_its_first_column(tmp_path: Path) -> None:
+    path = tmp_path / "pairs.csv"
+    path.write_bytes(b"\xef\xbb\xbfid,img1,img2,flow,flow_format,dataset\r\np0,a.png,b.png,f.flo,flo,D\r\n")
+    (d,) = pairs_csv(path)
+    assert d.samples[0].id == "p0" and d.samples[0].img1 == tmp_path / "a.png"

@@ -7,6 +7,7 @@ list of `Sample`s (paths only); `Sample.load()` reads (img1, img2 (H,W,3) u8 BGR
 from __future__ import annotations
 
 import csv
+import io
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -204,22 +205,60 @@ def kitti2015(root: Path) -> FlowDataset:
     return _kitti(root, "image_2", "KITTI-2015")
 
 
+PAIRS_COLUMNS = ("id", "img1", "img2", "flow", "dataset")  # flow_format is optional (default flo)
+
+
+def read_csv(path: Path) -> tuple[list[str], list[tuple[int, dict]]]:
+    """(header, [(line number, row)]) of a csv file with a header row; DatasetError naming the file and line when it
+    cannot be read, is not UTF-8 text, holds a NUL byte (a binary file) or is not valid csv.
+
+    Why one reader: eval's pairs.csv and training's dev csv alike failed with a UnicodeDecodeError or csv.Error
+    traceback. Read whole (these are lists of a few hundred pairs at most), so the line of a bad byte is exact.
+    """
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise DatasetError(f"{path}: cannot read ({exc.strerror or exc})") from None
+    data = data.removeprefix(b"\xef\xbb\xbf")  # a BOM (spreadsheet export) is not part of the first column's name
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data[:exc.start].count(b"\n") + 1
+        raise DatasetError(f"{path} line {line}: not UTF-8 text (byte 0x{data[exc.start]:02x})") from None
+    if "\x00" in text:
+        line = text[:text.index("\x00")].count("\n") + 1
+        raise DatasetError(f"{path} line {line}: NUL byte (not a text csv)")
+    reader = csv.DictReader(io.StringIO(text, newline=""))
+    rows = []
+    try:
+        for row in reader:
+            rows.append((reader.line_num, row))
+    except csv.Error as exc:
+        raise DatasetError(f"{path} after line {reader.line_num}: not valid csv ({exc})") from None
+    return list(reader.fieldnames or ()), rows
+
+
 def pairs_csv(path: Path) -> list[FlowDataset]:
-    """The dev format: csv id,img1,img2,flow,flow_format,dataset (paths relative to the csv) -> one per dataset."""
+    """The dev format: csv id,img1,img2,flow,flow_format,dataset (paths relative to the csv) -> one per dataset.
+
+    DatasetError naming the file (and line) for a missing column, a short row or an unreadable file."""
     path = Path(path)
     if not path.is_file():
         raise DatasetError(f"{path}: pairs csv not found")
+    header, rows = read_csv(path)
+    missing = set(PAIRS_COLUMNS) - set(header)
+    if missing:
+        raise DatasetError(f"{path}: missing column(s) {', '.join(sorted(missing))}")
     groups: dict[str, list[Sample]] = {}
-    with open(path, newline="") as f:
-        reader = csv.DictReader(f)
-        missing = {"id", "img1", "img2", "flow", "dataset"} - set(reader.fieldnames or ())
-        if missing:
-            raise DatasetError(f"{path}: missing column(s) {', '.join(sorted(missing))}")
-        for row in reader:
-            d = row["dataset"]
-            groups.setdefault(d, []).append(Sample(
-                row["id"], path.parent / row["img1"], path.parent / row["img2"], path.parent / row["flow"],
-                row.get("flow_format") or "flo", d))
+    for line, row in rows:
+        empty = [k for k in PAIRS_COLUMNS if not row.get(k)]  # csv.DictReader fills a short row with None
+        if empty:
+            raise DatasetError(f"{path} line {line}: no {', '.join(empty)} (short row?)")
+        d = row["dataset"]
+        groups.setdefault(d, []).append(Sample(
+            row["id"], path.parent / row["img1"], path.parent / row["img2"], path.parent / row["flow"],
+            row.get("flow_format") or "flo", d))
     return [FlowDataset(name, tuple(s)) for name, s in groups.items()]
 
 
