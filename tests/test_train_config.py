@@ -25,3 +25,88 @@ def test_bad_train_config_is_one_line_naming_the_file(tmp_path: Path, capsys, te
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and str(path) in err
     assert re.search(match, err)
+
+
+SHIPPED = Path(__file__).resolve().parents[1] / "params" / "train.yaml"
+STAGE = {"until_samples": 1000, "height": 64, "width": 80, "max_fg_shift_px": 5.0, "max_bg_shift_px": 2.0}
+
+
+@pytest.fixture
+def no_training(monkeypatch) -> list:
+    """tr.train replaced by a recorder: these tests must never start a real run."""
+    calls: list = []
+    monkeypatch.setattr(tr, "train", lambda *a, **k: calls.append((a, k)) or {})
+    return calls
+
+
+@pytest.mark.parametrize("key, value, allowed", [
+    ("seed", "-1", "[0, 4294967295]"),
+    ("batch_size", "0", "[1, 64] samples per step"),
+    ("batch_size", "65", "[1, 64]"),
+    ("lr", "0.5", "[1e-06, 0.001]"),
+    ("lr", "fast", "[1e-06, 0.001]"),
+    ("lr_warmup_steps", "-5", "[0, 10000] steps"),
+    ("weight_decay", "0.5", "[0, 0.1]"),
+    ("grad_clip", "0", "[0.1, 1000]"),
+    ("total_samples", "0", "[1, 1000000000000] samples"),
+    ("threads", "0", "[1, 64]"),
+    ("workers", "9", "[0, 8]"),
+    ("log_every", "0", "[1, 100000] steps"),
+    ("eval_every", "2.5", "[1, 100000] steps"),
+    ("checkpoint_every", "-1", "[1, 100000] steps"),
+    ("width", "2", "[4, 256] channels"),
+    ("flow_scale", "0", "[0.1, 100] px"),
+    ("threads", "true", "[1, 64]"),
+    ("dev_datasets", "[1, 2]", "list of dataset names"),
+    ("stages", "5", "not a list of stages"),
+])
+def test_a_bad_value_is_one_line_naming_the_key_and_range(key, value, allowed, capsys, no_training) -> None:
+    assert tr.main(["--config", str(SHIPPED), "--set", f"{key}={value}"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"error: {key}: ") and allowed in err and "\n" not in err, err
+    assert not no_training
+
+
+@pytest.mark.parametrize("stage, match", [
+    ({**STAGE, "until_samples": 0}, r"stages\[0\].until_samples: 0 is not a whole number in \[1, "),
+    ({**STAGE, "max_fg_shift_px": -1.0}, r"stages\[0\].max_fg_shift_px: -1.0 is not in \[0, 500\] px"),
+    ({**STAGE, "max_bg_shift_px": "far"}, r"stages\[0\].max_bg_shift_px: 'far' is not in \[0, 500\] px"),
+])
+def test_a_bad_stage_value_names_the_stage_key(stage, match) -> None:
+    with pytest.raises(ValueError, match=match):
+        tr.TrainConfig(stages=[stage])
+
+
+def test_stages_must_run_in_order_of_until_samples() -> None:
+    with pytest.raises(ValueError, match=r"stages\[1\].until_samples: 500 must be above stages\[0\]'s 1000"):
+        tr.TrainConfig(stages=[STAGE, {**STAGE, "until_samples": 500}])
+
+
+def test_numbers_that_yaml_reads_as_text_are_converted(tmp_path: Path) -> None:
+    path = tmp_path / "train.yaml"
+    path.write_text("lr: 1e-4\ntotal_samples: 3e6\nseed: 7\nstages:\n"
+                    "  - {until_samples: 2e5, height: 64, width: 80, max_fg_shift_px: 5, max_bg_shift_px: 2e0}\n")
+    cfg = tr.load_train_config(path)
+    assert cfg.lr == 1e-4 and isinstance(cfg.lr, float)
+    assert cfg.total_samples == 3_000_000 and isinstance(cfg.total_samples, int)
+    st = cfg.stage_list()[0]
+    assert st.until_samples == 200_000 and isinstance(st.until_samples, int) and st.max_bg_shift_px == 2.0
+
+
+def test_the_shipped_config_passes_every_check() -> None:
+    cfg = tr.load_train_config(SHIPPED)
+    assert cfg.batch_size == 8 and 1e-6 <= cfg.lr <= 1e-3 and len(cfg.stage_list()) >= 2
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--set", "stages=[{"], "error: --set stages=[{: the value is not valid YAML ("),
+    (["--max-minutes", "0"], "error: --max-minutes 0.0: must be a finite number > 0"),
+    (["--max-minutes", "-3"], "error: --max-minutes -3.0: must be a finite number > 0"),
+    (["--max-minutes", "inf"], "error: --max-minutes inf: must be a finite number > 0"),
+    (["--max-minutes", "nan"], "error: --max-minutes nan: must be a finite number > 0"),
+])
+def test_bad_set_yaml_and_max_minutes_are_one_line(argv, message, capsys, no_training) -> None:
+    assert tr.main(["--config", str(SHIPPED), *argv]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(message) and "\n" not in err, err
+    assert not no_training

@@ -1,7 +1,6 @@
 """`efn-pilot train`: resumable, seeded training on 2 CPU cores (bf16 autocast where the CPU has it) or CUDA."""
 from __future__ import annotations
 
-import csv
 import json
 import math
 import os
@@ -9,6 +8,7 @@ import sys
 import time
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
+from typing import TextIO
 
 import cv2
 import numpy as np
@@ -18,6 +18,7 @@ import yaml
 
 from ..flow import read_flo
 from ..types import ModelError
+from .datasets import DatasetError, read_csv
 from .generator import GeneratorParams
 from .loss import epe, multiscale_loss
 from .network import EdgeFlowNet, NetworkSpec, count_parameters
@@ -77,10 +78,17 @@ class TrainConfig:
         self.validate()
 
     def validate(self) -> None:
-        """Range checks of the keys added with the parallax mix; a ValueError names the key and its range.
+        """Type and range checks of every key (the ranges written in params/train.yaml); a ValueError names the key
+        and its allowed range. Numbers written as strings ("1e-4": YAML 1.1 reads a float without a dot as text)
+        are converted, so the fields hold int/float afterwards.
 
-        Called on construction and again after --set, since setattr bypasses __post_init__.
+        Called on construction and again after --set, since setattr bypasses __post_init__. Why all of them: a bad
+        value surfaced only inside training (log_every 0: ZeroDivisionError after the first step; lr "1e-4": a
+        TypeError in AdamW; a bad stage at the first batch), hours into a run for the checkpoint or eval intervals.
         """
+        self._validate_run()
+        self._validate_paths()
+        self.stage_list()  # the curriculum: its errors at startup, not at the first batch
         self.parallax_fraction = _share("parallax_fraction", self.parallax_fraction, "0 = generated pairs only")
         if not isinstance(self.parallax_cache, str):
             raise ValueError(f"parallax_cache: {self.parallax_cache!r} is not a folder path (string)")
@@ -127,44 +135,123 @@ class TrainConfig:
         if not isinstance(self.video_dirs, list) or not all(isinstance(d, str) for d in self.video_dirs):
             raise ValueError(f"video_dirs: {self.video_dirs!r} is not a list of folder paths")
 
+    def _validate_run(self) -> None:
+        """The optimiser, schedule, run-length, hardware and network-size keys (int or float, each in its range)."""
+        self.seed = _int_in("seed", self.seed, 0, MAX_SEED, "")
+        self.batch_size = _int_in("batch_size", self.batch_size, 1, 64, "samples per step")
+        self.lr = _in_range("lr", self.lr, 1e-6, 1e-3, "(AdamW learning rate)")
+        self.lr_warmup_steps = _int_in("lr_warmup_steps", self.lr_warmup_steps, 0, 10_000, "steps")
+        self.weight_decay = _in_range("weight_decay", self.weight_decay, 0.0, 0.1, "(AdamW decoupled decay)")
+        self.grad_clip = _in_range("grad_clip", self.grad_clip, 0.1, 1000.0, "(gradient L2 norm)")
+        self.total_samples = _int_in("total_samples", self.total_samples, 1, MAX_SAMPLES, "samples")
+        self.threads = _int_in("threads", self.threads, 1, 64, "torch threads")
+        self.workers = _int_in("workers", self.workers, 0, 8, "worker processes")
+        self.log_every = _int_in("log_every", self.log_every, 1, MAX_INTERVAL_STEPS, "steps")
+        self.eval_every = _int_in("eval_every", self.eval_every, 1, MAX_INTERVAL_STEPS, "steps")
+        self.checkpoint_every = _int_in("checkpoint_every", self.checkpoint_every, 1, MAX_INTERVAL_STEPS, "steps")
+        self.width = _int_in("width", self.width, 4, 256, "channels")
+        self.flow_scale = _in_range("flow_scale", self.flow_scale, 0.1, 100.0, "px per unit of head output")
+
+    def _validate_paths(self) -> None:
+        """The file and folder keys are strings, dev_datasets a list of dataset names."""
+        for key in ("run_dir", "shipped_checkpoint", "dev_pairs"):
+            if not isinstance(getattr(self, key), str) or not getattr(self, key):
+                raise ValueError(f"{key}: {getattr(self, key)!r} is not a path (a non-empty string)")
+        if isinstance(self.dev_datasets, str):
+            self.dev_datasets = [self.dev_datasets]
+        if not isinstance(self.dev_datasets, list) or not all(isinstance(d, str) for d in self.dev_datasets):
+            raise ValueError(f"dev_datasets: {self.dev_datasets!r} is not a list of dataset names")
+
     def stage_list(self) -> list[Stage]:
         """The curriculum as Stage values; one full-size stage when the config has none.
 
         A ValueError names the stage (by position) and the bad key or value.
         """
-        out = []
-        known = set(Stage.__dataclass_fields__)
-        for i, s in enumerate(self.stages):
-            if not isinstance(s, dict) or set(s) - known or not {"until_samples", "height", "width",
-                                                                 "max_fg_shift_px", "max_bg_shift_px"} <= set(s):
-                raise ValueError(f"stages[{i}]: {s!r} needs until_samples, height, width, max_fg_shift_px, "
-                                 f"max_bg_shift_px (optional large_shift_fraction, max_large_shift_px); "
-                                 f"allowed keys: {', '.join(sorted(known))}")
-            st = Stage(**s)
-            if not all(isinstance(v, int) and v > 0 and v % 16 == 0 for v in (st.height, st.width)):
-                raise ValueError(f"stages[{i}]: height/width {st.height}x{st.width} px must be positive multiples of 16")
-            _share(f"stages[{i}].large_shift_fraction", st.large_shift_fraction, "0 = no large-motion tail")
-            _in_range(f"stages[{i}].max_large_shift_px", st.max_large_shift_px, 0.0, 500.0, "px")
-            out.append(st)
+        if not isinstance(self.stages, list):
+            raise ValueError(f"stages: {self.stages!r} is not a list of stages ({{until_samples, height, width, "
+                             f"max_fg_shift_px, max_bg_shift_px}} each)")
+        out = [_stage(i, s) for i, s in enumerate(self.stages)]
+        for i in range(1, len(out)):
+            if out[i].until_samples <= out[i - 1].until_samples:
+                raise ValueError(f"stages[{i}].until_samples: {out[i].until_samples} must be above stages[{i - 1}]'s "
+                                 f"{out[i - 1].until_samples} (a stage is in force until that many samples)")
         return out or [Stage(10**12, 256, 320, 40.0, 15.0)]
+
+
+MAX_SEED = 2**32 - 1  # numpy and torch both take seeds in [0, 2^32)
+MAX_SAMPLES = 10**12  # total_samples and a stage's until_samples (the default single stage runs until 10^12)
+MAX_INTERVAL_STEPS = 100_000  # log_every, eval_every, checkpoint_every
+STAGE_REQUIRED = ("until_samples", "height", "width", "max_fg_shift_px", "max_bg_shift_px")
+MAX_STAGE_SHIFT_PX = 500.0  # max_fg/bg/large_shift_px of a stage
+
+
+def _stage(i: int, s: object) -> Stage:
+    """stages[i] of the config as a Stage, every value type- and range-checked; ValueError naming the stage key."""
+    known = set(Stage.__dataclass_fields__)
+    if not isinstance(s, dict) or set(s) - known or not set(STAGE_REQUIRED) <= set(s):
+        raise ValueError(f"stages[{i}]: {s!r} needs {', '.join(STAGE_REQUIRED)} (optional large_shift_fraction, "
+                         f"max_large_shift_px); allowed keys: {', '.join(sorted(known))}")
+    key = f"stages[{i}]"
+    if not all(_is_whole(s[k]) and int(_number(s[k])) > 0 and int(_number(s[k])) % 16 == 0  # type: ignore[arg-type]
+               for k in ("height", "width")):
+        raise ValueError(f"{key}: height/width {s['height']}x{s['width']} px must be positive multiples of 16")
+    return Stage(
+        until_samples=_int_in(f"{key}.until_samples", s["until_samples"], 1, MAX_SAMPLES, "samples"),
+        height=int(_number(s["height"])), width=int(_number(s["width"])),  # type: ignore[arg-type]
+        max_fg_shift_px=_in_range(f"{key}.max_fg_shift_px", s["max_fg_shift_px"], 0.0, MAX_STAGE_SHIFT_PX, "px"),
+        max_bg_shift_px=_in_range(f"{key}.max_bg_shift_px", s["max_bg_shift_px"], 0.0, MAX_STAGE_SHIFT_PX, "px"),
+        large_shift_fraction=_share(f"{key}.large_shift_fraction", s.get("large_shift_fraction", 0.0),
+                                    "0 = no large-motion tail"),
+        max_large_shift_px=_in_range(f"{key}.max_large_shift_px", s.get("max_large_shift_px", 0.0), 0.0,
+                                     MAX_STAGE_SHIFT_PX, "px"))
 
 
 def _share(key: str, value: object, zero_means: str) -> float:
     """value as a float share in [0, 1]; a ValueError naming the key, its range and what 0 means otherwise."""
     if not _is_number_in(value, 0.0, 1.0):
         raise ValueError(f"{key}: {value!r} is not a share in [0, 1] ({zero_means})")
-    return float(value)
+    return float(_number(value))  # type: ignore[arg-type]
 
 
 def _in_range(key: str, value: object, lo: float, hi: float, unit: str) -> float:
     """value as a float in [lo, hi]; a ValueError naming the key, its range and unit otherwise."""
     if not _is_number_in(value, lo, hi):
-        raise ValueError(f"{key}: {value!r} is not in [{lo:g}, {hi:g}] {unit}")
-    return float(value)
+        raise ValueError(f"{key}: {value!r} is not in [{lo:g}, {hi:g}] {unit}".rstrip())
+    return float(_number(value))  # type: ignore[arg-type]
+
+
+def _int_in(key: str, value: object, lo: int, hi: int, unit: str) -> int:
+    """value as an int in [lo, hi] (3000000, 3e6 and "3e6" alike); a ValueError naming the key, range and unit."""
+    if not (_is_whole(value) and _is_number_in(value, lo, hi)):
+        raise ValueError(f"{key}: {value!r} is not a whole number in [{lo}, {hi}] {unit}".rstrip())
+    n = _number(value)
+    return n if isinstance(n, int) else int(n)  # type: ignore[arg-type]
+
+
+def _number(value: object) -> int | float | None:
+    """An int or float as is, a numeric string ("1e-4", which YAML 1.1 leaves as text) as a float; else None.
+
+    Booleans are not numbers here: `threads: yes` is a mistake, not 1."""
+    if isinstance(value, bool):
+        return None
+    if isinstance(value, (int, float)):
+        return value
+    if isinstance(value, str):
+        try:
+            return float(value.strip())
+        except ValueError:
+            return None
+    return None
+
+
+def _is_whole(value: object) -> bool:
+    n = _number(value)
+    return isinstance(n, int) or (isinstance(n, float) and n.is_integer())
 
 
 def _is_number_in(value: object, lo: float, hi: float) -> bool:
-    return not isinstance(value, bool) and isinstance(value, (int, float)) and lo <= float(value) <= hi
+    n = _number(value)
+    return n is not None and lo <= float(n) <= hi  # NaN compares false: refused
 
 
 NATIVE_BF16_CPU_FLAGS = ("amx_bf16", "avx512_bf16")
@@ -242,36 +329,97 @@ def predict_torch(net: EdgeFlowNet, img1: np.ndarray, img2: np.ndarray, device: 
     return out.permute(1, 2, 0).cpu().numpy()
 
 
-def dev_epe_per_pair(net: EdgeFlowNet, pairs_csv: str, datasets: list[str],
-                     device: str = "cpu") -> list[tuple[str, str, float]]:
+def dev_epe_per_pair(net: EdgeFlowNet, pairs_csv: str, datasets: list[str], device: str = "cpu",
+                     skipped: list[str] | None = None) -> list[tuple[str, str, float]]:
     """(pair id, dataset, EPE px) of each dev pair in `datasets` (full frame, fp32); empty when the csv is absent.
 
     Why per pair: the dev sets have 1-9 pairs each, and which pair moved is what tells a data change apart from noise.
+    A pair that cannot be scored (short csv row, missing or unreadable image, corrupt .flo, sizes that differ, no
+    valid ground truth) is left out with one warning line naming it, and appended to `skipped` when given; an
+    unreadable rest of the csv likewise. Why skip rather than fail: the dev set is only a progress measure read at
+    every eval, and a file of it that went missing must not end a training run hours in (it did, at the first eval).
     """
     path = Path(pairs_csv)
     if not path.exists():
         return []
     out: list[tuple[str, str, float]] = []
     net.eval()
-    with open(path) as f:
-        for row in csv.DictReader(f):
-            if row["dataset"] not in datasets:
+    try:
+        for where, row in _dev_rows(path, skipped):
+            try:
+                _check_dev_row(row)  # a short row has no dataset to filter on: warned about whatever it was
+                if row["dataset"] not in datasets:
+                    continue
+                a, b, gt = _load_dev_pair(path.parent, row)
+            except ValueError as exc:
+                _skip_dev(f"dev pair {row.get('id') or '?'} ({where})", str(exc), skipped)
                 continue
-            a = cv2.imread(str(path.parent / row["img1"]), cv2.IMREAD_COLOR)
-            b = cv2.imread(str(path.parent / row["img2"]), cv2.IMREAD_COLOR)
-            gt = read_flo(path.parent / row["flow"])
             pred = predict_torch(net, a, b, device)
             ok = np.isfinite(gt).all(-1)
             out.append((row["id"], row["dataset"],
                         float(np.linalg.norm(pred - np.nan_to_num(gt), axis=-1)[ok].mean())))
-    net.train()
+    finally:
+        net.train()
     return out
 
 
-def dev_epe(net: EdgeFlowNet, pairs_csv: str, datasets: list[str], device: str = "cpu") -> dict[str, float]:
-    """Mean EPE per dataset on the dev pairs (full frame, fp32); empty when the csv is absent."""
+def _dev_rows(path: Path, skipped: list[str] | None) -> list[tuple[str, dict]]:
+    """("FILE line N", row dict) of the dev csv; a file that cannot be read (not UTF-8, NUL bytes, not csv) gives
+    no rows and one warning (see dev_epe_per_pair)."""
+    try:
+        _, rows = read_csv(path)
+    except DatasetError as exc:
+        _skip_dev(f"dev csv {path}", str(exc), skipped)
+        return []
+    return [(f"{path} line {line}", row) for line, row in rows]
+
+
+DEV_COLUMNS = ("id", "img1", "img2", "flow", "dataset")
+
+
+def _check_dev_row(row: dict) -> None:
+    """ValueError naming the empty or missing fields of a dev csv row (csv.DictReader fills a short row with None)."""
+    missing = [k for k in DEV_COLUMNS if not row.get(k)]
+    if missing:
+        raise ValueError(f"the row has no {', '.join(missing)} (short row?)")
+
+
+def _load_dev_pair(root: Path, row: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """img1, img2 (H,W,3) u8 and the (H,W,2) px ground truth of a dev csv row; ValueError saying what is wrong."""
+    images = []
+    for key in ("img1", "img2"):
+        file = root / row[key]
+        img = cv2.imread(str(file), cv2.IMREAD_COLOR) if file.is_file() else None  # no OpenCV warning for a gap
+        if img is None:
+            raise ValueError(f"cannot read {key} {file}")
+        images.append(img)
+    gt = read_flo(root / row["flow"])  # FlowFileError is a ValueError naming the file
+    if images[0].shape != images[1].shape or gt.shape[:2] != images[0].shape[:2]:
+        raise ValueError(f"sizes differ: img1 {images[0].shape[:2]}, img2 {images[1].shape[:2]}, flow {gt.shape[:2]}")
+    if not np.isfinite(gt).all(-1).any():
+        raise ValueError(f"{root / row['flow']}: no valid ground-truth pixel")
+    return images[0], images[1], gt
+
+
+_WARNED_DEV: set[str] = set()  # one warning per bad dev pair per process, not one every eval
+
+
+def _skip_dev(what: str, why: str, skipped: list[str] | None) -> None:
+    """One warning line per bad dev pair or csv (what, why) per process; what is appended to skipped."""
+    line = f"warning: {what} skipped: {why}"
+    if line not in _WARNED_DEV:
+        _WARNED_DEV.add(line)
+        print(line, file=sys.stderr, flush=True)
+    if skipped is not None:
+        skipped.append(what)
+
+
+def dev_epe(net: EdgeFlowNet, pairs_csv: str, datasets: list[str], device: str = "cpu",
+            skipped: list[str] | None = None) -> dict[str, float]:
+    """Mean EPE per dataset on the dev pairs (full frame, fp32); empty when the csv is absent. Pairs that cannot be
+    scored are left out and listed in `skipped` (see dev_epe_per_pair)."""
     sums: dict[str, list[float]] = {}
-    for _, dataset, epe in dev_epe_per_pair(net, pairs_csv, datasets, device):
+    for _, dataset, epe in dev_epe_per_pair(net, pairs_csv, datasets, device, skipped):
         sums.setdefault(dataset, []).append(epe)
     return {k: float(np.mean(v)) for k, v in sums.items()}
 
@@ -430,6 +578,25 @@ def training_stream(cfg: TrainConfig, stages: list, seed: int, start_samples: in
                                          object_flat_fraction=cfg.object_flat_fraction))
 
 
+def evaluate_step(run: Path, judged: EdgeFlowNet, cfg: TrainConfig, step: int, samples: int, device: str,
+                  log: TextIO) -> dict[str, float]:
+    """The dev evaluation of one training step: print and log the EPE per dataset, keep the best weights.
+
+    When a dev pair could not be scored (dev_epe_per_pair skips it with a warning) the best is left alone: a mean
+    over fewer pairs is not comparable with the stored one, and a missing hard pair would crown worse weights."""
+    skipped: list[str] = []
+    dev = dev_epe(judged, cfg.dev_pairs, cfg.dev_datasets, device, skipped)
+    print(f"eval step {step}: " + " ".join(f"{k} {v:.3f}" for k, v in dev.items()), flush=True)
+    log.write(json.dumps({"t": time.time(), "step": step, "samples": samples, "dev_epe": dev,
+                          **({"dev_skipped": skipped} if skipped else {})}) + "\n")
+    log.flush()
+    if skipped:
+        print(f"{run / BEST_NAME} not updated: {len(skipped)} dev pair(s) could not be scored", flush=True)
+    elif keep_best(run, judged, step, samples, dev):
+        print(f"best so far (sum of dev EPE {sum(dev.values()):.3f}): {run / BEST_NAME}", flush=True)
+    return dev
+
+
 def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = None) -> dict:
     """Train until total_samples (or max_minutes); returns the last metrics."""
     torch.manual_seed(cfg.seed)
@@ -521,12 +688,7 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
         if step % cfg.checkpoint_every == 0:
             checkpoint()
         if step % cfg.eval_every == 0:
-            dev = dev_epe(judged, cfg.dev_pairs, cfg.dev_datasets, device)
-            print(f"eval step {step}: " + " ".join(f"{k} {v:.3f}" for k, v in dev.items()), flush=True)
-            log.write(json.dumps({"t": time.time(), "step": step, "samples": samples, "dev_epe": dev}) + "\n")
-            log.flush()
-            if keep_best(run, judged, step, samples, dev):
-                print(f"best so far (sum of dev EPE {sum(dev.values()):.3f}): {run / BEST_NAME}", flush=True)
+            evaluate_step(run, judged, cfg, step, samples, device, log)
         if samples >= cfg.total_samples or (deadline and time.time() > deadline):
             break
     checkpoint()
@@ -540,7 +702,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--config", default="params/train.yaml")
     ap.add_argument("--no-resume", action="store_true", help="start from scratch even if a checkpoint exists")
     ap.add_argument("--resume", action="store_true", help="resume from the checkpoint (default)")
-    ap.add_argument("--max-minutes", type=float, default=None)
+    ap.add_argument("--max-minutes", type=float, default=None, help="stop after this many minutes (> 0)")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--build-parallax-cache", type=int, default=None, metavar="N",
                     help="render N 3D parallax pairs at the last stage's size into parallax_cache, then exit")
@@ -548,14 +710,13 @@ def main(argv: list[str] | None = None) -> int:
                     help="label N real frame pairs from the videos in video_dirs (DIS teacher, forward-backward "
                          "checked) at the last stage's size into video_cache, then exit")
     a = ap.parse_args(argv)
+    if a.max_minutes is not None and not (math.isfinite(a.max_minutes) and a.max_minutes > 0):
+        print(f"error: --max-minutes {a.max_minutes}: must be a finite number > 0", file=sys.stderr)
+        return 2
     try:
         cfg = load_train_config(a.config)
         for kv in a.set:
-            k, _, v = kv.partition("=")
-            if k not in TrainConfig.__dataclass_fields__:
-                print(f"error: --set {k}: unknown train key", file=sys.stderr)
-                return 2
-            setattr(cfg, k, yaml.safe_load(v))
+            apply_set(cfg, kv)
         cfg.validate()
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -566,6 +727,19 @@ def main(argv: list[str] | None = None) -> int:
         return build_video_pair_cache(cfg, a.build_video_cache)
     train(cfg, resume=not a.no_resume, max_minutes=a.max_minutes)
     return 0
+
+
+def apply_set(cfg: TrainConfig, kv: str) -> None:
+    """`--set KEY=VALUE` onto cfg, VALUE read as YAML; a ValueError naming the --set when the key is unknown or the
+    value is not YAML (e.g. `--set stages=[{` was a yaml.YAMLError traceback). cfg.validate() checks the value."""
+    k, _, v = kv.partition("=")
+    if k not in TrainConfig.__dataclass_fields__:
+        raise ValueError(f"--set {k}: unknown train key")
+    try:
+        value = yaml.safe_load(v)
+    except yaml.YAMLError as exc:
+        raise ValueError(f"--set {kv}: the value is not valid YAML ({str(exc).splitlines()[0]})") from None
+    setattr(cfg, k, value)
 
 
 def _build_cache_command(flag: str, kind: str, count: int, out_dir: str, height: int, width: int,
