@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 
 import cv2
@@ -67,12 +68,25 @@ def plot_speed_png(path: Path, z_m: float, dr: float, dr_safe: float, tau_max_ms
                 (0, 0, 0), 1, cv2.LINE_AA)
     cv2.putText(img, "perception latency tau_p (ms)", (w // 2 - 120, h - 15), font, 0.5, (0, 0, 0), 1, cv2.LINE_AA)
     cv2.putText(img, "V_max m/s", (left - 60, top - 8), font, 0.5, (0, 0, 0), 1, cv2.LINE_AA)
+    check_plot_path(path)
+    try:
+        ok = cv2.imwrite(str(path), img)
+    except cv2.error:  # raised, not returned, for a name without a known image extension
+        ok = False
+    if not ok:
+        raise ConfigError(f"--plot {path}: cannot write (use a .png name in a writable folder)")
+    return img
+
+
+def check_plot_path(path: Path) -> None:
+    """ConfigError naming --plot when its folder is missing or OpenCV has no writer for its extension.
+
+    Why before drawing: cv2.imwrite raises a cv2.error (a traceback) for `--plot out` or `out.xyz`."""
     path = Path(path)
     if path.parent and not path.parent.exists():
         raise ConfigError(f"--plot {path}: folder {path.parent} does not exist")
-    if not cv2.imwrite(str(path), img):
-        raise ConfigError(f"--plot {path}: cannot write (use a .png name in a writable folder)")
-    return img
+    if not cv2.haveImageWriter(str(path)):
+        raise ConfigError(f"--plot {path}: unknown image type {path.suffix or '(no extension)'}; use a .png name")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -87,10 +101,12 @@ def main(argv: list[str] | None = None) -> int:
         raise ConfigError(f"--dr {args.dr}: allowed range (0, 1)")
     if not 0.0 < args.dr_safe < 1.0:
         raise ConfigError(f"--dr-safe {args.dr_safe}: allowed range (0, 1)")
-    if not args.z > 0.0:
-        raise ConfigError(f"--z {args.z}: must be > 0 m")
-    if not args.tau_max_ms > 1.0:
-        raise ConfigError(f"--tau-max-ms {args.tau_max_ms}: must be > 1 ms")
+    if not (math.isfinite(args.z) and args.z > 0.0):  # inf passed "> 0" and made V_max inf or NaN
+        raise ConfigError(f"--z {args.z}: must be a finite number > 0 m")
+    if not (math.isfinite(args.tau_max_ms) and args.tau_max_ms > 1.0):
+        raise ConfigError(f"--tau-max-ms {args.tau_max_ms}: must be a finite number > 1 ms")
+    if args.plot is not None:
+        check_plot_path(args.plot)
     print("\n".join(example_lines(args.z, args.dr, args.dr_safe)))
     if args.plot is not None:
         plot_speed_png(args.plot, args.z, args.dr, args.dr_safe, args.tau_max_ms)
