@@ -110,3 +110,37 @@ def test_bad_set_yaml_and_max_minutes_are_one_line(argv, message, capsys, no_tra
     err = capsys.readouterr().err.strip()
     assert err.startswith(message) and "\n" not in err, err
     assert not no_training
+
+
+RANGED_KEYS = {"seed": int, "batch_size": int, "lr": float, "lr_warmup_steps": int, "weight_decay": float,
+               "grad_clip": float, "total_samples": int, "threads": int, "workers": int, "log_every": int,
+               "eval_every": int, "checkpoint_every": int, "width": int, "flow_scale": float}
+
+
+def _comment_range(key: str) -> tuple[float, float]:
+    """(lo, hi) of the 'lo-hi' written in the comment of `key:` in params/train.yaml."""
+    line = next(x for x in SHIPPED.read_text().splitlines() if x.startswith(f"{key}:"))
+    number = r"(\d+(?:\.\d+)?(?:e[+-]?\d+)?)"
+    found = re.search(number + r"\s*-\s*" + number, line.split("#", 1)[1])
+    assert found, f"params/train.yaml: the comment of {key} has no lo-hi range"
+    return float(found.group(1)), float(found.group(2))
+
+
+@pytest.mark.parametrize("key", sorted(RANGED_KEYS))
+def test_the_range_in_the_shipped_comment_is_the_one_checked(key: str) -> None:
+    lo, hi = _comment_range(key)
+    kind = RANGED_KEYS[key]
+    for ok in (lo, hi):
+        assert getattr(tr.TrainConfig(**{key: kind(ok)}), key) == kind(ok)
+    below, above = (lo - 1, hi + 1) if kind is int else (lo / 2 if lo else -0.01, hi * 2)
+    for bad in (below, above):
+        with pytest.raises(ValueError, match=f"^{key}: "):
+            tr.TrainConfig(**{key: kind(bad)})
+
+
+def test_the_shipped_stages_line_documents_the_stage_ranges() -> None:
+    line = next(x for x in SHIPPED.read_text().splitlines() if x.startswith("stages:"))
+    assert "1-1e12" in line and "0-500 px" in line and "multiples of 16" in line
+    with pytest.raises(ValueError, match=r"stages\[0\].max_fg_shift_px: 501.0 is not in \[0, 500\] px"):
+        tr.TrainConfig(stages=[{**STAGE, "max_fg_shift_px": 501.0}])
+    assert tr.TrainConfig(stages=[{**STAGE, "until_samples": 10**12}]).stage_list()[0].until_samples == 10**12
