@@ -243,7 +243,7 @@ def main(argv: list[str] | None = None) -> int:
     a = ap.parse_args(argv)
     if a.max_pairs is not None and a.max_pairs < 1:
         raise ConfigError(f"--max-pairs {a.max_pairs}: must be >= 1")
-    if a.threads < 1:  # the backends quietly ran 0 or -3 as 1 thread: the report's FPS would be of another setting
+    if a.threads < 1:  # ONNX and TFLite quietly ran 0 or -3 as 1 thread: the FPS would be of another setting
         raise ConfigError(f"--threads {a.threads}: must be >= 1")
     if a.report:
         check_writable(a.report, "--report")  # before the evaluation, which can take an hour
