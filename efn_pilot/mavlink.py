@@ -52,6 +52,8 @@ class MavlinkParams:
                                      "this often; 0 = only at setpoint_rate_hz", "Hz", 0.0, 200.0)
     heartbeat_hz: float = param(1.0, "companion HEARTBEAT rate", "Hz", 0.2, 10.0)
     telemetry_rate_hz: float = param(20.0, "rate requested for ATTITUDE and LOCAL_POSITION_NED", "Hz", 1.0, 100.0)
+    telemetry_stale_s: float = param(0.5, "an ATTITUDE / LOCAL_POSITION_NED older than this counts as absent: no "
+                                     "derotation, no velocity-based logic (10 periods at 20 Hz)", "s", 0.05, 10.0)
     source_system: int = param(1, "our MAVLink system id (the vehicle's, for a companion computer)", "", 1, 255)
     source_component: int = param(191, "our component id (191 = MAV_COMP_ID_ONBOARD_COMPUTER)", "", 1, 255)
     target_system: int = param(1, "the flight controller's system id", "", 1, 255)
@@ -175,8 +177,19 @@ class Commander:
 
     # ---------------------------------------------------------------- state
     def state(self) -> VehicleState:
+        """The latest telemetry; attitude / position older than telemetry_stale_s read as absent.
+
+        Why: the state's timestamp is refreshed by every HEARTBEAT, so if only the ATTITUDE stream stopped, its last
+        body rates would otherwise be subtracted from the flow (derotation) for the rest of the flight.
+        """
         with self._state_lock:
-            return self._state
+            st = self._state
+        now, stale_s = self._clock(), self.params.telemetry_stale_s
+        if st.has_attitude and now - st.attitude_timestamp_s > stale_s:
+            st = dataclasses.replace(st, has_attitude=False)
+        if st.has_position and now - st.position_timestamp_s > stale_s:
+            st = dataclasses.replace(st, has_position=False)
+        return st
 
     def link_ok(self) -> bool:
         """True while the vehicle's last HEARTBEAT is younger than vehicle_timeout_s (by the injected clock)."""

@@ -195,10 +195,10 @@ def apply_telemetry(state: VehicleState, msg: Any, now_s: float) -> Optional[Veh
                        custom_mode=mode, guided=mode == COPTER_MODE_GUIDED)
     if kind == "ATTITUDE":
         return replace(state, timestamp_s=now_s, roll_rad=float(msg.roll), pitch_rad=float(msg.pitch),
-                       yaw_rad=float(msg.yaw), has_attitude=True,
+                       yaw_rad=float(msg.yaw), has_attitude=True, attitude_timestamp_s=now_s,
                        rates_frd_rad_s=(float(msg.rollspeed), float(msg.pitchspeed), float(msg.yawspeed)))
     if kind == "LOCAL_POSITION_NED":
-        return replace(state, timestamp_s=now_s, has_position=True,
+        return replace(state, timestamp_s=now_s, has_position=True, position_timestamp_s=now_s,
                        position_ned_m=(float(msg.x), float(msg.y), float(msg.z)),
                        velocity_ned_m_s=(float(msg.vx), float(msg.vy), float(msg.vz)))
     return None

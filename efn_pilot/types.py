@@ -40,6 +40,8 @@ class VehicleState:
     """Latest telemetry: attitude (rad), body rates FRD (rad/s), velocity NED (m/s), position NED (m).
 
     timestamp_s is the local monotonic time the newest message arrived; armed and mode from HEARTBEAT.
+    attitude_timestamp_s / position_timestamp_s: when the newest ATTITUDE / LOCAL_POSITION_NED arrived (s, same
+    clock), so a stream that stopped while heartbeats go on is seen as stale, not as the last rates forever.
     """
 
     timestamp_s: float = 0.0
@@ -54,6 +56,8 @@ class VehicleState:
     custom_mode: int = -1
     has_attitude: bool = False
     has_position: bool = False
+    attitude_timestamp_s: float = 0.0
+    position_timestamp_s: float = 0.0
 
 
 @dataclass(frozen=True)

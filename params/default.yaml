@@ -31,6 +31,7 @@ mavlink:
   fresh_max_rate_hz: 60.0  # Hz, 0-200: a new command goes out at once (no wait for the stream slot), at most this often; 0 = only at setpoint_rate_hz
   heartbeat_hz: 1.0  # Hz, 0.2-10: companion HEARTBEAT rate
   telemetry_rate_hz: 20.0  # Hz, 1-100: rate requested for ATTITUDE and LOCAL_POSITION_NED
+  telemetry_stale_s: 0.5  # s, 0.05-10: an ATTITUDE / LOCAL_POSITION_NED older than this counts as absent: no derotation, no velocity-based logic (10 periods at 20 Hz)
   source_system: 1  # -, 1-255: our MAVLink system id (the vehicle's, for a companion computer)
   source_component: 191  # -, 1-255: our component id (191 = MAV_COMP_ID_ONBOARD_COMPUTER)
   target_system: 1  # -, 1-255: the flight controller's system id

@@ -356,3 +356,15 @@ def test_a_full_disk_stops_the_tlog_not_the_telemetry_or_the_setpoints(lockstep)
     assert loop.c.link_ok()  # the reader thread survived the failed writes
     assert loop.c.sent_setpoints > sent_before
     loop.c.close(final_hold=True)  # the final flush fails too, quietly
+
+
+def test_a_stopped_attitude_stream_reads_as_no_attitude_while_heartbeats_go_on(lockstep) -> None:
+    loop = lockstep(params=MavlinkParams(telemetry_stale_s=0.3), start_armed_guided=True, start_alt_m=1.5)
+    loop.run(0.3, velocity)
+    assert loop.c.state().has_attitude and loop.c.state().has_position
+    from efn_pilot.mavlink_link import mavlink
+    loop.sim.intervals_s[mavlink.MAVLINK_MSG_ID_ATTITUDE] = None  # the FC stops streaming ATTITUDE only
+    loop.run(1.5, velocity)
+    st = loop.c.state()
+    assert loop.c.link_ok() and st.has_position  # heartbeats and position still arrive
+    assert not st.has_attitude  # its last body rates must not be used for derotation any more
