@@ -153,6 +153,11 @@ def run_daemon(cfg: Config, stop: threading.Event, max_seconds: float | None = N
     except EfnError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_ERROR
+    except Exception as exc:  # noqa: BLE001 - a bug: pilot.run's shutdown has already sent the final hold
+        log.exception("internal error, the vehicle was sent a final hold: %s: %s", type(exc).__name__, exc)
+        print(f"error: internal error ({type(exc).__name__}: {exc}); final hold sent; the log above has the "
+              "traceback for a bug report", file=sys.stderr)
+        return EXIT_ERROR
     finally:
         notifier.close()
     if report is not None:

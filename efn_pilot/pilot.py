@@ -241,8 +241,22 @@ class Pilot:
                 self.samples[k].append(v)
             self._log_frame(frame, now, report, sent, ms, debug)
             if self.viz is not None and flow is not None:
-                self.viz.write(frame, flow, sent, debug, report.state.value)
+                self._write_viz(frame, flow, sent, debug, report.state.value)
         return True
+
+    def _write_viz(self, frame: Frame, flow: Any, sent: Optional[Command], debug: dict[str, Any], label: str) -> None:
+        """The debug video is optional: its first failure turns it off with one error line, never ends a flight."""
+        assert self.viz is not None
+        try:
+            self.viz.write(frame, flow, sent, debug, label)
+        except Exception as exc:  # noqa: BLE001 - cv2.error, OSError, a bad debug value: all the same here
+            log.error("debug video %s failed (%s: %s); turned off for this run", self.cfg.logging.viz_path,
+                      type(exc).__name__, exc)
+            try:
+                self.viz.close()
+            except Exception:  # noqa: BLE001
+                pass
+            self.viz = None
 
     def _sitl_takeoff(self) -> None:
         """SITL/sim only: GUIDED + arm + takeoff once the link is up (skipped when already armed in GUIDED)."""

@@ -107,6 +107,37 @@ def test_run_limits_that_would_end_the_run_unflown_are_usage_errors(capsys, flag
     assert f"argument {flag}: {value}: must be" in capsys.readouterr().err
 
 
+def test_a_failing_debug_video_is_turned_off_and_the_flight_goes_on(tmp_path: Path, monkeypatch, caplog) -> None:
+    from efn_pilot import viz
+
+    def broken_write(self, *args, **kwargs):
+        raise cv2.error("codec gone")
+    monkeypatch.setattr(viz.Viz, "write", broken_write)
+    with caplog.at_level(logging.INFO):
+        rc = daemon_cli.main(["--mode", "dodge", "--source", "sim:dodge?seed=2", "--max-frames", "8",
+                              "--viz", str(tmp_path / "v.mp4")])
+    assert rc == 0
+    assert sum("debug video" in r.getMessage() and "turned off" in r.getMessage() for r in caplog.records) == 1
+    assert "done (max_frames 8): 8 frames" in caplog.text
+
+
+def test_an_internal_error_in_the_loop_exits_1_with_one_line_after_the_final_hold(monkeypatch, capsys) -> None:
+    from efn_pilot import pilot
+
+    def broken_step(self):
+        raise ZeroDivisionError("a bug")
+    from efn_pilot.mavlink import Commander
+
+    monkeypatch.setattr(pilot.Pilot, "step", broken_step)
+    reasons: list[str] = []
+    real_submit = Commander.submit
+    monkeypatch.setattr(Commander, "submit", lambda self, cmd: (reasons.append(cmd.reason), real_submit(self, cmd)))
+    assert daemon_cli.main(["--mode", "dodge", "--source", "sim:dodge?seed=2", "--max-frames", "8"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1].startswith("error: internal error (ZeroDivisionError: a bug); final hold sent")
+    assert reasons and reasons[-1] == "hold: shutdown"
+
+
 def test_unreachable_camera_fails_startup(capsys) -> None:
     assert daemon_cli.main(daemon_args("/dev/video-missing", 9)) == 3
     assert "v4l2:/dev/video-missing: cannot open" in capsys.readouterr().err
