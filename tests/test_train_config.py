@@ -144,3 +144,14 @@ def test_the_shipped_stages_line_documents_the_stage_ranges() -> None:
     with pytest.raises(ValueError, match=r"stages\[0\].max_fg_shift_px: 501.0 is not in \[0, 500\] px"):
         tr.TrainConfig(stages=[{**STAGE, "max_fg_shift_px": 501.0}])
     assert tr.TrainConfig(stages=[{**STAGE, "until_samples": 10**12}]).stage_list()[0].until_samples == 10**12
+
+
+def test_an_uncreatable_run_dir_is_one_line_before_training(tmp_path: Path, capsys) -> None:
+    from efn_pilot import cli
+
+    blocker = tmp_path / "a-file"
+    blocker.write_text("x")
+    rc = cli.main(["train", "--config", str(Path(__file__).parents[1] / "params" / "train.yaml"),
+                   "--set", f"run_dir={blocker / 'run'}", "--max-minutes", "1"])
+    assert rc == 2
+    assert capsys.readouterr().err.strip().splitlines()[-1].startswith(f"error: run_dir {blocker / 'run'}: cannot create")

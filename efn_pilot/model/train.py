@@ -17,6 +17,7 @@ import torch.nn.functional as F
 import yaml
 
 from ..flow import read_flo
+from ..outputs import check_writable, check_writable_dir
 from ..types import ModelError
 from .datasets import DatasetError, read_csv
 from .generator import GeneratorParams
@@ -603,8 +604,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
     torch.set_num_threads(cfg.threads)
     device = "cuda" if torch.cuda.is_available() else "cpu"
     cfg.validate()
-    run = Path(cfg.run_dir)
-    run.mkdir(parents=True, exist_ok=True)
+    run = check_writable_dir(cfg.run_dir, "run_dir")
+    check_writable(cfg.shipped_checkpoint, "shipped_checkpoint")
     net = EdgeFlowNet(NetworkSpec(width=cfg.width, flow_scale=cfg.flow_scale, prefilter_sigma_px=cfg.prefilter_sigma_px,
                                   enc1_int8_weights=cfg.enc1_int8_weights,
                                   enc1_int8_activations=cfg.enc1_int8_activations,
