@@ -13,9 +13,9 @@ total_samples: 3000000  # stop after this many samples in total, across resumes 
 threads: 2              # torch intra-op threads (1-64)
 workers: 1              # generator worker processes (0-8)
 bf16: auto              # bf16 autocast for the forward pass: auto (bf16 where the CPU has AMX or AVX512-BF16, or on a bf16 GPU; else fp32), true, false. Emulated bf16 is ~10x slower
-log_every: 25           # steps between progress lines (steps, 1-100000)
-eval_every: 500         # steps between dev-set EPE evaluations (fp32, full frame; steps, 1-100000)
-checkpoint_every: 250   # steps between checkpoints (runs/train/ckpt.pt and the fp16 shipped one; steps, 1-100000)
+log_every: 25           # steps between progress lines (steps, 1-1e9; more than the run = never)
+eval_every: 500         # steps between dev-set EPE evaluations (fp32, full frame; steps, 1-1e9; more than the run = never)
+checkpoint_every: 250   # steps between checkpoints (runs/train/ckpt.pt and the fp16 shipped one; steps, 1-1e9; more than the run = never)
 run_dir: runs/train     # logs and the full-precision resume checkpoint (ignored by git)
 shipped_checkpoint: models/checkpoint-fp16.pt  # fp16 weights committed for resuming on a new machine (with ema_decay > 0: the averaged weights; a resume from it starts the raw weights there too)
 dev_pairs: ../shared/data/flow-dev/pairs.csv   # dev benchmark for progress only (not trained on)

@@ -181,7 +181,7 @@ class TrainConfig:
 
 MAX_SEED = 2**32 - 1  # numpy and torch both take seeds in [0, 2^32)
 MAX_SAMPLES = 10**12  # total_samples and a stage's until_samples (the default single stage runs until 10^12)
-MAX_INTERVAL_STEPS = 100_000  # log_every, eval_every, checkpoint_every
+MAX_INTERVAL_STEPS = 1_000_000_000  # log_every, eval_every, checkpoint_every: more steps than a run = never
 STAGE_REQUIRED = ("until_samples", "height", "width", "max_fg_shift_px", "max_bg_shift_px")
 MAX_STAGE_SHIFT_PX = 500.0  # max_fg/bg/large_shift_px of a stage
 
