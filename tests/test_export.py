@@ -251,6 +251,13 @@ def test_tflite_only_reconverts_and_patches_the_card(tmp_path: Path) -> None:
     with pytest.raises(ModelError, match="card is of step 7, checkpoint is step 8"):
         export.main(["--checkpoint", str(other), "--out-dir", str(out), "--calib-frames", "8", "--tflite-only"])
     assert (out / export.TFLITE_NAME).read_bytes() == tfl_bytes  # refused before anything was written
+    (out / export.CARD_NAME).write_text("training: [step: 7\n")  # a card broken by a hand edit
+    with pytest.raises(ModelError, match="cannot read the existing model card"):
+        export.main(["--checkpoint", str(other), "--out-dir", str(out), "--calib-frames", "8", "--tflite-only"])
+    (out / export.CARD_NAME).write_text("training:\n  step: seven\n")
+    with pytest.raises(ModelError, match="has no training.step"):
+        export.main(["--checkpoint", str(other), "--out-dir", str(out), "--calib-frames", "8", "--tflite-only"])
+    assert (out / export.TFLITE_NAME).read_bytes() == tfl_bytes
 
 
 def test_calibration_method_names_parse_and_bad_ones_name_the_choices() -> None:

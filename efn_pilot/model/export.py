@@ -325,13 +325,21 @@ def _tflite_only(a: argparse.Namespace, argv: list[str], eval_measured: dict | N
     step = int(blob.get("step", 0))
     # refuse a report or card of another checkpoint before anything is written
     full = _read_report(a.report) if a.report and a.report.is_file() else {}
-    if int(full.get("step", step)) != step:
+    if _is_int(full.get("step", step)) and int(full.get("step", step)) != step:
         raise ModelError(f"{a.report}: report is of step {full.get('step')}, checkpoint is step {step}")
     card = a.out_dir / CARD_NAME
     old = None
     if not a.no_card and card.is_file():
-        old = yaml.safe_load(card.read_text()) or {}
-    training = (old or {}).get("training", {})
+        try:
+            old = yaml.safe_load(card.read_text()) or {}
+        except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
+            raise ModelError(f"{card}: cannot read the existing model card ({str(exc).splitlines()[0]}): "
+                             "run the full export") from None
+    training = (old or {}).get("training", {}) if isinstance(old, dict) else None
+    if not isinstance(training, dict) or not _is_int(training.get("step", step)):
+        raise ModelError(f"{card}: the existing model card has no training.step: run the full export")
+    if not _is_int(full.get("step", step)):
+        raise ModelError(f"{a.report}: the existing report's step is not a whole number: run the full export")
     if int(training.get("step", step)) != step:
         raise ModelError(f"{card}: card is of step {training.get('step')}, checkpoint is step {step}: "
                          "run the full export")
@@ -401,3 +409,8 @@ def _save_card(path: Path, measured: dict, training: dict) -> None:
 
 if __name__ == "__main__":
     sys.exit(main())
+
+
+def _is_int(value: object) -> bool:
+    """A whole number as a card or report stores a step (int, or a float such as 117000.0); bool is not."""
+    return isinstance(value, int) and not isinstance(value, bool) or isinstance(value, float) and value.is_integer()
