@@ -32,11 +32,6 @@ def net() -> EdgeFlowNet:
     return EdgeFlowNet(NetworkSpec(width=8))
 
 
-@pytest.fixture(autouse=True)
-def fresh_warnings(monkeypatch) -> None:
-    monkeypatch.setattr(tr, "_WARNED_DEV", set())
-
-
 def test_bad_pairs_are_skipped_with_one_warning_each(tmp_path: Path, net: EdgeFlowNet, capsys) -> None:
     rows = _pair(tmp_path, "good")
     rows += "noimg,missing-a.png,good-b.png,good.flo,flo,D\n"
@@ -55,7 +50,7 @@ def test_bad_pairs_are_skipped_with_one_warning_each(tmp_path: Path, net: EdgeFl
     assert len(err) == 4 and all(e.startswith("warning: dev pair ") and " skipped: " in e for e in err)
     assert "missing-a.png" in err[0] and "bad.flo" in err[1] and "line 5" in err[2] and "sizes differ" in err[3]
     assert tr.dev_epe(net, str(csv_path), ["D"]) == {"D": pytest.approx(out[0][2])}
-    assert capsys.readouterr().err == ""  # warned once, not at every eval
+    assert len(capsys.readouterr().err.strip().splitlines()) == 4  # the same 4 lines at the next eval
     assert net.training  # left in training mode, as the loop needs it
 
 

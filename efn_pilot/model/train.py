@@ -402,15 +402,10 @@ def _load_dev_pair(root: Path, row: dict) -> tuple[np.ndarray, np.ndarray, np.nd
     return images[0], images[1], gt
 
 
-_WARNED_DEV: set[str] = set()  # one warning per bad dev pair per process, not one every eval
-
-
 def _skip_dev(what: str, why: str, skipped: list[str] | None) -> None:
-    """One warning line per bad dev pair or csv (what, why) per process; what is appended to skipped."""
-    line = f"warning: {what} skipped: {why}"
-    if line not in _WARNED_DEV:
-        _WARNED_DEV.add(line)
-        print(line, file=sys.stderr, flush=True)
+    """One warning line per bad dev pair or csv (what, why) at each eval (no module state to remember it by);
+    what is appended to skipped."""
+    print(f"warning: {what} skipped: {why}", file=sys.stderr, flush=True)
     if skipped is not None:
         skipped.append(what)
 
