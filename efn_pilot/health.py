@@ -141,16 +141,20 @@ class HealthMonitor:
         self.report = HealthReport(Health.BOOT, ("starting",))
 
     def frame(self, capture_s: float) -> None:
+        """A camera frame captured at capture_s (s, injected clock) arrived: the frame-age clock restarts."""
         self.last_frame_s = max(self.last_frame_s, capture_s)
 
     def perception_ok(self, capture_s: float) -> None:
+        """Good flow and a finite command came from the frame captured at capture_s (s); a fault counts down."""
         self.last_perception_frame_s = max(self.last_perception_frame_s, capture_s)
         self.fault_streak = max(self.fault_streak - 1, 0)
 
     def fault(self) -> None:
+        """Perception or behaviour failed: unhealthy until fault_clear_frames good frames in a row."""
         self.fault_streak = self.fault_clear_frames
 
     def inputs(self, link_age_s: float, now_s: float | None = None) -> HealthInputs:
+        """The elapsed times (s) assess() judges at now_s (default: the clock), with the link's age given."""
         now = self.clock() if now_s is None else now_s
         return HealthInputs(uptime_s=now - self.start_s, frame_age_s=now - self.last_frame_s,
                             perception_age_s=now - self.last_perception_frame_s, link_age_s=link_age_s,
