@@ -78,6 +78,9 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
                 "backgrounds 24-27 px"),
     (1_474_000, "video pairs as before 1424k again (16 px, half of them): in 50k samples the translation error had not "
                 "moved and dev Middlebury had risen 0.1-0.15 px"),
+    (1_528_000, "learning rate 3e-5 (a warm restart; 1e-5 since 809k), because dev FlyingChairs had sat at 3.20-3.29 px "
+                "for ~350k samples"),
+    (1_576_000, "learning rate 1e-5 again, to anneal after the restart"),
 )
 
 
