@@ -3,6 +3,8 @@ import sys
 import torch
 from efn_pilot.model.train import dev_epe, load_network
 torch.set_num_threads(2)
+if len(sys.argv) < 2 or sys.argv[1] in ("-h", "--help"):
+    sys.exit(__doc__)
 for p in sys.argv[1:]:
     net, blob = load_network(p)
     d = dev_epe(net, "../shared/data/flow-dev/pairs.csv", ["FlyingChairs", "Middlebury", "Yosemite"])
