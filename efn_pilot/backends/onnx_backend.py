@@ -23,7 +23,7 @@ UNC_EPS = 1e-3  # softplus(S + 1e-3): the loss's uncertainty parameterisation (r
 EXACT_INT8_ENTRY = ("session.x64quantprecision", "1")
 
 
-def exact_int8_options(threads: int, opt_level: str = "all"):
+def exact_int8_options(threads: int, opt_level: str = "all") -> Any:
     """onnxruntime SessionOptions for every session of this project: sequential, `threads` intra-op, int8
     products exact on every x86 CPU (EXACT_INT8_ENTRY)."""
     import onnxruntime as ort

@@ -6,7 +6,7 @@ config sections "free_space", "gap", "dodge", "governor", "derotation" (missing 
 from __future__ import annotations
 
 import dataclasses
-from typing import Mapping, Union
+from typing import Any, Mapping, Union
 
 from ..types import Behaviour, ConfigError, Mode
 from .derotation import DerotationParams, Derotator
@@ -26,7 +26,7 @@ SECTION_TYPES: dict[str, type] = {
 _MODE_CLASSES = {Mode.FREE_SPACE: FreeSpaceBehaviour, Mode.GAP: GapBehaviour, Mode.DODGE: DodgeBehaviour}
 
 
-def section_params(sections: Mapping[str, object], name: str):
+def section_params(sections: Mapping[str, object], name: str) -> Any:
     """The params dataclass of section `name`: as given, built from a plain mapping, or the defaults."""
     cls = SECTION_TYPES[name]
     value = sections.get(name) if sections is not None else None

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..flow import FlowField
+from ..flow import FlowField, Intrinsics
 from ..params_schema import param
 from ..types import Command, VehicleState
 from .common import (BadFlow, PoolEdges, SlewFilter, clean_flow, confidence_weights, median_divergence,
@@ -102,7 +102,7 @@ class FreeSpaceBehaviour:
         self.governor.reset()
         self.debug = {}
 
-    def nearness_1_s(self, flow_px: np.ndarray, dt_s: float, intr, row0: int = 0,
+    def nearness_1_s(self, flow_px: np.ndarray, dt_s: float, intr: Intrinsics, row0: int = 0,
                      foe: tuple[float, float] = (0.0, 0.0)) -> np.ndarray:
         """(h,w,2) px per frame (rows from row0 of the image), FOE (normalised x, y) -> (h,w) float32 nearness 1/s.
 

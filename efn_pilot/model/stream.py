@@ -38,7 +38,8 @@ def stage_for(stages: list[Stage], samples_seen: int) -> Stage:
     return stages[-1]
 
 
-def random_flip(rng: np.random.Generator, img1: np.ndarray, img2: np.ndarray, flow: np.ndarray):
+def random_flip(rng: np.random.Generator, img1: np.ndarray, img2: np.ndarray,
+                flow: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Horizontal/vertical flips with the matching flow sign change."""
     if rng.random() < 0.5:
         img1, img2, flow = img1[:, ::-1], img2[:, ::-1], flow[:, ::-1] * np.array([-1, 1], np.float32)
