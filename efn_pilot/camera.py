@@ -65,6 +65,7 @@ class FolderCapture:
         self.index, self.fps, self.skipped = 0, fps, 0
 
     def isOpened(self) -> bool:
+        """True when the folder held at least one image file."""
         return bool(self.files)
 
     def read(self) -> tuple[bool, Optional[np.ndarray]]:
@@ -79,9 +80,11 @@ class FolderCapture:
         return False, None
 
     def release(self) -> None:
+        """Nothing to close: the next read() ends the folder."""
         self.index = len(self.files)
 
     def get(self, prop: int) -> float:
+        """The cv2.CAP_PROP_FPS (Hz) and CAP_PROP_FRAME_COUNT a VideoCapture would report; 0 for the rest."""
         if prop == cv2.CAP_PROP_FPS:
             return self.fps
         if prop == cv2.CAP_PROP_FRAME_COUNT:
@@ -121,6 +124,7 @@ class CaptureSource:
             self._thread.start()
 
     def stop(self) -> None:
+        """Stop the grabber (joined for up to 2 s) and release the capture; safe to call twice."""
         self._stop.set()
         with self._cond:
             self._cond.notify_all()
@@ -132,6 +136,7 @@ class CaptureSource:
 
     @property
     def dropped(self) -> int:
+        """Frames the grabber replaced before the consumer read them (stale frames dropped)."""
         return self._dropped
 
     # -- consumer ---------------------------------------------------------------------------------------------
