@@ -11,12 +11,21 @@ import math
 from dataclasses import dataclass
 from enum import Enum
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Optional
+from typing import TYPE_CHECKING, Any, Iterable, Mapping, Optional
 
 import yaml
 
 from .params_schema import param
 from .types import ConfigError, Mode
+
+if TYPE_CHECKING:  # the section types, for checkers only: importing them here would load every owner module
+    from .behaviours import DerotationParams, DodgeParams, FreeSpaceParams, GapParams, GovernorParams
+    from .camera import CameraParams
+    from .estimator import PerceptionParams
+    from .flightlog import LoggingParams
+    from .health import FailsafeParams
+    from .mavlink import MavlinkParams
+    from .sim.dynamics import QuadParams
 
 PARAMS_DIR = Path(__file__).resolve().parent.parent / "params"
 
@@ -52,17 +61,17 @@ class Config:
 
     mode: Mode
     source: str
-    camera: Any
-    perception: Any
-    mavlink: Any
-    failsafe: Any
-    logging: Any
-    free_space: Any
-    gap: Any
-    dodge: Any
-    governor: Any
-    derotation: Any
-    sim_vehicle: Any = None  # QuadParams of the built-in simulator's vehicle; None = its defaults
+    camera: CameraParams
+    perception: PerceptionParams
+    mavlink: MavlinkParams
+    failsafe: FailsafeParams
+    logging: LoggingParams
+    free_space: FreeSpaceParams
+    gap: GapParams
+    dodge: DodgeParams
+    governor: GovernorParams
+    derotation: DerotationParams
+    sim_vehicle: Optional[QuadParams] = None  # the built-in simulator's vehicle; None = its defaults
     files: tuple[str, ...] = ()
 
     def behaviour_sections(self) -> dict[str, object]:
