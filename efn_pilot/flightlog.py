@@ -4,7 +4,6 @@ from __future__ import annotations
 import json
 import logging
 import math
-import os
 from dataclasses import dataclass
 from datetime import datetime
 from pathlib import Path
@@ -13,7 +12,8 @@ from typing import Any, Mapping, Optional, TextIO
 import numpy as np
 
 from .params_schema import param
-from .types import Command, ConfigError
+from .outputs import check_writable_dir
+from .types import Command
 
 log = logging.getLogger("efn_pilot.flightlog")
 
@@ -42,13 +42,7 @@ def run_paths(p: LoggingParams, stamp: str | None = None) -> RunPaths:
     """LoggingParams -> this run's file names (timestamped, so restarts never overwrite a log)."""
     if not p.log_dir:
         return RunPaths(None, None)
-    folder = Path(p.log_dir)
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise ConfigError(f"logging.log_dir {p.log_dir}: cannot create the folder ({exc.strerror or exc})") from None
-    if not os.access(folder, os.W_OK):
-        raise ConfigError(f"logging.log_dir {p.log_dir}: folder is not writable")
+    folder = check_writable_dir(p.log_dir, "logging.log_dir")  # ConfigError at startup, not in flight
     stamp = stamp or datetime.now().strftime("%Y%m%d-%H%M%S")
     return RunPaths(folder / f"flight-{stamp}.jsonl" if p.flight_log else None,
                     folder / f"mavlink-{stamp}.tlog" if p.tlog else None)

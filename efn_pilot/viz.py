@@ -6,7 +6,6 @@ arrow (body y right -> image x, body z down -> image y; velocity, else accelerat
 from __future__ import annotations
 
 import logging
-import os
 from pathlib import Path
 from typing import Any, Mapping, Optional
 
@@ -14,7 +13,8 @@ import cv2
 import numpy as np
 
 from .flow import FlowField, flow_to_colour
-from .types import Command, ConfigError, Frame
+from .outputs import check_writable
+from .types import Command, Frame
 
 log = logging.getLogger("efn_pilot.viz")
 
@@ -84,12 +84,8 @@ class Viz:
         self._size: Optional[tuple[int, int]] = None
         self.frames = 0
         self._failed = False
-        try:  # at startup, so a bad --viz path is a one-line config error rather than a failure in flight
-            self.path.parent.mkdir(parents=True, exist_ok=True)
-        except OSError as exc:
-            raise ConfigError(f"logging.viz_path {path}: cannot create its folder ({exc.strerror or exc})") from None
-        if not os.access(self.path.parent, os.W_OK):
-            raise ConfigError(f"logging.viz_path {path}: folder {self.path.parent} is not writable")
+        # at startup, so a bad --viz path is a one-line config error rather than a failure in flight
+        check_writable(self.path, "logging.viz_path")
 
     def write(self, frame: Frame, flow: FlowField, cmd: Optional[Command], debug: Mapping[str, Any] | None,
               label: str = "") -> None:
