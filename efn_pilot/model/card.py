@@ -81,6 +81,11 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (1_528_000, "learning rate 3e-5 (a warm restart; 1e-5 since 809k), because dev FlyingChairs had sat at 3.20-3.29 px "
                 "for ~350k samples"),
     (1_576_000, "learning rate 1e-5 again, to anneal after the restart"),
+    (1_659_000, "256x320 crops again (192x256 since 686k), parallax and video caches re-rendered at that size: "
+                "the 2x2 chunk error is mostly backgrounds moving 20-40 px, and a larger crop keeps more of such a "
+                "background in view"),
+    (1_698_000, "192x256 crops again: at 256x320 training ran 3x slower and the 2x2 chunk error had not moved in 38k "
+                "samples"),
 )
 
 
