@@ -64,7 +64,7 @@ stages:                 # curriculum, in increasing until_samples (samples, 1-1e
   # the 2x2 chunk EPE is limited by backgrounds moving 20-40 px, which leave a 192x256 crop sooner. Reverted: 5.6
   # samples/s against 15-19, dev fp32 full FlyingChairs 3.213-3.261 (mean 3.236, 10 evals; 3.230-3.262, mean 3.248
   # over the 9 before), and the bar's measure did not move (fp32 2x2 of the fp16 weights 3.53-3.60, their
-  # average over steps 208500-212000 3.593, the shipped weights 3.531; runs' dev_2x2 probe)
+  # average over steps 208500-212000 3.593, the shipped weights 3.531; results/train/dev_2x2.py)
   - {until_samples: 1698000, height: 256, width: 320, max_fg_shift_px: 50.0, max_bg_shift_px: 40.0,
      large_shift_fraction: 0.1, max_large_shift_px: 90.0}
   - {until_samples: 1000000000, height: 192, width: 256, max_fg_shift_px: 50.0, max_bg_shift_px: 40.0,
