@@ -136,6 +136,35 @@ def test_stream_without_parallax_is_all_valid_and_unchanged(small_cache: Path, c
     assert torch.equal(x, ref)
 
 
+def test_resumed_stream_takes_the_cache_size_of_the_stages_still_ahead(small_cache: Path, tmp_path: Path,
+                                                                      capsys: pytest.CaptureFixture) -> None:
+    """With shards of two sizes present, a run resumed after its large stage is served the small shards at their
+    own size, not centre crops of the large ones; before that stage it still takes the large ones."""
+    from efn_pilot.model.stream import stages_ahead
+
+    both = tmp_path / "both"
+    both.mkdir()
+    for p in small_cache.glob("*.npz"):
+        (both / p.name).write_bytes(p.read_bytes())
+    build_cache(both, 4, 32, 48, seed=3, shard_size=4, **SMALL)
+    assert cache_sizes(both) == [(32, 48), (H, W)]
+    stages = [Stage(100, H, W, 4.0, 2.0), Stage(10**9, 32, 48, 4.0, 2.0)]
+    assert stages_ahead(stages, 0) == stages and stages_ahead(stages, 100) == stages[1:]
+    assert stages_ahead(stages, 10**10) == stages[1:]
+
+    def served(start: int) -> str:
+        capsys.readouterr()
+        ds = GeneratedBatches(stages, 2, seed=0, start_samples=start, texture_count=4,
+                              parallax_cache_dir=str(both), parallax_fraction=1.0)
+        x, _, _ = _first_batch(ds)
+        assert x.shape[-2:] == ((H, W) if start < 100 else (32, 48))
+        return capsys.readouterr().err
+
+    assert f"pairs of {H}x{W} px" in served(0)
+    after = served(100)
+    assert "pairs of 32x48 px" in after and f"{H}x{W} px" not in after
+
+
 def test_missing_cache_warns_and_still_yields(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     ds = GeneratedBatches([Stage(10**9, H, W, 4.0, 2.0)], 2, seed=0, texture_count=4,
                           parallax_cache_dir=str(tmp_path / "absent"), parallax_fraction=0.5)

@@ -38,6 +38,12 @@ def stage_for(stages: list[Stage], samples_seen: int) -> Stage:
     return stages[-1]
 
 
+def stages_ahead(stages: list[Stage], samples_seen: int) -> list[Stage]:
+    """The current stage at samples_seen and every later one: the sizes a run resumed there will still train at."""
+    current = stage_for(stages, samples_seen)
+    return [st for st in stages if st.until_samples >= current.until_samples]
+
+
 def random_flip(rng: np.random.Generator, img1: np.ndarray, img2: np.ndarray,
                 flow: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Horizontal/vertical flips with the matching flow sign change."""
@@ -121,8 +127,10 @@ class GeneratedBatches(IterableDataset):
                     announce: bool) -> ParallaxCache | None:
         """A pair cache of one kind; None when its fraction is 0 or it has no shards (with one warning line).
 
-        Of the sizes present, the smallest one that covers the largest stage is taken (stages smaller than it
-        get a centre crop); failing that, the largest one, which then serves only the stages it covers.
+        Of the sizes present, the smallest one that covers the largest stage still ahead (the stage of
+        start_samples and the ones after it) is taken, so a resumed run is not served centre crops of a larger
+        cache left from a stage it has passed; stages smaller than the chosen size get a centre crop. Failing
+        that, the largest size, which then serves only the stages it covers.
         """
         if fraction <= 0.0:
             return None
@@ -133,7 +141,8 @@ class GeneratedBatches(IterableDataset):
                       f"without it (build it: efn-pilot train --config params/train.yaml --build-{kind}-cache N)",
                       file=sys.stderr, flush=True)
             return None
-        need_h, need_w = max(st.height for st in self.stages), max(st.width for st in self.stages)
+        ahead = stages_ahead(self.stages, self.start_samples)
+        need_h, need_w = max(st.height for st in ahead), max(st.width for st in ahead)
         covering = [hw for hw in sizes if hw[0] >= need_h and hw[1] >= need_w]
         h, w = covering[0] if covering else sizes[-1]
         cache = load_cache(cache_dir, h, w, verbose=announce, prefix=prefix)
