@@ -19,6 +19,7 @@ from __future__ import annotations
 import logging
 import os
 import re
+import socket
 import struct
 import threading
 import time
@@ -61,6 +62,18 @@ URL_FORMS = ("udpin:HOST:PORT", "udpout:HOST:PORT", "udp:HOST:PORT", "tcp:HOST:P
 _NET_RE = re.compile(r"^(udpin|udpout|udp|tcp|tcpin):([^:]+):(\d{1,5})$")
 
 
+def _check_resolvable(url: str, host: str, port: int) -> None:
+    """LinkError when the destination host of an outgoing link has no address.
+
+    pymavlink keeps such a host unresolved and every send then fails inside it, so without this a typo in
+    the address (udpout:192.168.1.300:14550) would leave the daemon holding forever, talking to no one.
+    """
+    try:
+        socket.getaddrinfo(host, port)
+    except (socket.gaierror, UnicodeError) as exc:
+        raise LinkError(f"mavlink url {url!r}: host {host!r} has no address ({exc})") from exc
+
+
 def open_connection(url: str, source_system: int, source_component: int) -> MavConnection:
     """URL (see URL_FORMS) -> an open pymavlink connection; LinkError naming the URL when it cannot be opened."""
     url = url.strip()
@@ -70,6 +83,8 @@ def open_connection(url: str, source_system: int, source_component: int) -> MavC
         port = int(net.group(3))
         if not 0 < port < 65536:
             raise LinkError(f"mavlink url {url!r}: port {port} outside 1..65535")
+        if net.group(1) in ("udpout", "tcp"):
+            _check_resolvable(url, net.group(2), port)
         device = url
     elif url.startswith("/") or url.upper().startswith("COM"):
         device, _, baud_s = url.partition(",")

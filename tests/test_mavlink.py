@@ -302,6 +302,21 @@ def test_bad_urls_raise_link_error(url) -> None:
         open_connection(url, 1, 191)
 
 
+@pytest.mark.parametrize("url", ["udpout:999.1.1.1:14550", "tcp:no-such-host.invalid:5760"])
+def test_outgoing_link_to_a_host_without_address_is_a_link_error(url) -> None:
+    """pymavlink would accept these and swallow every failed send: the daemon would hold forever, unheard."""
+    with pytest.raises(LinkError, match="has no address"):
+        open_connection(url, 1, 191)
+
+
+def test_outgoing_link_to_localhost_by_name_opens(free_port) -> None:
+    conn = open_connection(f"udpout:localhost:{free_port}", 1, 191)
+    try:
+        conn.mav.heartbeat_send(18, 8, 0, 0, 0)
+    finally:
+        conn.close()
+
+
 def test_missing_serial_device_is_a_link_error_naming_it() -> None:
     with pytest.raises(LinkError, match="ttyNOPE0"):
         open_connection("/dev/ttyNOPE0,57600", 1, 191)
