@@ -86,6 +86,7 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
                 "background in view"),
     (1_698_000, "192x256 crops again: at 256x320 training ran 3x slower and the 2x2 chunk error had not moved in 38k "
                 "samples"),
+    (1_708_000, "lr 3e-6 (1e-5 since 1576k): a lower-rate anneal of a plateau"),
 )
 
 
