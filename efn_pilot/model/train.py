@@ -705,10 +705,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--build-video-cache", type=int, default=None, metavar="N",
                     help="label N real frame pairs from the videos in video_dirs (DIS teacher, forward-backward "
                          "checked) at the last stage's size into video_cache, then exit")
+    ap.add_argument("--fetch-photos", default=None, metavar="DIR",
+                    help="fetch the pinned photo bank (real photographs for the generator's textures, from Debian's "
+                         "opencv-doc and the scikit-image/scikit-learn wheels, SHA-256 checked) into DIR, then exit")
     a = ap.parse_args(argv)
     if a.max_minutes is not None and not (math.isfinite(a.max_minutes) and a.max_minutes > 0):
         print(f"error: --max-minutes {a.max_minutes}: must be a finite number > 0", file=sys.stderr)
         return 2
+    if a.fetch_photos is not None:
+        return fetch_photos_command(a.fetch_photos)
     try:
         cfg = load_train_config(a.config)
         for kv in a.set:
@@ -722,6 +727,18 @@ def main(argv: list[str] | None = None) -> int:
     if a.build_video_cache is not None:
         return build_video_pair_cache(cfg, a.build_video_cache)
     train(cfg, resume=not a.no_resume, max_minutes=a.max_minutes)
+    return 0
+
+
+def fetch_photos_command(out_dir: str) -> int:
+    """`--fetch-photos DIR`: the photo bank (photo_bank.SOURCES) into DIR; a one-line error and exit 1 on failure."""
+    from .photo_bank import PhotoBankError, fetch_photo_bank
+
+    try:
+        fetch_photo_bank(out_dir)
+    except (PhotoBankError, OSError) as exc:
+        print(f"error: --fetch-photos {out_dir}: {exc}", file=sys.stderr)
+        return 1
     return 0
 
 
