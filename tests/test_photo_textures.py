@@ -73,3 +73,17 @@ def test_stream_and_config_take_photo_dirs(tmp_path: Path) -> None:
         TrainConfig(photo_fraction=2.0)
     with pytest.raises(ValueError, match="photo_dirs"):
         TrainConfig(photo_dirs=[1, 2])
+
+
+def test_stream_warns_about_a_missing_photo_folder(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    pytest.importorskip("torch")
+    from efn_pilot.model.stream import GeneratedBatches, Stage
+
+    d = _photo_dir(tmp_path)
+    missing = tmp_path / "no-photo-bank"
+    stream = GeneratedBatches([Stage(10**9, 48, 64, 4.0, 2.0)], 2, seed=0, texture_count=2,
+                              photo_dirs=(str(d), str(missing)), photo_fraction=0.5)
+    next(iter(stream))
+    err = capsys.readouterr().err
+    assert f"warning: photo_dirs: '{missing}' is not a folder, skipped" in err
+    assert f"--fetch-photos {missing}" in err and f"'{d}' is not a folder" not in err

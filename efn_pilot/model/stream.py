@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import sys
 from dataclasses import dataclass, replace
+from pathlib import Path
 
 import cv2
 import numpy as np
@@ -163,6 +164,10 @@ class GeneratedBatches(IterableDataset):
             print(f"photo textures: {len(photos)} real images from {', '.join(self.photo_dirs) or '(none)'}, "
                   f"fraction {self.photo_fraction}" + ("" if photos else ": none found, procedural only"),
                   file=sys.stderr, flush=True)
+            for d in self.photo_dirs:
+                if not Path(d).is_dir():  # a fresh clone has no photo bank: say so, instead of training without it
+                    print(f"warning: photo_dirs: '{d}' is not a folder, skipped (the photo bank: efn-pilot train "
+                          f"--fetch-photos {d})", file=sys.stderr, flush=True)
         if self.base.clean_fraction and wid == 0:
             print(f"clean pairs: fraction {self.base.clean_fraction} of the generated pairs (no blur, noise or "
                   f"photometric change)", file=sys.stderr, flush=True)
