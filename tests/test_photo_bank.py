@@ -134,7 +134,7 @@ def test_cli_reports_a_failed_fetch_in_one_line(tmp_path: Path, monkeypatch: pyt
 def test_pinned_sources_leave_out_held_out_benchmark_images() -> None:
     """Middlebury frames (flow and stereo) ship in opencv-doc and scikit-image; the model is measured on them."""
     names = [s.name for s in SOURCES]
-    assert len(names) == len(set(names)) == 65
+    assert len(names) == len(set(names)) == 42
     held_out = re.compile(r"rubberwhale|basketball|aloe|motorcycle|grove|urban|yosemite", re.I)
     assert not [s.member for s in SOURCES if held_out.search(s.member)]
     assert all(re.fullmatch(r"[0-9a-f]{64}", s.sha256) for s in SOURCES)

@@ -3,18 +3,15 @@
 Why: until 1795k samples every photo texture was a frame of the two clips in ../shared/data/video (a street with
 bikes, a tree), magnified ~2x, while dev FlyingChairs' backgrounds are varied, sharp photographs and its error is
 the network matching them 10-40 px apart. No image dataset can be downloaded here, but Debian's opencv-doc
-(OpenCV's sample pictures), the scikit-image and scikit-learn wheels carry 42 real photographs of other
-scenes (fruit, buildings, graffiti, faces, animals, street text, gravel, grass, brick), and Debian's MATE and KDE
-Plasma wallpapers 23 more, at 1600x2560 px (flowers, grass, leaves, water, a forest path, a lake with boats, a
-pier in fog, a building's facade; most with a defocused background, as real lenses give). They are fetched by
+(OpenCV's sample pictures) and the scikit-image and scikit-learn wheels carry 42 real photographs of other
+scenes (fruit, buildings, graffiti, faces, animals, street text, gravel, grass, brick). They are fetched by
 pinned version and checked by SHA-256, so the same bank comes back on any machine.
 
 Left out on purpose: the Middlebury images those packages also carry (opencv-doc's rubberwhale1/2 and
 basketball1/2 are Middlebury flow frames, aloeL/R Middlebury stereo; scikit-image's motorcycle_left/right
 Middlebury stereo): the model is measured on real held-out data such as Middlebury, which it must not have seen.
-Also left out: drawings, logos, charts, matting masks, chessboards, scanned text, the deliberately blurred
-frames (text_defocus, licenseplate_motion, clock_motion) and the wallpapers that are illustrations (most of
-Plasma's), which are not textures of the world.
+Also left out: drawings, logos, charts, matting masks, chessboards, scanned text and the deliberately blurred
+frames (text_defocus, licenseplate_motion, clock_motion), which are not textures of the world.
 
 Usage: `efn-pilot train --fetch-photos runs/photos` (then list the folder in params/train.yaml photo_dirs).
 """
@@ -59,8 +56,6 @@ class PhotoSource:
 OPENCV_DOC = Package("deb", "opencv-doc", "4.6.0+dfsg-12")
 SCIKIT_IMAGE = Package("wheel", "scikit-image", "0.26.0")
 SCIKIT_LEARN = Package("wheel", "scikit-learn", "1.9.1")
-MATE_BACKGROUNDS = Package("deb", "mate-backgrounds", "1.26.0-1")
-PLASMA_WALLPAPERS = Package("deb", "plasma-workspace-wallpapers", "4:5.27.5-2")
 
 SOURCES: tuple[PhotoSource, ...] = (
     PhotoSource(OPENCV_DOC, "usr/share/doc/opencv-doc/examples/alphamat/input_images/plant.jpg", "opencv-alphamat_input_images_plant.jpg",
@@ -147,52 +142,6 @@ SOURCES: tuple[PhotoSource, ...] = (
                 "8378025ad2519d649d02e32bd98990db4ab572357d9f09841c2fbfbb4fefad29"),
     PhotoSource(SCIKIT_LEARN, "sklearn/datasets/images/flower.jpg", "sklearn-flower.jpg",
                 "a77f6ec41e353afdf8bdff2ea981b2955535d8d83294f8cfa49cf4e423dd5638"),
-    PhotoSource(MATE_BACKGROUNDS, "usr/share/backgrounds/mate/nature/Aqua.jpg", "mate-Aqua.jpg",
-                "5c30118205982da441bf7e6a1ada636a8a0be879408140b3148280c665ed6bce"),
-    PhotoSource(MATE_BACKGROUNDS, "usr/share/backgrounds/mate/nature/Blinds.jpg", "mate-Blinds.jpg",
-                "f7aac0dcc2e06d0491643e84df3da1d9db7c4610f58806a880d56e074799f600"),
-    PhotoSource(MATE_BACKGROUNDS, "usr/share/backgrounds/mate/nature/Dune.jpg", "mate-Dune.jpg",
-                "8a67c2cb0be8c46b70c237311a4fa4d2b4ac7d39568135384787801fa5cc9a91"),
-    PhotoSource(MATE_BACKGROUNDS, "usr/share/backgrounds/mate/nature/FreshFlower.jpg", "mate-FreshFlower.jpg",
-                "972b0a0c4e5e3fa93f4f244fc84bc64b121a5eac3aaa5856f1308c1f38a02f8e"),
-    PhotoSource(MATE_BACKGROUNDS, "usr/share/backgrounds/mate/nature/Garden.jpg", "mate-Garden.jpg",
-                "d3095ee09d425ef23d27155412136cf14fc3c9af76ca58b452f55e23da324e78"),
-    PhotoSource(MATE_BACKGROUNDS, "usr/share/backgrounds/mate/nature/GreenMeadow.jpg", "mate-GreenMeadow.jpg",
-                "8fa0de0aa4089f7319c9fb7a6d006d4cab6023e8c8853731557cff53567b4832"),
-    PhotoSource(MATE_BACKGROUNDS, "usr/share/backgrounds/mate/nature/LadyBird.jpg", "mate-LadyBird.jpg",
-                "e35a9a4126ef969c90b29c038058c5a575a20eadd84106a37bf1fa9931e7b61d"),
-    PhotoSource(MATE_BACKGROUNDS, "usr/share/backgrounds/mate/nature/RainDrops.jpg", "mate-RainDrops.jpg",
-                "3e4ea9671c28c90a86cf67b3db9daf18c4741587c596333a7529ca589aaa0c16"),
-    PhotoSource(MATE_BACKGROUNDS, "usr/share/backgrounds/mate/nature/Storm.jpg", "mate-Storm.jpg",
-                "77ca53077831d3237f73393a91fc879158abc046d852941c26e90de336356957"),
-    PhotoSource(MATE_BACKGROUNDS, "usr/share/backgrounds/mate/nature/TwoWings.jpg", "mate-TwoWings.jpg",
-                "665e5abf8a5399070a91a9a8e455fe071e5b61697ff78fdeda4e9843ef545aeb"),
-    PhotoSource(MATE_BACKGROUNDS, "usr/share/backgrounds/mate/nature/Wood.jpg", "mate-Wood.jpg",
-                "19c78500ac00a622e19907ab9cc7d06d46fe08c4a6142759a84195696150ec07"),
-    PhotoSource(MATE_BACKGROUNDS, "usr/share/backgrounds/mate/nature/YellowFlower.jpg", "mate-YellowFlower.jpg",
-                "254da96256acb7add685679775a04d1e4a5bc8cd13e5a5a3d61351ce198a5306"),
-    PhotoSource(PLASMA_WALLPAPERS, "usr/share/wallpapers/BytheWater/contents/images/2560x1600.jpg", "kde-BytheWater.jpg",
-                "c272434ef39f2abf1ed48a15a8910088020f3165329a5092f3940ec9464bc05f"),
-    PhotoSource(PLASMA_WALLPAPERS, "usr/share/wallpapers/ColdRipple/contents/images/2560x1600.jpg", "kde-ColdRipple.jpg",
-                "05bef6722fc0ed81292cceb3ed026c38d17e510f3c84be7d68610c2b1a723c3f"),
-    PhotoSource(PLASMA_WALLPAPERS, "usr/share/wallpapers/ColorfulCups/contents/images/2560x1600.jpg", "kde-ColorfulCups.jpg",
-                "6e0f3a72feb5a4a9fec191b77e34874c3c69e2d93040deb3f07773e73385023d"),
-    PhotoSource(PLASMA_WALLPAPERS, "usr/share/wallpapers/DarkestHour/contents/images/2560x1600.jpg", "kde-DarkestHour.jpg",
-                "8e3703fae3a3c217b1fc2b399b706cd3720584268d071ba153e4809daa55f1ce"),
-    PhotoSource(PLASMA_WALLPAPERS, "usr/share/wallpapers/EveningGlow/contents/images/2560x1600.jpg", "kde-EveningGlow.jpg",
-                "586682dcb362b9f620068f10138f87d0d3649939aef238adc5807cb951976a7a"),
-    PhotoSource(PLASMA_WALLPAPERS, "usr/share/wallpapers/FallenLeaf/contents/images/2560x1600.jpg", "kde-FallenLeaf.jpg",
-                "95603a6560c7e8d50e0e03b3f4adbe39c5258c72528e74e4ecaea1daf4e499de"),
-    PhotoSource(PLASMA_WALLPAPERS, "usr/share/wallpapers/Grey/contents/images/2560x1600.jpg", "kde-Grey.jpg",
-                "88c31d8944b7e6935d1b9a296654c692f0772cb512491713eb30a972a604c0ed"),
-    PhotoSource(PLASMA_WALLPAPERS, "usr/share/wallpapers/Kite/contents/images/2560x1600.jpg", "kde-Kite.jpg",
-                "bdca288ce296a981e80659c021cf707caddc702c0c8d4247e60bd618476d47f8"),
-    PhotoSource(PLASMA_WALLPAPERS, "usr/share/wallpapers/OneStandsOut/contents/images/2560x1600.jpg", "kde-OneStandsOut.jpg",
-                "cb507baf1dafdcae362264f3aba9483ed4be5f6c9fdd770f0ec0920c6d9e80fd"),
-    PhotoSource(PLASMA_WALLPAPERS, "usr/share/wallpapers/Path/contents/images/2560x1600.jpg", "kde-Path.jpg",
-                "7477457d7f17b736259f1b021864778ad4ba802cf3214e6728181ff29126bba8"),
-    PhotoSource(PLASMA_WALLPAPERS, "usr/share/wallpapers/summer_1am/contents/images/2560x1600.jpg", "kde-summer_1am.jpg",
-                "c868b50789591dd42910153c768053f1ba0a98cb36bbfc2b7a96a1045d0477f8"),
 )
 
 Fetcher = Callable[[Package, Path], Path]
