@@ -87,6 +87,12 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (1_698_000, "192x256 crops again: at 256x320 training ran 3x slower and the 2x2 chunk error had not moved in 38k "
                 "samples"),
     (1_708_000, "lr 3e-6 (1e-5 since 1576k): a lower-rate anneal of a plateau"),
+    (1_795_000, "lr 1e-5 again; 42 real photographs of other scenes beside the two clips' frames as generator "
+                "textures (photo bank: opencv-doc, scikit-image, scikit-learn), because every photo texture had been a "
+                "frame of two clips"),
+    (1_840_000, "23 more photographs in the photo bank (MATE and KDE Plasma wallpapers, mostly defocused "
+                "backgrounds), 65 in all"),
+    (1_862_000, "the photo bank's 42 photographs again: with the wallpapers dev FlyingChairs had risen ~0.05 px"),
 )
 
 
