@@ -12,7 +12,7 @@ input:
   channels: '[frame1 B,G,R, frame2 B,G,R] raw 0-255 (OpenCV BGR order, no normalisation)'
   prefilter: 'Gaussian sigma 1 px on all six channels, edge-replicated borders, inside both graphs (fixed separable
     depthwise conv before the first conv, also in training; feed unfiltered frames): training frames are smoother
-    than real cameras'' and the network shrank sharp real-image flow'
+    than the dev benchmark''s (flow-dev) and the network shrank the flow of sharper frames'
 output:
   onnx: flow_unc float32 (B,4,H,W) = [flow x px, flow y px, S_x, S_y] from frame1 to frame2
   tflite: 'int8 (4,176,240,4) NHWC, dequantise with the output tensor''s scale/zero point; plus int8 (4,44,60,4):
@@ -145,7 +145,7 @@ training:
   - 'from 930k samples: the fixed input low-pass (network.Prefilter, sigma 1 px) in front of the network in training
     too: the weights before it were trained on unfiltered frames'
   - 'from 960k samples: half of all training pairs sharpened: both frames through the same random unsharp mask (sigma
-    0.7-1.5 px, amount 0.5-2.5; sharpen_fraction 0.5): the training frames were smoother than real cameras'' (Laplacian/gradient
+    0.7-1.5 px, amount 0.5-2.5; sharpen_fraction 0.5): the training frames were smoother than the dev benchmark''s (Laplacian/gradient
     0.12-0.19 against 0.23-0.26 on flow-dev)'
   - 'from 986k samples: a quarter of the generated foreground objects textureless (one colour, some near black or
     white, some faintly shaded; object_flat_fraction 0.25): the worst dev FlyingChairs pairs erred inside black

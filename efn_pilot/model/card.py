@@ -58,8 +58,8 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (930_000, "the fixed input low-pass (network.Prefilter, sigma 1 px) in front of the network in training too: "
               "the weights before it were trained on unfiltered frames"),
     (960_000, "half of all training pairs sharpened: both frames through the same random unsharp mask (sigma "
-              "0.7-1.5 px, amount 0.5-2.5; sharpen_fraction 0.5): the training frames were smoother than real "
-              "cameras' (Laplacian/gradient 0.12-0.19 against 0.23-0.26 on flow-dev)"),
+              "0.7-1.5 px, amount 0.5-2.5; sharpen_fraction 0.5): the training frames were smoother than the "
+              "dev benchmark's (Laplacian/gradient 0.12-0.19 against 0.23-0.26 on flow-dev)"),
     (986_000, "a quarter of the generated foreground objects textureless (one colour, some near black or white, "
               "some faintly shaded; object_flat_fraction 0.25): the worst dev FlyingChairs pairs erred inside "
               "black chairs, a black object and a pale sky"),
@@ -150,7 +150,7 @@ def _prefilter_text(sigma_px: float) -> str:
         return "none: the first conv sees the raw frames"
     return (f"Gaussian sigma {sigma_px:g} px on all six channels, edge-replicated borders, inside both graphs "
             "(fixed separable depthwise conv before the first conv, also in training; feed unfiltered frames): training "
-            "frames are smoother than real cameras' and the network shrank sharp real-image flow")
+            "frames are smoother than the dev benchmark's (flow-dev) and the network shrank the flow of sharper frames")
 
 
 def _enc1_rounding_text(trained_rounded: bool) -> str:

@@ -99,9 +99,9 @@ class Prefilter(nn.Module):
     """Fixed Gaussian low-pass of the 6 input channels (separable depthwise conv, edge-replicated borders, not
     trained; the ONNX int8 export keeps it fp32: quantize.PREFILTER_PREFIX).
 
-    Why: the training frames (magnified photo crops, compressed video, rendered scenes) are all smoother than a
-    real camera's: the Laplacian/gradient ratio is 0.12-0.18 there against 0.23-0.26 on flow-dev's FlyingChairs,
-    Middlebury and Yosemite frames, and the network shrinks real-image flow by sharpness: on Yosemite's slow
+    Why: the training frames (magnified photo crops, compressed video, rendered scenes) are all smoother than
+    the dev benchmark's: the Laplacian/gradient ratio is 0.12-0.18 there against 0.23-0.26 on flow-dev's FlyingChairs,
+    Middlebury and Yosemite frames, and the network shrinks the flow of sharper frames: on Yosemite's slow
     pixels it returned 0.49 of the motion, 0.90 once both frames were blurred with sigma 1.5 px and 0.29 once
     sharpened (results/train/prefilter_probe.py, 922k samples). A fixed low-pass in front makes every input as
     smooth as the training frames, whatever the camera's optics and sharpening; measured on the same weights

@@ -111,7 +111,7 @@ def calibration_frames(n: int, seed: int, hw: tuple[int, int] = (176, 240),
     """n (1,6,H,W) float32 0-255 calibration inputs: 3/4 generator pairs, 1/4 video pairs (if present).
 
     Every sharpen_every-th pair (0 = none) goes through a random unsharp mask (sharpen.py, seeded), as in
-    training: generated and video frames are smoother than real cameras' (Laplacian/gradient 0.12-0.19 vs
+    training: generated and video frames are smoother than the dev benchmark's (Laplacian/gradient 0.12-0.19 vs
     0.23-0.26 on flow-dev), and the activation ranges must cover crisp frames too. Measured on dev (int8 2x2,
     FlyingChairs / Middlebury / Yosemite px, session 16): step 117000 3.610 / 1.878 / 0.913 -> 3.625 / 1.863 /
     0.866 (fp32 3.624 / 1.742 / 0.883); step 121500, trained on sharpened pairs, 3.660 / 1.923 / 0.979 ->

@@ -1,8 +1,8 @@
-"""Random unsharp masking of training pairs, so the network sees frames as crisp as real cameras'.
+"""Random unsharp masking of training pairs, so the network sees frames as crisp as the dev benchmark's (and many cameras').
 
-Why: the training sources are smoother than real frames. Sharpness (mean |Laplacian| / mean |gradient|) is
+Why: the training sources are smoother than the dev benchmark's frames (all renders or lab scenes, none a drone camera). Sharpness (mean |Laplacian| / mean |gradient|) is
 0.12 on the video pairs, 0.15-0.19 on generated pairs and 0.18 on the parallax renders, against 0.23-0.26 on
-flow-dev's FlyingChairs, Middlebury and Yosemite. On real frames the network returned a smaller share of the
+flow-dev's FlyingChairs, Middlebury and Yosemite. On those frames the network returned a smaller share of the
 true motion the sharper they were (results/train/prefilter-probe-922912.json). The fixed input low-pass
 (network.Prefilter) narrows that gap but training kept adapting to its smoothed inputs (dev FlyingChairs
 3.31 -> 3.38 in 24k samples after it came in). Sharpening both frames of a pair with the same random kernel
