@@ -228,10 +228,26 @@ def _datasets_from_args(data: Path, pairs: Optional[Path]) -> list[FlowDataset]:
     return detect_datasets(data)
 
 
+def fetch_heldout_command(out_dir: Path) -> int:
+    """`--fetch-heldout DIR`: build the held-out stereo set; a one-line error and exit 1 when a fetch fails."""
+    from .model.heldout_stereo import build_heldout_set
+    from .model.photo_bank import PhotoBankError
+    try:
+        csv_path = build_heldout_set(out_dir)
+    except (PhotoBankError, OSError) as exc:
+        print(f"error: --fetch-heldout {out_dir}: {exc}", file=sys.stderr)
+        return 1
+    print(f"next: efn-pilot eval --data {csv_path.parent} --report REPORT.json")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="efn-pilot eval", description=__doc__.splitlines()[0])
-    ap.add_argument("--data", type=Path, required=True,
+    ap.add_argument("--data", type=Path, default=None,
                     help="a pairs.csv folder, a FlyingChairs2/FlyingThings3D/Sintel/KITTI root, or a folder of them")
+    ap.add_argument("--fetch-heldout", type=Path, default=None, metavar="DIR",
+                    help="fetch the held-out real stereo pairs (Middlebury stereo from pinned packages, read as flow; "
+                         "efn_pilot/model/heldout_stereo.py) into DIR and exit; then run with --data DIR")
     ap.add_argument("--pairs", type=Path, default=None, help="pairs csv (relative to --data if not found)")
     ap.add_argument("--report", type=Path, default=None, help="write the JSON report here")
     ap.add_argument("--models-dir", type=Path, default=None,
@@ -241,6 +257,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--max-pairs", type=int, default=None, help="at most this many pairs per dataset")
     ap.add_argument("--threads", type=int, default=2, help="inference threads per backend (>= 1)")
     a = ap.parse_args(argv)
+    if a.fetch_heldout is not None:
+        return fetch_heldout_command(a.fetch_heldout)
+    if a.data is None:
+        raise ConfigError("--data DIR is required (or --fetch-heldout DIR to build the held-out stereo set)")
     if a.max_pairs is not None and a.max_pairs < 1:
         raise ConfigError(f"--max-pairs {a.max_pairs}: must be >= 1")
     if a.threads < 1:  # ONNX and TFLite quietly ran 0 or -3 as 1 thread: the FPS would be of another setting

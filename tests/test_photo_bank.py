@@ -2,9 +2,7 @@
 from __future__ import annotations
 
 import hashlib
-import io
 import re
-import tarfile
 import zipfile
 from pathlib import Path
 
@@ -17,6 +15,7 @@ from efn_pilot.model.photo_bank import (SOURCES, Package, PhotoBankError, PhotoS
                                         download_package, fetch_photo_bank)
 from efn_pilot.model.textures import load_photos
 from efn_pilot.model.train import main as train_main
+from fake_packages import ar_archive, tar_xz
 
 DEB = Package("deb", "fake-doc", "1.0-1")
 WHEEL = Package("wheel", "fake-wheel", "2.0")
@@ -29,31 +28,12 @@ def _png(seed: int) -> bytes:
     return buf.tobytes()
 
 
-def _ar(members: dict[str, bytes]) -> bytes:
-    out = bytearray(b"!<arch>\n")
-    for name, data in members.items():
-        header = f"{name + '/':<16}{0:<12}{0:<6}{0:<6}{'100644':<8}{len(data):<10}`\n".encode()
-        assert len(header) == 60
-        out += header + data + (b"\n" if len(data) % 2 else b"")
-    return bytes(out)
-
-
-def _tar_xz(files: dict[str, bytes]) -> bytes:
-    buf = io.BytesIO()
-    with tarfile.open(fileobj=buf, mode="w:xz") as tar:
-        for name, data in files.items():
-            info = tarfile.TarInfo("./" + name)
-            info.size = len(data)
-            tar.addfile(info, io.BytesIO(data))
-    return buf.getvalue()
-
-
 def _fake_packages(tmp: Path) -> tuple[dict[str, Path], tuple[PhotoSource, ...], dict[str, bytes]]:
     """A .deb with two photos (one odd-sized, to exercise ar padding) and a wheel with one; their sources."""
     a, b, c = _png(1), _png(2) + b"x", _png(3)
     deb = tmp / "fake-doc_1.0-1_all.deb"
-    deb.write_bytes(_ar({"debian-binary": b"2.0\n", "control.tar.xz": _tar_xz({"control": b"Package: fake\n"}),
-                         "data.tar.xz": _tar_xz({"usr/share/doc/a.png": a, "usr/share/doc/sub/b.png": b})}))
+    deb.write_bytes(ar_archive({"debian-binary": b"2.0\n", "control.tar.xz": tar_xz({"control": b"Package: fake\n"}),
+                         "data.tar.xz": tar_xz({"usr/share/doc/a.png": a, "usr/share/doc/sub/b.png": b})}))
     whl = tmp / "fake_wheel-2.0-py3-none-any.whl"
     with zipfile.ZipFile(whl, "w") as z:
         z.writestr("pkg/data/c.png", c)
@@ -107,7 +87,7 @@ def test_not_a_deb_is_an_error(tmp_path: Path) -> None:
     with pytest.raises(PhotoBankError, match="not an ar archive"):
         deb_files(junk, {"x"})
     no_data = tmp_path / "nodata.deb"
-    no_data.write_bytes(_ar({"debian-binary": b"2.0\n"}))
+    no_data.write_bytes(ar_archive({"debian-binary": b"2.0\n"}))
     with pytest.raises(PhotoBankError, match="no data.tar"):
         deb_files(no_data, {"x"})
 
