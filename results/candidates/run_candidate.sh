@@ -1,6 +1,6 @@
 #!/bin/bash
 # Measure a candidate checkpoint the way a shipped model is measured, in one go:
-#   export (ONNX fp32/int8, TFLite, card) -> efn-pilot eval on flow-dev -> closed-loop sims on the shipped
+#   export (ONNX fp32/int8, TFLite, card) -> efn-pilot eval on flow-dev and the held-out stereo pairs -> closed-loop sims on the shipped
 #   model's seeds (static/dodge 1-50, gap 101-150) -> open-loop gap A/B against the shipped model (seeds 1-8).
 # Usage: bash results/candidates/run_candidate.sh CHECKPOINT OUT_DIR      (from the repository root)
 # A running trainer is paused (SIGSTOP) for the whole run so that export/eval timings are not disturbed and
@@ -15,6 +15,9 @@ stamp() { echo "$(date +%T) $*" >> "$D/times.txt"; }
 stamp start
 efn-pilot export --checkpoint "$D/checkpoint.pt" --out-dir "$D" --calib-frames 64 --report "$D/export.json" > "$D/export.log" 2>&1 || { echo "export failed: $D/export.log"; exit 1; }
 efn-pilot eval --data ../shared/data/flow-dev --models-dir "$D" --report "$D/flow-dev.json" > "$D/eval.log" 2>&1
+# held-out real camera pairs (Middlebury stereo as flow; built once with `efn-pilot eval --fetch-heldout runs/heldout`)
+[ -f runs/heldout/pairs.csv ] || efn-pilot eval --fetch-heldout runs/heldout > "$D/heldout-fetch.log" 2>&1
+efn-pilot eval --data runs/heldout --models-dir "$D" --report "$D/heldout-stereo.json" > "$D/heldout.log" 2>&1
 stamp eval
 M="--set perception.model_path=$D/edgeflownet-int8.onnx --set perception.threads=1"
 C="--backend tflite --width 240 --height 176"
