@@ -17,7 +17,7 @@ from efn_pilot.model.card import TRAINING_HISTORY, training_history  # noqa: E40
 from efn_pilot.model.network import EdgeFlowNet, NetworkSpec  # noqa: E402
 from efn_pilot.model.quantize import quantize_best  # noqa: E402
 from efn_pilot.model.train import save_checkpoint  # noqa: E402
-from efn_pilot.types import ModelError  # noqa: E402
+from efn_pilot.types import ConfigError, ModelError  # noqa: E402
 
 
 def small_net(seed: int = 0) -> EdgeFlowNet:
@@ -450,3 +450,18 @@ def test_an_unwritable_report_or_out_dir_is_refused_before_the_export(tmp_path: 
                      "--calib-frames", "8", "--no-tflite"]) == cli.EXIT_USAGE
     err = capsys.readouterr().err.strip()
     assert err.startswith("error: --out-dir ") and "cannot create the folder" in err and "\n" not in err
+
+
+def test_several_eval_reports_merge_into_the_card_and_a_repeated_dataset_is_refused(tmp_path: Path) -> None:
+    """--eval-report twice (flow-dev and the held-out stereo pairs): both datasets and both commands in the card's
+    eval section; the same dataset in two reports would hide one of them, so it is an error naming both files."""
+    a, b, c = tmp_path / "a.json", tmp_path / "b.json", tmp_path / "c.json"
+    a.write_text(json.dumps({"command": "efn-pilot eval --data A", "datasets": {"A": {"pairs": 2, "epe": {"x": 1.0}}}}))
+    b.write_text(json.dumps({"command": "efn-pilot eval --data B", "datasets": {"B": {"pairs": 3, "epe": {"x": 2.0}}}}))
+    c.write_text(json.dumps({"command": "efn-pilot eval --data C", "datasets": {"A": {"pairs": 1, "epe": {"x": 9.0}}}}))
+    merged = export.read_eval_reports([a, b])
+    assert merged["command"] == ["efn-pilot eval --data A", "efn-pilot eval --data B"]
+    assert merged["datasets"]["A"]["epe"] == {"x": 1.0} and merged["datasets"]["B"]["pairs"] == 3
+    assert export.read_eval_reports([a]) == export.read_eval_report(a)
+    with pytest.raises(ConfigError, match=r"dataset 'A' is also in .*a\.json"):
+        export.read_eval_reports([a, c])

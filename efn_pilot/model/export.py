@@ -231,8 +231,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-tflite", action="store_true", help="skip the TFLite conversion (needs tensorflow-cpu)")
     ap.add_argument("--seed", type=int, default=7)
     ap.add_argument("--report", type=Path, default=None, help="write the export report JSON here")
-    ap.add_argument("--eval-report", type=Path, default=None,
-                    help="an `efn-pilot eval --report` JSON whose per-dataset EPE/FPS go into the model card")
+    ap.add_argument("--eval-report", type=Path, action="append", default=None,
+                    help="an `efn-pilot eval --report` JSON whose per-dataset EPE/FPS go into the model card; "
+                         "repeat it for several (e.g. flow-dev and the held-out stereo pairs)")
     ap.add_argument("--no-equalise", action="store_true",
                     help="skip the enc1 -> enc2 activation equalisation (model/equalize.py): the files of exports "
                          "before it")
@@ -242,7 +243,7 @@ def main(argv: list[str] | None = None) -> int:
                          "fp32 ONNX is the reference): updates the card's and the --report JSON's tflite entry")
     a = ap.parse_args(argv)
     _check_arguments(a)
-    eval_measured = read_eval_report(a.eval_report) if a.eval_report is not None else None
+    eval_measured = read_eval_reports(a.eval_report) if a.eval_report else None
     torch.set_num_threads(2)
     if a.tflite_only:
         return _tflite_only(a, argv if argv is not None else sys.argv[1:], eval_measured)
@@ -306,6 +307,23 @@ def read_eval_report(path: Path) -> dict:
                           "per-dataset results)")
     return {"command": ev.get("command"), "datasets": {
         name: {k: d[k] for k in EVAL_KEYS if k in d} for name, d in datasets.items()}}
+
+
+def read_eval_reports(paths: list[Path]) -> dict:
+    """Several eval reports -> one card eval section: their datasets together, "command" a list of their commands
+    (a string for one report, as before). A dataset name in two reports is a ConfigError naming both files."""
+    parts = [(p, read_eval_report(p)) for p in paths]
+    if len(parts) == 1:
+        return parts[0][1]
+    merged: dict = {"command": [m["command"] for _, m in parts], "datasets": {}}
+    origin: dict[str, Path] = {}
+    for path, m in parts:
+        for name, d in m["datasets"].items():
+            if name in origin:
+                raise ConfigError(f"--eval-report {path}: dataset {name!r} is also in {origin[name]}")
+            origin[name] = path
+            merged["datasets"][name] = d
+    return merged
 
 
 def _tflite_only(a: argparse.Namespace, argv: list[str], eval_measured: dict | None) -> int:
