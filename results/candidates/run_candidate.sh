@@ -3,6 +3,7 @@
 #   export (ONNX fp32/int8, TFLite, card) -> efn-pilot eval on flow-dev and the held-out stereo pairs -> closed-loop sims on the shipped
 #   model's seeds (static/dodge 1-50, gap 101-150) -> open-loop gap A/B against the shipped model (seeds 1-8).
 # Usage: bash results/candidates/run_candidate.sh CHECKPOINT OUT_DIR      (from the repository root)
+# SKIP_SHADOW=1 leaves out the open-loop gap A/B (not part of the ship rule; saves ~5 min).
 # A running trainer is paused (SIGSTOP) for the whole run so that export/eval timings are not disturbed and
 # the sims get both cores; it is resumed on exit, also on error or Ctrl-C. About 35 minutes on 2 cores.
 set -u
@@ -28,7 +29,7 @@ efn-pilot sim --scenario gap --trials 25 --seed 101 $C $M --report "$D/gap-101.j
 efn-pilot sim --scenario gap --trials 25 --seed 126 $C $M --report "$D/gap-126.json" > "$D/gap126.log" 2>&1 &
 wait
 stamp sims
-python results/sim/gap_shadow.py "$D/edgeflownet-int8.onnx" "$D/gap-shadow-1-8.json" --scenario gap --trials 8 --seed 1 $C \
+[ -n "${SKIP_SHADOW:-}" ] || python results/sim/gap_shadow.py "$D/edgeflownet-int8.onnx" "$D/gap-shadow-1-8.json" --scenario gap --trials 8 --seed 1 $C \
     --set perception.threads=1 > "$D/shadow.log" 2>&1
 stamp done
 python - "$D" <<'P'
