@@ -77,8 +77,7 @@ def read_disparity(path: Path) -> np.ndarray:
         with np.load(path) as z:
             if not z.files:
                 raise PhotoBankError(f"{path}: empty .npz, expected a disparity array")
-            d = np.asarray(z[z.files[0]], np.float32)
-        d = d.copy()
+            d = np.array(z[z.files[0]], np.float32)  # a fresh array: writable, the npz is closed after
         d[~np.isfinite(d)] = np.nan
     else:
         raw = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
