@@ -48,9 +48,9 @@ quantisation:
     layers: enc1 -> enc2
     alpha: 1.0
     scale_min: 1.0
-    scale_max: 7.630475044250488
+    scale_max: 7.55586576461792
     channels: 32
-    fp32_max_abs_change_px: 12.75626277923584
+    fp32_max_abs_change_px: 10.791699409484863
     why: 'before both int8 exports, enc1''s output channels are scaled to a common range on the calibration frames
       and enc2''s input channels inversely (the same fp32 function, ReLU is positively homogeneous): int8 then keeps
       the small channels'' resolution (efn_pilot/model/equalize.py)'
@@ -107,8 +107,8 @@ network_deviations:
 training:
   command: efn-pilot train --config params/train.yaml
   checkpoint: models/shipped-fp16.pt
-  step: 177500
-  samples: 1420000
+  step: 240500
+  samples: 1924000
   params: 3765816
   width: 32
   data:
@@ -145,8 +145,8 @@ training:
   - 'from 930k samples: the fixed input low-pass (network.Prefilter, sigma 1 px) in front of the network in training
     too: the weights before it were trained on unfiltered frames'
   - 'from 960k samples: half of all training pairs sharpened: both frames through the same random unsharp mask (sigma
-    0.7-1.5 px, amount 0.5-2.5; sharpen_fraction 0.5): the training frames were smoother than the dev benchmark''s (Laplacian/gradient
-    0.12-0.19 against 0.23-0.26 on flow-dev)'
+    0.7-1.5 px, amount 0.5-2.5; sharpen_fraction 0.5): the training frames were smoother than the dev benchmark''s
+    (Laplacian/gradient 0.12-0.19 against 0.23-0.26 on flow-dev)'
   - 'from 986k samples: a quarter of the generated foreground objects textureless (one colour, some near black or
     white, some faintly shaded; object_flat_fraction 0.25): the worst dev FlyingChairs pairs erred inside black
     chairs, a black object and a pale sky'
@@ -160,23 +160,44 @@ training:
     0.2): in the dodge sim the network kept about a quarter of a thrown box''s motion'
   - 'from 1298k samples: small objects off again (small_object_fraction 0): in 13k steps they had not moved the
     thrown object''s motion kept (0.40 on 203 sim pairs) and dev FlyingChairs had risen 0.06 px'
+  - 'from 1424k samples: video pairs moved further (video_motion_max_px 40, video_motion_fraction 0.7): a pure translation
+    of sharp real frames had 2.2 px EPE at 25 px and 10 px at 40 px, and dev FlyingChairs moves whole backgrounds
+    24-27 px'
+  - 'from 1474k samples: video pairs as before 1424k again (16 px, half of them): in 50k samples the translation
+    error had not moved and dev Middlebury had risen 0.1-0.15 px'
+  - 'from 1528k samples: learning rate 3e-5 (a warm restart; 1e-5 since 809k), because dev FlyingChairs had sat
+    at 3.20-3.29 px for ~350k samples'
+  - 'from 1576k samples: learning rate 1e-5 again, to anneal after the restart'
+  - 'from 1659k samples: 256x320 crops again (192x256 since 686k), parallax and video caches re-rendered at that
+    size: the 2x2 chunk error is mostly backgrounds moving 20-40 px, and a larger crop keeps more of such a background
+    in view'
+  - 'from 1698k samples: 192x256 crops again: at 256x320 training ran 3x slower and the 2x2 chunk error had not
+    moved in 38k samples'
+  - 'from 1708k samples: lr 3e-6 (1e-5 since 1576k): a lower-rate anneal of a plateau'
+  - 'from 1795k samples: lr 1e-5 again; 42 real photographs of other scenes beside the two clips'' frames as generator
+    textures (photo bank: opencv-doc, scikit-image, scikit-learn), because every photo texture had been a frame
+    of two clips'
+  - 'from 1840k samples: 23 more photographs in the photo bank (MATE and KDE Plasma wallpapers, mostly defocused
+    backgrounds), 65 in all'
+  - 'from 1862k samples: the photo bank''s 42 photographs again: with the wallpapers dev FlyingChairs had risen
+    ~0.05 px'
   weight_average_of:
-  - step: 173000
-    samples: 1384000
-  - step: 173500
-    samples: 1388000
-  - step: 174000
-    samples: 1392000
-  - step: 174250
-    samples: 1394000
-  - step: 177500
-    samples: 1420000
+  - step: 238500
+    samples: 1908000
+  - step: 239000
+    samples: 1912000
+  - step: 239500
+    samples: 1916000
+  - step: 240000
+    samples: 1920000
+  - step: 240500
+    samples: 1924000
 export:
   command: efn-pilot export --checkpoint models/shipped-fp16.pt --out-dir models
 measured:
   export_command: efn-pilot export --checkpoint models/shipped-fp16.pt --out-dir models --calib-frames 64 --report
-    results/eval/export.json
-  fp32_onnx_vs_torch_max_abs_px: 2.863593578338623
+    results/eval/export.json --eval-report results/eval/flow-dev.json --eval-report results/eval/heldout-stereo.json
+  fp32_onnx_vs_torch_max_abs_px: 2.4991469383239746
   int8:
     method: percentile
     activations: uint8
@@ -191,37 +212,37 @@ measured:
     tie_break: video_int8_vs_fp32_px
     scores:
       minmax:
-        epe_fp32: 2.7038886696100235
-        epe_int8: 2.701954387128353
-        int8_vs_fp32_px: 0.17560450825840235
-        video_int8_vs_fp32_px: 0.18420801260931927
-        parallax_epe_fp32: 0.7773016051699718
-        parallax_epe_int8: 0.7906000117460886
-        worst_ratio: 1.0171084254653107
+        epe_fp32: 2.7293498627841473
+        epe_int8: 2.7302213720977306
+        int8_vs_fp32_px: 0.16831569839268923
+        video_int8_vs_fp32_px: 0.16073102758012034
+        parallax_epe_fp32: 0.752862244223555
+        parallax_epe_int8: 0.7582178140679995
+        worst_ratio: 1.0071136119330408
       percentile:
-        epe_fp32: 2.7038886696100235
-        epe_int8: 2.706475432962179
-        int8_vs_fp32_px: 0.1280818530358374
-        video_int8_vs_fp32_px: 0.14505513926798647
-        parallax_epe_fp32: 0.7773016051699718
-        parallax_epe_int8: 0.7849075378229221
-        worst_ratio: 1.0097850468883145
+        epe_fp32: 2.7293498627841473
+        epe_int8: 2.728226885199547
+        int8_vs_fp32_px: 0.12768211029469967
+        video_int8_vs_fp32_px: 0.13447716205634855
+        parallax_epe_fp32: 0.752862244223555
+        parallax_epe_int8: 0.761882151166598
+        worst_ratio: 1.0119808198807279
       percentile-99.99:
-        epe_fp32: 2.7038886696100235
-        epe_int8: 2.6995560713112354
-        int8_vs_fp32_px: 0.16162053309381008
-        video_int8_vs_fp32_px: 0.13078958168625832
-        parallax_epe_fp32: 0.7773016051699718
-        parallax_epe_int8: 0.8269661106169224
-        worst_ratio: 1.063893481136052
+        epe_fp32: 2.7293498627841473
+        epe_int8: 2.723420847207308
+        int8_vs_fp32_px: 0.18297324143350124
+        video_int8_vs_fp32_px: 0.13004034080288626
+        parallax_epe_fp32: 0.752862244223555
+        parallax_epe_int8: 0.8011930299301943
+        worst_ratio: 1.0641960545603983
       entropy:
-        epe_fp32: 2.7038886696100235
-        epe_int8: 2.701954387128353
-        int8_vs_fp32_px: 0.17560450825840235
-        video_int8_vs_fp32_px: 0.18420801260931927
-        parallax_epe_fp32: 0.7773016051699718
-        parallax_epe_int8: 0.7906000117460886
-        worst_ratio: 1.0171084254653107
+        epe_fp32: 2.7293498627841473
+        epe_int8: 2.7302213720977306
+        int8_vs_fp32_px: 0.16831569839268923
+        video_int8_vs_fp32_px: 0.16073102758012034
+        parallax_epe_fp32: 0.752862244223555
+        parallax_epe_int8: 0.7582178140679995
+        worst_ratio: 1.0071136119330408
     size_bytes: 3854687
   prefilter_sigma_px: 1.0
   enc1_int8_weights: true
@@ -229,204 +250,256 @@ measured:
     layers: enc1 -> enc2
     alpha: 1.0
     scale_min: 1.0
-    scale_max: 7.630475044250488
+    scale_max: 7.55586576461792
     channels: 32
-    fp32_max_abs_change_px: 12.75626277923584
+    fp32_max_abs_change_px: 10.791699409484863
   tflite:
     shape_in:
     - 4
     - 176
     - 240
     - 6
-    keras_vs_onnx_max_abs_px: 4.9591064453125e-05
+    keras_vs_onnx_max_abs_px: 3.0517578125e-05
     calibration: percentile-99.9999
     calibration_scores:
       percentile-99.9999:
-        epe_fp32: 2.7038886696100235
-        epe_int8: 2.7329964339733124
-        int8_vs_fp32_px: 0.27077725529670715
-        parallax_epe_fp32: 0.7773016051699718
-        parallax_epe_int8: 0.838736946384112
-        video_int8_vs_fp32_px: 0.26438573002815247
-        worst_ratio: 1.0790366838374226
+        epe_fp32: 2.7293498627841473
+        epe_int8: 2.7737295106053352
+        int8_vs_fp32_px: 0.2613629996776581
+        parallax_epe_fp32: 0.752862244223555
+        parallax_epe_int8: 0.8242433021465937
+        video_int8_vs_fp32_px: 0.2585297226905823
+        worst_ratio: 1.0948129069703258
       minmax:
-        epe_fp32: 2.7038886696100235
-        epe_int8: 2.7396378703415394
-        int8_vs_fp32_px: 0.28876131772994995
-        parallax_epe_fp32: 0.7773016051699718
-        parallax_epe_int8: 0.8470947438230118
-        video_int8_vs_fp32_px: 0.301322340965271
-        worst_ratio: 1.0897890062092157
+        epe_fp32: 2.7293498627841473
+        epe_int8: 2.7763621881604195
+        int8_vs_fp32_px: 0.313119113445282
+        parallax_epe_fp32: 0.752862244223555
+        parallax_epe_int8: 0.8219262628505627
+        video_int8_vs_fp32_px: 0.284910649061203
+        worst_ratio: 1.0917352665204179
     selection: smallest worst_ratio (int8/fp32 EPE, generator and parallax pairs), ties within 0.01 by video_int8_vs_fp32_px
-    epe_int8: 2.9889581203460693
+    epe_int8: 3.047029495239258
     pool_factor: 4
-    pooled_vs_host_pool_max_abs_px: 0.18655967712402344
-    epe_fp32: 2.9796206951141357
-    int8_vs_fp32_px: 0.2909170985221863
-    flow_clip_px: 46.26544737815857
+    pooled_vs_host_pool_max_abs_px: 0.19279861450195312
+    epe_fp32: 3.008449077606201
+    int8_vs_fp32_px: 0.26721981167793274
+    flow_clip_px: 46.27040505409241
     size_bytes: 3855096
-    command: efn-pilot export --checkpoint models/shipped-fp16.pt --out-dir models --calib-frames 64 --tflite-only
-      --report results/eval/export.json --eval-report results/eval/flow-dev.json
-    step: 177500
   eval:
-    command: efn-pilot eval --data ../shared/data/flow-dev --models-dir models --report results/eval/flow-dev.json
+    command:
+    - efn-pilot eval --data ../shared/data/flow-dev --models-dir runs/s26/cand --report runs/s26/cand/flow-dev.json
+    - efn-pilot eval --data runs/heldout --models-dir runs/s26/cand --report runs/s26/cand/heldout-stereo.json
     datasets:
       FlyingChairs:
         pairs: 9
         epe:
-          fp32-full: 3.2248019774754844
-          fp32-2x2+0: 3.541349516974555
-          fp32-2x2+16: 3.457366850641039
-          fp32-2x2+32: 3.3548104763031006
-          fp32-2x2+64: 3.2312751611073813
-          int8-full: 3.2631156577004328
-          int8-2x2+0: 3.5728969838884144
-          int8-2x2+16: 3.483055339919196
-          int8-2x2+32: 3.394474400414361
-          int8-2x2+64: 3.269576655493842
-          int8-2x2@480x352: 3.6394600205951266
-          tflite-2x2@480x352: 3.6644120348824396
+          fp32-full: 3.266449146800571
+          fp32-2x2+0: 3.634678363800049
+          fp32-2x2+16: 3.4786890612708197
+          fp32-2x2+32: 3.4064570400449963
+          fp32-2x2+64: 3.2779200077056885
+          int8-full: 3.2784030437469482
+          int8-2x2+0: 3.655572493871053
+          int8-2x2+16: 3.4919850826263428
+          int8-2x2+32: 3.4172965023252697
+          int8-2x2+64: 3.2894443008634777
+          int8-2x2@480x352: 3.696330534087287
+          tflite-2x2@480x352: 3.7040470838546753
           dis-fast: 4.069361527760823
           dis-medium: 3.6987739933861628
         fps:
-          fp32-full: 5.991375961520025
-          fp32-2x2+0: 6.502252802241074
-          fp32-2x2+16: 5.487526744074931
-          fp32-2x2+32: 5.290986873618443
-          fp32-2x2+64: 4.091198519056091
-          int8-full: 7.37514595132338
-          int8-2x2+0: 8.237742266949127
-          int8-2x2+16: 6.533257395734398
-          int8-2x2+32: 4.979072119006842
-          int8-2x2+64: 4.398178731772394
-          int8-2x2@480x352: 6.768298321228926
-          tflite-2x2@480x352: 20.553824256108737
-          dis-fast: 72.32964786519425
-          dis-medium: 34.311717078401614
+          fp32-full: 7.486530533716308
+          fp32-2x2+0: 7.434126404172034
+          fp32-2x2+16: 6.542848184038206
+          fp32-2x2+32: 6.028763936095952
+          fp32-2x2+64: 4.457897368248416
+          int8-full: 8.783718602281333
+          int8-2x2+0: 9.58304031857718
+          int8-2x2+16: 7.676540118274547
+          int8-2x2+32: 6.680802591717745
+          int8-2x2+64: 5.527682533709548
+          int8-2x2@480x352: 10.237373653014476
+          tflite-2x2@480x352: 9.205410552877613
+          dis-fast: 80.42526233453745
+          dis-medium: 37.74874219099301
         int8_vs_fp32_rel:
-          full: 0.011880940439928045
-          2x2+0: 0.008908317793158968
-          2x2+16: 0.007430073344225618
-          2x2+32: 0.011822999955266877
-          2x2+64: 0.011853368245288836
+          full: 0.0036595998924660754
+          2x2+0: 0.005748549934734695
+          2x2+16: 0.0038221356152670504
+          2x2+32: 0.0031820340467673294
+          2x2+64: 0.0035157334927936306
         ratio_to_dis_medium:
-          fp32-full: 0.8718569945722028
-          fp32-2x2+0: 0.9574387414064496
-          fp32-2x2+16: 0.9347331999260329
-          fp32-2x2+32: 0.9070060734453879
-          fp32-2x2+64: 0.8736070835593839
-          int8-full: 0.8822154755968498
-          int8-2x2+0: 0.9659679099823804
-          int8-2x2+16: 0.941678336158766
-          int8-2x2+32: 0.9177296062111595
-          int8-2x2+64: 0.883962270022506
-          int8-2x2@480x352: 0.9839638829252351
-          tflite-2x2@480x352: 0.9907099058863379
+          fp32-full: 0.8831167172261298
+          fp32-2x2+0: 0.9826711148881428
+          fp32-2x2+16: 0.9404978696971266
+          fp32-2x2+32: 0.9209692309224994
+          fp32-2x2+64: 0.88621797751552
+          int8-full: 0.8863485710695256
+          int8-2x2+0: 0.9883200488614987
+          int8-2x2+16: 0.9440925801009787
+          int8-2x2+32: 0.92389978637132
+          int8-2x2+64: 0.8893336837409871
+          int8-2x2@480x352: 0.9993393866986074
+          tflite-2x2@480x352: 1.0014256319737138
           dis-fast: 1.1001919920052736
           dis-medium: 1.0
       Middlebury:
         pairs: 4
         epe:
-          fp32-full: 1.6800312399864197
-          fp32-2x2+0: 1.755273848772049
-          fp32-2x2+16: 1.7071243077516556
-          fp32-2x2+32: 1.6924314349889755
-          fp32-2x2+64: 1.6801228523254395
-          int8-full: 1.7161885052919388
-          int8-2x2+0: 1.8091859221458435
-          int8-2x2+16: 1.7452404648065567
-          int8-2x2+32: 1.728365644812584
-          int8-2x2+64: 1.7175516188144684
-          int8-2x2@480x352: 1.7697167992591858
-          tflite-2x2@480x352: 1.825132593512535
+          fp32-full: 1.2567138820886612
+          fp32-2x2+0: 1.297749176621437
+          fp32-2x2+16: 1.27517469227314
+          fp32-2x2+32: 1.2606360763311386
+          fp32-2x2+64: 1.2583941966295242
+          int8-full: 1.3096836656332016
+          int8-2x2+0: 1.344584122300148
+          int8-2x2+16: 1.3326012939214706
+          int8-2x2+32: 1.3151348382234573
+          int8-2x2+64: 1.311944156885147
+          int8-2x2@480x352: 1.4427851438522339
+          tflite-2x2@480x352: 1.5168130993843079
           dis-fast: 1.0679696425795555
           dis-medium: 0.9537476524710655
         fps:
-          fp32-full: 4.723909687073006
-          fp32-2x2+0: 4.783904703722119
-          fp32-2x2+16: 4.846564298955198
-          fp32-2x2+32: 4.150088605992674
-          fp32-2x2+64: 3.1377555253199416
-          int8-full: 5.786758088801114
-          int8-2x2+0: 6.745129475216501
-          int8-2x2+16: 3.8746578711255366
-          int8-2x2+32: 5.373291680805683
-          int8-2x2+64: 3.940022157761113
-          int8-2x2@480x352: 8.56240985243113
-          tflite-2x2@480x352: 31.386555547149648
-          dis-fast: 79.14780920596475
-          dis-medium: 23.80433092255792
+          fp32-full: 4.830813580166833
+          fp32-2x2+0: 4.7694017106427
+          fp32-2x2+16: 4.108194368199007
+          fp32-2x2+32: 3.4551487874415883
+          fp32-2x2+64: 2.8920226520138224
+          int8-full: 5.4762459978237255
+          int8-2x2+0: 5.816034910314614
+          int8-2x2+16: 5.114770056783124
+          int8-2x2+32: 4.590410622341481
+          int8-2x2+64: 3.8738835178383333
+          int8-2x2@480x352: 11.110882319527606
+          tflite-2x2@480x352: 10.257268053324685
+          dis-fast: 51.9164301231028
+          dis-medium: 23.980331140581907
         int8_vs_fp32_rel:
-          full: 0.0215217815269979
-          2x2+0: 0.03071433748728739
-          2x2+16: 0.022327698622662973
-          2x2+32: 0.02123229873938289
-          2x2+64: 0.02227739860643178
+          full: 0.042149437751498785
+          2x2+0: 0.036089366514291406
+          2x2+16: 0.04503430157162343
+          2x2+32: 0.04323116156641167
+          2x2+64: 0.04255420153641106
         ratio_to_dis_medium:
-          fp32-full: 1.7615049805193497
-          fp32-2x2+0: 1.8403965076341824
-          fp32-2x2+16: 1.7899119366938057
-          fp32-2x2+32: 1.7745065275956944
-          fp32-2x2+64: 1.7616010356328615
-          int8-full: 1.7994157058688058
-          int8-2x2+0: 1.8969230670800838
-          int8-2x2+16: 1.829876550977412
-          int8-2x2+32: 1.812183380304591
-          int8-2x2+64: 1.8008449240891578
-          int8-2x2@480x352: 1.855539874382941
-          tflite-2x2@480x352: 1.9136430782123528
+          fp32-full: 1.3176586897306015
+          fp32-2x2+0: 1.3606840061509957
+          fp32-2x2+16: 1.337014763778751
+          fp32-2x2+32: 1.3217710922432737
+          fp32-2x2+64: 1.3194204917507788
+          int8-full: 1.3731972626511229
+          int8-2x2+0: 1.4097902299591134
+          int8-2x2+16: 1.397226289856476
+          int8-2x2+32: 1.3789127918858552
+          int8-2x2+64: 1.3755673772680121
+          int8-2x2@480x352: 1.5127535466159427
+          tflite-2x2@480x352: 1.59037151541542
           dis-fast: 1.11976122804869
           dis-medium: 1.0
       Yosemite:
         pairs: 1
         epe:
-          fp32-full: 0.7686285376548767
-          fp32-2x2+0: 0.7780861854553223
-          fp32-2x2+16: 0.7879830002784729
-          fp32-2x2+32: 0.7773638963699341
-          fp32-2x2+64: 0.7759791612625122
-          int8-full: 0.8332793712615967
-          int8-2x2+0: 0.845172643661499
-          int8-2x2+16: 0.8465554714202881
-          int8-2x2+32: 0.8421596884727478
-          int8-2x2+64: 0.8409210443496704
-          int8-2x2@480x352: 0.5922675728797913
-          tflite-2x2@480x352: 0.5400433540344238
+          fp32-full: 0.63559490442276
+          fp32-2x2+0: 0.6856018900871277
+          fp32-2x2+16: 0.6742509603500366
+          fp32-2x2+32: 0.6467555165290833
+          fp32-2x2+64: 0.6410478353500366
+          int8-full: 0.6796337962150574
+          int8-2x2+0: 0.7282586097717285
+          int8-2x2+16: 0.7235968112945557
+          int8-2x2+32: 0.6950616240501404
+          int8-2x2+64: 0.6891952753067017
+          int8-2x2@480x352: 0.5401142239570618
+          tflite-2x2@480x352: 0.551776111125946
           dis-fast: 0.6123946309089661
           dis-medium: 0.5637086629867554
         fps:
-          fp32-full: 13.660705398454901
-          fp32-2x2+0: 12.585757622207204
-          fp32-2x2+16: 12.335136125170953
-          fp32-2x2+32: 8.380979762048018
-          fp32-2x2+64: 9.442743480854993
-          int8-full: 27.48918712861262
-          int8-2x2+0: 14.934730522842873
-          int8-2x2+16: 12.808101606132338
-          int8-2x2+32: 13.426175515670778
-          int8-2x2+64: 7.369166672803173
-          int8-2x2@480x352: 13.888028217752153
-          tflite-2x2@480x352: 29.866901144835396
-          dis-fast: 342.2066370855194
-          dis-medium: 145.74310621852246
+          fp32-full: 11.774073612305116
+          fp32-2x2+0: 11.265406499528174
+          fp32-2x2+16: 13.224822081138418
+          fp32-2x2+32: 13.84320688299221
+          fp32-2x2+64: 9.804914748816746
+          int8-full: 21.99098360874517
+          int8-2x2+0: 22.559531840892593
+          int8-2x2+16: 21.606242648232396
+          int8-2x2+32: 16.80594933282722
+          int8-2x2+64: 10.357371362954558
+          int8-2x2@480x352: 12.210034274561112
+          tflite-2x2@480x352: 11.110895065838172
+          dis-fast: 235.66286069748938
+          dis-medium: 105.69138601268297
         int8_vs_fp32_rel:
-          full: 0.08411193501086081
-          2x2+0: 0.08621982944848064
-          2x2+16: 0.07433215072040349
-          2x2+32: 0.0833532305853043
-          2x2+64: 0.08369024109036415
+          full: 0.06928767283352119
+          2x2+0: 0.06221791436307144
+          2x2+16: 0.07318617821308138
+          2x2+32: 0.07468990412373994
+          2x2+64: 0.07510740587771378
         ratio_to_dis_medium:
-          fp32-full: 1.3635208896424855
-          fp32-2x2+0: 1.380298435246158
-          fp32-2x2+16: 1.3978550482148382
-          fp32-2x2+32: 1.3790171189691272
-          fp32-2x2+64: 1.3765606459745754
-          int8-full: 1.4782092700980454
-          int8-2x2+0: 1.4993075309210864
-          int8-2x2+16: 1.5017606203440204
-          int8-2x2+32: 1.493962650867643
-          int8-2x2+64: 1.491765338311695
-          int8-2x2@480x352: 1.050662535043757
-          tflite-2x2@480x352: 0.9580185466248767
+          fp32-full: 1.1275237479146096
+          fp32-2x2+0: 1.216234440064364
+          fp32-2x2+16: 1.196098276683533
+          fp32-2x2+32: 1.147322294289948
+          fp32-2x2+64: 1.137197061960175
+          int8-full: 1.2056472444721427
+          int8-2x2+0: 1.2919060103017068
+          int8-2x2+16: 1.2836361383212536
+          int8-2x2+32: 1.2330156864494934
+          int8-2x2+64: 1.2226089832557614
+          int8-2x2@480x352: 0.9581442674578021
+          tflite-2x2@480x352: 0.978832058748954
           dis-fast: 1.086367251594561
+          dis-medium: 1.0
+      MiddleburyStereo:
+        pairs: 3
+        epe:
+          fp32-full: 3.9064505894978843
+          fp32-2x2+0: 4.2098493576049805
+          fp32-2x2+16: 4.099690198898315
+          fp32-2x2+32: 4.029205163319905
+          fp32-2x2+64: 3.9540565808614097
+          int8-full: 3.9460652669270835
+          int8-2x2+0: 4.195490996042888
+          int8-2x2+16: 4.1017165184021
+          int8-2x2+32: 4.046826998392741
+          int8-2x2+64: 3.98321000734965
+          int8-2x2@480x352: 3.8339411417643228
+          tflite-2x2@480x352: 3.8476928075154624
+          dis-fast: 4.308725516001384
+          dis-medium: 3.424821058909098
+        fps:
+          fp32-full: 6.586202315806381
+          fp32-2x2+0: 7.821606835331708
+          fp32-2x2+16: 6.658227348711556
+          fp32-2x2+32: 6.185031781870081
+          fp32-2x2+64: 4.643886899890361
+          int8-full: 8.345249074040186
+          int8-2x2+0: 10.078656963364544
+          int8-2x2+16: 8.967652726051007
+          int8-2x2+32: 7.324199009009279
+          int8-2x2+64: 6.159038924837799
+          int8-2x2@480x352: 12.023149805484856
+          tflite-2x2@480x352: 9.140889842277337
+          dis-fast: 94.76363028814515
+          dis-medium: 42.24787776201753
+        int8_vs_fp32_rel:
+          full: 0.010140836680668498
+          2x2+0: -0.003410659228495862
+          2x2+16: 0.0004942616162383929
+          2x2+32: 0.004373526380154885
+          2x2+64: 0.007373042315415996
+        ratio_to_dis_medium:
+          fp32-full: 1.1406291080043167
+          fp32-2x2+0: 1.22921731827529
+          fp32-2x2+16: 1.1970523797830717
+          fp32-2x2+32: 1.176471732103668
+          fp32-2x2+64: 1.1545293937549215
+          int8-full: 1.152196041501805
+          int8-2x2+0: 1.2250248768848875
+          int8-2x2+16: 1.1976440368270254
+          int8-2x2+32: 1.18161706225953
+          int8-2x2+64: 1.163041787829468
+          int8-2x2@480x352: 1.1194573602001678
+          tflite-2x2@480x352: 1.1234726548723866
+          dis-fast: 1.2580877779856428
           dis-medium: 1.0
