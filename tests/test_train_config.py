@@ -114,7 +114,8 @@ def test_bad_set_yaml_and_max_minutes_are_one_line(argv, message, capsys, no_tra
 
 RANGED_KEYS = {"seed": int, "batch_size": int, "lr": float, "lr_warmup_steps": int, "weight_decay": float,
                "grad_clip": float, "total_samples": int, "threads": int, "workers": int, "log_every": int,
-               "eval_every": int, "checkpoint_every": int, "width": int, "flow_scale": float}
+               "eval_every": int, "checkpoint_every": int, "width": int, "flow_scale": float,
+               "wide_fraction": float}
 
 
 def _comment_range(key: str) -> tuple[float, float]:

@@ -27,6 +27,8 @@ SHARD_KEYS = ("img1", "img2", "flow", "valid")
 FLOW_STORE_LIMIT_PX = 1024.0  # stored flow is clipped to this: float16 overflows past 65504 (only invalid px get there)
 ZIP_TIMESTAMP = (1980, 1, 1, 0, 0, 0)  # fixed member time stamp: byte-identical rebuilds
 PARALLAX_PREFIX = "parallax"  # shard-name prefix of rendered parallax pairs; video_pairs.py writes "video" shards
+WIDE_PREFIX = "wide"  # shard-name prefix of rendered wide-baseline pairs (sim.training_pairs.generate_wide_baseline_pair)
+RENDERED_PREFIXES = (PARALLAX_PREFIX, WIDE_PREFIX)  # the kinds build_cache renders
 
 
 def _shard_re(prefix: str) -> "re.Pattern[str]":
@@ -101,15 +103,19 @@ def empty_shard(n: int, height: int, width: int) -> dict[str, np.ndarray]:
 
 
 def _render_shard(seed: int, index: int, n: int, height: int, width: int, texture_count: int,
-                  texture_size: int, on_pair) -> dict[str, np.ndarray]:
-    """n rendered pairs from rng [seed, index]: each shard is independent, so any one can be rebuilt alone."""
-    from ..sim.training_pairs import generate_parallax_pair  # sim imports are only paid when rendering
+                  texture_size: int, on_pair, prefix: str = PARALLAX_PREFIX) -> dict[str, np.ndarray]:
+    """n rendered pairs from rng [seed, index]: each shard is independent, so any one can be rebuilt alone.
 
+    prefix picks the renderer: PARALLAX_PREFIX the flying camera's small step, WIDE_PREFIX the wide baseline.
+    """
+    from ..sim.training_pairs import generate_parallax_pair, generate_wide_baseline_pair  # paid only when rendering
+
+    generate = {PARALLAX_PREFIX: generate_parallax_pair, WIDE_PREFIX: generate_wide_baseline_pair}[prefix]
     rng = np.random.default_rng([seed, index])
     bank = TextureBank(rng, count=texture_count, size=texture_size)
     out = empty_shard(n, height, width)
     for i in range(n):
-        pair = generate_parallax_pair(rng, height, width, bank)
+        pair = generate(rng, height, width, bank)
         flow = np.nan_to_num(pair.flow, nan=0.0, posinf=0.0, neginf=0.0)
         valid = pair.valid & np.isfinite(pair.flow).all(-1) & (np.abs(flow) < FLOW_STORE_LIMIT_PX).all(-1)
         out["img1"][i], out["img2"][i] = pair.img1, pair.img2
@@ -154,14 +160,20 @@ class _Progress:
 
 
 def build_cache(out_dir: str | Path, count: int, height: int, width: int, seed: int, shard_size: int = 200,
-                progress: bool = True, texture_count: int = 64, texture_size: int = 512) -> list[Path]:
-    """Render `count` parallax pairs of height x width px into shards of `shard_size`; returns all shard paths.
+                progress: bool = True, texture_count: int = 64, texture_size: int = 512,
+                prefix: str = PARALLAX_PREFIX) -> list[Path]:
+    """Render `count` pairs of height x width px into shards of `shard_size`; returns all shard paths.
+
+    prefix: PARALLAX_PREFIX (the flying camera's parallax pairs) or WIDE_PREFIX (wide-baseline pairs); it names
+    the shards, so both kinds may share a folder without mixing.
 
     Deterministic: shard i is rendered from rng [seed, i] with its own TextureBank (texture_count textures of
     texture_size px), so the same arguments give byte-identical files. Shards already present with the right
     pair count and shapes are skipped, so an interrupted build resumes where it stopped. Uses one OpenCV thread
     so that it can run beside a training job.
     """
+    if prefix not in RENDERED_PREFIXES:
+        raise ValueError(f"build_cache: prefix {prefix!r} is not one of {', '.join(RENDERED_PREFIXES)}")
     if count < 1 or shard_size < 1:
         raise ValueError(f"build_cache: count ({count}) and shard_size ({shard_size}) must be >= 1")
     if height < 16 or width < 16:
@@ -170,15 +182,15 @@ def build_cache(out_dir: str | Path, count: int, height: int, width: int, seed: 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     sizes = [min(shard_size, count - start) for start in range(0, count, shard_size)]
-    paths = [out / shard_name(height, width, seed, i) for i in range(len(sizes))]
+    paths = [out / shard_name(height, width, seed, i, prefix) for i in range(len(sizes))]
     todo = [i for i, (p, n) in enumerate(zip(paths, sizes)) if not p.exists() or _shard_problem(p, height, width, n)]
     bar = _Progress(count, enabled=progress)
     bar.start(already=sum(n for i, n in enumerate(sizes) if i not in todo))
     if progress and len(todo) < len(sizes):
-        print(f"parallax cache: {len(sizes) - len(todo)} of {len(sizes)} shards already complete in {out}",
+        print(f"{prefix} cache: {len(sizes) - len(todo)} of {len(sizes)} shards already complete in {out}",
               file=sys.stderr, flush=True)
     for i in todo:
-        arrays = _render_shard(seed, i, sizes[i], height, width, texture_count, texture_size, bar.tick)
+        arrays = _render_shard(seed, i, sizes[i], height, width, texture_count, texture_size, bar.tick, prefix)
         _save_atomic(paths[i], arrays)
     bar.tick(force=True)
     return paths

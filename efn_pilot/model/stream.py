@@ -12,8 +12,8 @@ import torch
 from torch.utils.data import IterableDataset
 
 from .generator import GeneratorParams, generate_pair
-from .parallax_cache import (PARALLAX_PREFIX, GlobalMotion, ParallaxCache, add_global_motion, cache_sizes,
-                             load_cache, sample_parallax)
+from .parallax_cache import (PARALLAX_PREFIX, WIDE_PREFIX, GlobalMotion, ParallaxCache, add_global_motion,
+                             cache_sizes, load_cache, sample_parallax)
 from .sharpen import SharpenParams, sharpen_pair
 from .textures import TextureBank, load_photos
 
@@ -70,7 +70,10 @@ class GeneratedBatches(IterableDataset):
     (video_pairs.py; valid = its forward-backward check) from the cache in video_cache_dir; one random number
     picks parallax, video or generated, drawn only when a cache is in use, so without the video cache the
     stream is the same as before it existed. With sharpen_fraction > 0 that share of all pairs, whatever their
-    source, get both frames through the same random unsharp mask (sharpen.py; label unchanged).
+    source, get both frames through the same random unsharp mask (sharpen.py; label unchanged). With
+    wide_fraction > 0 that share of the samples are rendered wide-baseline pairs (a camera step of 5-100 px of
+    parallax, sim.training_pairs.generate_wide_baseline_pair) from the cache in wide_cache_dir, picked by the
+    same random number after parallax and video, so streams without that cache are unchanged too.
     """
 
     def __init__(self, stages: list[Stage], batch_size: int, seed: int, start_samples: int = 0,
@@ -79,7 +82,8 @@ class GeneratedBatches(IterableDataset):
                  photo_dirs: tuple[str, ...] = (), photo_fraction: float = 0.0,
                  flat_fraction: float = 0.0, video_cache_dir: str = "", video_fraction: float = 0.0,
                  video_motion_fraction: float = 0.0, video_motion: GlobalMotion = GlobalMotion(),
-                 sharpen_fraction: float = 0.0, sharpen: SharpenParams = SharpenParams()) -> None:
+                 sharpen_fraction: float = 0.0, sharpen: SharpenParams = SharpenParams(),
+                 wide_cache_dir: str = "", wide_fraction: float = 0.0) -> None:
         if not 0.0 <= sharpen_fraction <= 1.0:
             raise ValueError(f"sharpen_fraction must be in [0, 1], got {sharpen_fraction}")
         if not 0.0 <= video_motion_fraction <= 1.0:
@@ -92,9 +96,11 @@ class GeneratedBatches(IterableDataset):
             raise ValueError(f"parallax_fraction must be in [0, 1], got {parallax_fraction}")
         if not 0.0 <= video_fraction <= 1.0:
             raise ValueError(f"video_fraction must be in [0, 1], got {video_fraction}")
-        if parallax_fraction + video_fraction > 1.0:
-            raise ValueError(f"parallax_fraction + video_fraction must be at most 1, got "
-                             f"{parallax_fraction} + {video_fraction}")
+        if not 0.0 <= wide_fraction <= 1.0:
+            raise ValueError(f"wide_fraction must be in [0, 1], got {wide_fraction}")
+        if parallax_fraction + video_fraction + wide_fraction > 1.0:
+            raise ValueError(f"parallax_fraction + video_fraction + wide_fraction must be at most 1, got "
+                             f"{parallax_fraction} + {video_fraction} + {wide_fraction}")
         self.stages = stages
         self.batch_size = batch_size
         self.seed = seed
@@ -112,6 +118,8 @@ class GeneratedBatches(IterableDataset):
         self.video_motion = video_motion
         self.sharpen_fraction = sharpen_fraction
         self.sharpen = sharpen
+        self.wide_cache_dir = wide_cache_dir
+        self.wide_fraction = wide_fraction
 
     def _load_parallax(self, announce: bool) -> ParallaxCache | None:
         """The rendered parallax cache, loaded once per worker; None (after one warning line) when there is none."""
@@ -123,6 +131,10 @@ class GeneratedBatches(IterableDataset):
         from .video_pairs import VIDEO_PREFIX
 
         return self._load_cache(self.video_cache_dir, self.video_fraction, VIDEO_PREFIX, "video", announce)
+
+    def _load_wide(self, announce: bool) -> ParallaxCache | None:
+        """The rendered wide-baseline pair cache, loaded once per worker; None (after a warning) when absent."""
+        return self._load_cache(self.wide_cache_dir, self.wide_fraction, WIDE_PREFIX, "wide", announce)
 
     def _load_cache(self, cache_dir: str, fraction: float, prefix: str, kind: str,
                     announce: bool) -> ParallaxCache | None:
@@ -190,6 +202,8 @@ class GeneratedBatches(IterableDataset):
                            flat_fraction=self.flat_fraction)
         cache = self._load_parallax(announce=wid == 0)
         video = self._load_video(announce=wid == 0)
+        wide = self._load_wide(announce=wid == 0)
+        wide_lo = self.parallax_fraction + self.video_fraction  # the wide pairs' slice of the one random number
         told: set[tuple[int, int]] = set()
         seen = self.start_samples
         while True:
@@ -202,11 +216,13 @@ class GeneratedBatches(IterableDataset):
                 print(f"parallax mix: cache is {cache.height}x{cache.width} px, smaller than the "
                       f"{st.height}x{st.width} px stage; generated pairs only in this stage", file=sys.stderr, flush=True)
             video_mix = video is not None and video.height >= st.height and video.width >= st.width
+            wide_mix = wide is not None and wide.height >= st.height and wide.width >= st.width
             ims, flows, valids = [], [], []
             for _ in range(self.batch_size):
-                u = rng.random() if (mix or video_mix) else 1.0
+                u = rng.random() if (mix or video_mix or wide_mix) else 1.0
                 source = cache if mix and u < self.parallax_fraction else video if (
-                    video_mix and self.parallax_fraction <= u < self.parallax_fraction + self.video_fraction) else None
+                    video_mix and self.parallax_fraction <= u < wide_lo) else wide if (
+                    wide_mix and wide_lo <= u < wide_lo + self.wide_fraction) else None
                 if source is not None:
                     pair = sample_parallax(rng, source, st.height, st.width)
                     # drawn only when the share is on, so streams without it are unchanged

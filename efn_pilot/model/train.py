@@ -23,7 +23,7 @@ from .datasets import DatasetError, read_csv
 from .generator import GeneratorParams
 from .loss import epe, multiscale_loss
 from .network import EdgeFlowNet, NetworkSpec, count_parameters
-from .parallax_cache import GlobalMotion, build_cache
+from .parallax_cache import WIDE_PREFIX, GlobalMotion, build_cache
 from .video_pairs import build_video_cache
 from .stream import GeneratedBatches, Stage
 
@@ -63,6 +63,8 @@ class TrainConfig:
     video_fraction: float = 0.0
     video_motion_fraction: float = 0.0
     video_motion_max_px: float = 16.0
+    wide_cache: str = "runs/wide-cache"
+    wide_fraction: float = 0.0
     photo_dirs: list[str] = field(default_factory=list)
     photo_fraction: float = 0.0
     flat_fraction: float = 0.0
@@ -94,9 +96,13 @@ class TrainConfig:
         if not isinstance(self.parallax_cache, str):
             raise ValueError(f"parallax_cache: {self.parallax_cache!r} is not a folder path (string)")
         self.video_fraction = _share("video_fraction", self.video_fraction, "0 = no real video pairs")
-        if self.parallax_fraction + self.video_fraction > 1.0:
-            raise ValueError(f"parallax_fraction + video_fraction: {self.parallax_fraction} + {self.video_fraction} "
-                             f"is over 1 (the rest of the samples are generated pairs)")
+        self.wide_fraction = _share("wide_fraction", self.wide_fraction, "0 = no wide-baseline pairs")
+        if not isinstance(self.wide_cache, str):
+            raise ValueError(f"wide_cache: {self.wide_cache!r} is not a folder path (string)")
+        if self.parallax_fraction + self.video_fraction + self.wide_fraction > 1.0:
+            raise ValueError(f"parallax_fraction + video_fraction + wide_fraction: {self.parallax_fraction} + "
+                             f"{self.video_fraction} + {self.wide_fraction} is over 1 (the rest of the samples are "
+                             f"generated pairs)")
         self.video_motion_fraction = _share("video_motion_fraction", self.video_motion_fraction,
                                             "0 = video pairs keep their own motion only")
         self.video_motion_max_px = _in_range("video_motion_max_px", self.video_motion_max_px, 0.0, 100.0, "px")
@@ -568,6 +574,7 @@ def training_stream(cfg: TrainConfig, stages: list, seed: int, start_samples: in
                             video_fraction=cfg.video_fraction, video_motion_fraction=cfg.video_motion_fraction,
                             video_motion=GlobalMotion(max_shift_px=cfg.video_motion_max_px),
                             sharpen_fraction=cfg.sharpen_fraction,
+                            wide_cache_dir=cfg.wide_cache, wide_fraction=cfg.wide_fraction,
                             base=replace(GeneratorParams(), clean_fraction=cfg.clean_fraction,
                                          thin_fraction=cfg.thin_fraction,
                                          small_object_fraction=cfg.small_object_fraction,
@@ -702,6 +709,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--build-parallax-cache", type=int, default=None, metavar="N",
                     help="render N 3D parallax pairs at the last stage's size into parallax_cache, then exit")
+    ap.add_argument("--build-wide-cache", type=int, default=None, metavar="N",
+                    help="render N wide-baseline pairs (a stereo-like camera step, 5-100 px of parallax) at the last "
+                         "stage's size into wide_cache, then exit")
     ap.add_argument("--build-video-cache", type=int, default=None, metavar="N",
                     help="label N real frame pairs from the videos in video_dirs (DIS teacher, forward-backward "
                          "checked) at the last stage's size into video_cache, then exit")
@@ -726,6 +736,8 @@ def main(argv: list[str] | None = None) -> int:
         return build_parallax_cache(cfg, a.build_parallax_cache)
     if a.build_video_cache is not None:
         return build_video_pair_cache(cfg, a.build_video_cache)
+    if a.build_wide_cache is not None:
+        return build_wide_cache(cfg, a.build_wide_cache)
     train(cfg, resume=not a.no_resume, max_minutes=a.max_minutes)
     return 0
 
@@ -788,6 +800,18 @@ def build_parallax_cache(cfg: TrainConfig, count: int) -> int:
     return _build_cache_command("--build-parallax-cache", "parallax", count, cfg.parallax_cache, last.height,
                                 last.width, "building", f"seed {cfg.seed}",
                                 lambda: build_cache(cfg.parallax_cache, count, last.height, last.width, cfg.seed))
+
+
+def build_wide_cache(cfg: TrainConfig, count: int) -> int:
+    """`--build-wide-cache N`: N rendered wide-baseline pairs at the last curriculum stage's size, resumable.
+
+    Seeded like the parallax cache but its own shards (prefix WIDE_PREFIX), so the two never mix in one load.
+    """
+    last = cfg.stage_list()[-1]
+    return _build_cache_command("--build-wide-cache", "wide", count, cfg.wide_cache, last.height, last.width,
+                                "rendering", f"seed {cfg.seed}",
+                                lambda: build_cache(cfg.wide_cache, count, last.height, last.width, cfg.seed,
+                                                    prefix=WIDE_PREFIX))
 
 
 def build_video_pair_cache(cfg: TrainConfig, count: int) -> int:

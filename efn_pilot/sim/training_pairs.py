@@ -3,6 +3,11 @@
 Why: FlyingChairs-style affine layers have no depth-dependent motion; a flying camera sees parallax, rotation
 and looming. These pairs come from random textured scenes (a room plus boxes, trees and balls at 0.6-8 m) and
 a small random camera motion, with exact flow and an occlusion mask from the ray caster.
+
+generate_wide_baseline_pair renders the same kind of scene from two camera centres far apart in the image plane
+(a stereo-like sideways or vertical step, static scene): depth-dependent motion of 5-100 px with wide occlusion
+bands, the regime where real camera pairs moved 40-60 px and the network lost to DIS medium (the held-out
+Middlebury stereo pairs, efn_pilot/model/heldout_stereo.py).
 """
 from __future__ import annotations
 
@@ -12,7 +17,7 @@ import numpy as np
 
 from ..model.generator import FlowPair
 from ..model.textures import TextureBank, make_texture
-from .renderer import CameraPose, Renderer
+from .renderer import CameraPose, Renderer, rotation_ned_from_body
 from .scenes import ROOM_HEIGHT_M
 from .shapes import Box, Cylinder, Plane, Primitive, Sphere
 
@@ -73,6 +78,46 @@ def generate_parallax_pair(rng: np.random.Generator, height: int, width: int,
     p2 = CameraPose.from_body(step_m, roll + d_rot[0], pitch + d_rot[1], yaw + d_rot[2])
     for k, vel in movers:
         prims[k].offset_m = prims[k].offset_m + vel
+    second = r.render(prims, p2)
+    flow, valid = r.flow(first, p2, second.offsets, second)
+    return FlowPair(first.image, second.image, flow, valid)
+
+
+WIDE_MAX_DISPARITY_PX = (5.0, 100.0)  # range of the nearest surface's image motion in a wide-baseline pair, px
+WIDE_NEAR_PERCENTILE = 2.0  # the "nearest surface": this percentile of the first frame's depth, %
+
+
+def generate_wide_baseline_pair(rng: np.random.Generator, height: int, width: int,
+                                bank: Optional[TextureBank] = None, texture_size: int = 128) -> FlowPair:
+    """One rendered pair whose camera steps 0.02-3 m sideways/vertically between frames; exact flow and valid.
+
+    The step is sized from the first frame's depth so that the nearest surfaces (WIDE_NEAR_PERCENTILE of the depth
+    map) move a uniform WIDE_MAX_DISPARITY_PX px: a fixed baseline would give a few px in a deep room and hundreds
+    next to a close box. Its direction is uniform in the image plane (flips of the sampler do the rest), with a
+    small forward component and a rotation of about 0.2 deg, as for a rectified stereo rig that is not perfect.
+    Nothing moves on its own: only the camera does, so all motion is parallax.
+    """
+    if bank is not None:
+        textures = [bank.draw() for _ in range(8)]
+        size = min(t.shape[0] for t in textures)
+        textures = [t[:size, :size] for t in textures]
+    else:
+        textures = [make_texture(rng, texture_size) for _ in range(6)]
+    prims, _ = _random_scene(rng, len(textures))
+    r = Renderer(width, height, float(rng.uniform(60, 110)), textures)
+    roll, pitch, yaw = rng.normal(0, [0.05, 0.05, 0.1])
+    p1 = CameraPose.from_body((0.0, 0.0, 0.0), roll, pitch, yaw)
+    first = r.render(prims, p1)
+    depth = first.depth_m[np.isfinite(first.depth_m)]
+    near_m = float(np.percentile(depth, WIDE_NEAR_PERCENTILE)) if depth.size else 1.0
+    disparity_px = float(rng.uniform(*WIDE_MAX_DISPARITY_PX))
+    baseline_m = disparity_px * near_m / r.intrinsics.fx
+    ang = float(rng.uniform(0.0, 2.0 * np.pi))
+    # body FRD: y right, z down span the image plane of the forward camera
+    step_body = np.array([rng.normal(0, 0.05), np.cos(ang), np.sin(ang)]) * baseline_m
+    step_m = rotation_ned_from_body(roll, pitch, yaw) @ step_body  # in the camera's own axes: stays in its image plane
+    d_rot = rng.normal(0, 0.003, 3)
+    p2 = CameraPose.from_body(step_m, roll + d_rot[0], pitch + d_rot[1], yaw + d_rot[2])
     second = r.render(prims, p2)
     flow, valid = r.flow(first, p2, second.offsets, second)
     return FlowPair(first.image, second.image, flow, valid)
