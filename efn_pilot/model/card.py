@@ -93,6 +93,9 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (1_840_000, "23 more photographs in the photo bank (MATE and KDE Plasma wallpapers, mostly defocused "
                 "backgrounds), 65 in all"),
     (1_862_000, "the photo bank's 42 photographs again: with the wallpapers dev FlyingChairs had risen ~0.05 px"),
+    (1_928_000, "10% of samples are rendered wide-baseline pairs (the simulator's rooms from two camera centres a "
+                "stereo-like step apart, the nearest surfaces moving 5-100 px; wide_fraction 0.1, from the generated "
+                "pairs' share): on held-out real stereo pairs the network lost to DIS medium on 40-60 px motion"),
 )
 
 
