@@ -21,12 +21,14 @@ from .backends import DEFAULT_ONNX, DEFAULT_ONNX_FP32, DEFAULT_TFLITE, DisBacken
 from .backends import litert_available, resolve_model_path
 from .chunker import ChunkLayout
 from .behaviours import make_behaviour
+from .coarse_fusion import CoarseFusedEstimator, coarse_backend_for
 from .estimator import FlowEstimator
 from .flow import FlowField, Intrinsics, grid_shape
 from .types import Backend, Behaviour, ConfigError, EfnError, ModelError, VehicleState
 
 WORK_HW = (352, 480)
-LAYOUTS = (("full", ChunkLayout(1, 1, 0)), ("2x2", ChunkLayout(2, 2, 0)))
+LAYOUTS = (("full", ChunkLayout(1, 1, 0)), ("2x2", ChunkLayout(2, 2, 0)),
+           ("2x2+coarse", ChunkLayout(2, 2, 0)))  # + the whole frame at a chunk's size, fused (coarse_fusion.py)
 STAGES = ("chunk", "infer", "stitch", "total", "behave", "non_infer")
 DEFAULT_GRID_WIDTH_PX = 120  # the daemon's perception.flow_grid_width_px: flow is decoded onto the behaviours' grid
 DEFAULT_VIDEO = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "video" / "bikes.mp4"
@@ -178,14 +180,16 @@ def run_bench(engines: list[Engine], frames: int, warmup: int, threads: int, vid
             if engine.layouts is not None and layout_name not in engine.layouts:
                 continue
             try:
-                est = FlowEstimator(backend, layout, WORK_HW)
+                fine = FlowEstimator(backend, layout, WORK_HW)
+                est = (CoarseFusedEstimator(fine, coarse_backend=coarse_backend_for(backend))
+                       if layout_name.endswith("+coarse") else fine)
             except ModelError as exc:
                 skipped.append({"engine": engine.label, "layout": layout_name, "reason": str(exc)})
                 continue
-            batch = est.chunker_for(*WORK_HW).batch_shape
+            batch = fine.chunker_for(*WORK_HW).batch_shape
             row = {"engine": engine.label, "model": engine.model.name, "layout": layout_name,
                    "batch_shape": list(batch), "options": {k: v for k, v in engine.options},
-                   "in_place_path": est._fast_path(est.chunker_for(*WORK_HW))}
+                   "in_place_path": fine._fast_path(fine.chunker_for(*WORK_HW))}
             if isinstance(backend, TfliteBackend):
                 row["options"].update(threads=backend.threads, xnnpack=backend.xnnpack)
             row.update(time_estimator(est, img1, img2, frames, warmup, out_hw, behaviour()))
@@ -208,7 +212,7 @@ def run_bench(engines: list[Engine], frames: int, warmup: int, threads: int, vid
 
 def format_table(report: dict) -> str:
     """Report dict -> fixed-width text table (ms as p50/p99)."""
-    head = f"{'engine':<16} {'layout':<6} {'batch':<12} {'fps':>8} " + " ".join(f"{s + ' p50/p99':>17}" for s in STAGES)
+    head = f"{'engine':<16} {'layout':<10} {'batch':<12} {'fps':>8} " + " ".join(f"{s + ' p50/p99':>17}" for s in STAGES)
     out = report.get("flow_out_hw", report["work_hw"])
     lines = [f"bench at {report['work_hw'][1]}x{report['work_hw'][0]}, flow out {out[1]}x{out[0]}, behaviour "
              f"{report.get('behaviour', 'none')}, {report['threads']} threads, {report['frames']} frames "
@@ -216,7 +220,7 @@ def format_table(report: dict) -> str:
     for r in report["results"]:
         cells = " ".join(f"{r['latency_ms'][s]['p50']:>8.2f}/{r['latency_ms'][s]['p99']:<8.2f}" for s in STAGES)
         batch = "x".join(str(d) for d in r["batch_shape"][:3])
-        lines.append(f"{r['engine']:<16} {r['layout']:<6} {batch:<12} {r['fps']:>8.1f} {cells} "
+        lines.append(f"{r['engine']:<16} {r['layout']:<10} {batch:<12} {r['fps']:>8.1f} {cells} "
                      f"{r['speed_vs_dis_medium']:>9.2f}")
     for s in report["skipped"]:
         lines.append(f"skipped {s['engine']}{' ' + s['layout'] if 'layout' in s else ''}: {s['reason']}")

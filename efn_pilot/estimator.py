@@ -58,6 +58,18 @@ class PerceptionParams:
                                     choices=WORK_INTERPOLATIONS)
     dis_preset: str = param("medium", "OpenCV DIS preset when backend is dis (or auto falls back to it)",
                             choices=tuple(DIS_PRESETS))
+    coarse_pass: bool = param(False, "also run the whole frame resized to one chunk's size and take large motion "
+                              "from it (coarse_fusion.py; +25% inference with a batch-1 interpreter, which the "
+                              "tflite backend opens itself; edgetpu needs a batch-1 compiled file). Measured (session 27, "
+                              "efn-pilot eval): flow-dev int8 2x2 FlyingChairs 3.66 -> 3.24 px, Middlebury 1.35 -> "
+                              "1.27; TFLite 2x2 at 480x352 3.70 -> 3.34, 1.52 -> 1.50; but the held-out real stereo "
+                              "pairs at 480x352 3.85 -> 4.04 (native-size 2x2 4.20 -> 3.94): off until the closed-loop "
+                              "trials have measured it")
+    coarse_blend_lo_px: float = param(12.0, "coarse_pass: below this coarse-pass speed the chunks' flow is kept",
+                                      unit="px of the work frame", lo=0, hi=1000)
+    coarse_blend_hi_px: float = param(24.0, "coarse_pass: from this coarse-pass speed on its flow is used alone "
+                                      "(linear blend in between; must be > coarse_blend_lo_px)",
+                                      unit="px of the work frame", lo=0, hi=1000)
 
     def work_hw(self) -> tuple[int, int] | None:
         """(H, W) px to run at, or None for the input resolution."""
@@ -315,6 +327,18 @@ def make_perception(params: PerceptionParams, intrinsics: Intrinsics | None = No
         if params.backend == "auto" and params.dis_preset != backend.preset:
             backend = DisBackend(params.dis_preset)
         layout = ChunkLayout(1, 1, 0)
-    return NetworkPerception(FlowEstimator(backend, layout, work_hw, timer, history_frames=params.pair_stride,
-                                           interpolation=params.work_interpolation),
-                             intrinsics, grid_width_px=params.flow_grid_width_px)
+    estimator = FlowEstimator(backend, layout, work_hw, timer, history_frames=params.pair_stride,
+                              interpolation=params.work_interpolation)
+    if params.coarse_pass and not isinstance(backend, DisBackend):
+        from .coarse_fusion import CoarseFusedEstimator, CoarseFusion, coarse_backend_for
+
+        if not params.coarse_blend_lo_px < params.coarse_blend_hi_px:
+            raise ConfigError(f"perception.coarse_blend_lo_px {params.coarse_blend_lo_px} must be below "
+                              f"perception.coarse_blend_hi_px {params.coarse_blend_hi_px}")
+        fusion = CoarseFusion(params.coarse_blend_lo_px, params.coarse_blend_hi_px)
+        if getattr(backend, "delegate", None) and int(backend.input_shape[0]) > 1:
+            log.warning("perception.coarse_pass on %s: the compiled batch is %d, so the coarse frame is padded "
+                        "to a whole batch (compile a batch-1 file to pay +25%% instead)", backend.name,
+                        int(backend.input_shape[0]))
+        estimator = CoarseFusedEstimator(estimator, fusion, coarse_backend_for(backend))  # type: ignore[assignment]
+    return NetworkPerception(estimator, intrinsics, grid_width_px=params.flow_grid_width_px)

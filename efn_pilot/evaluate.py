@@ -1,7 +1,8 @@
 """`efn-pilot eval`: EPE and FPS per dataset for fp32/int8 ONNX, full frame and 2x2 chunks, beside OpenCV DIS.
 
 One run covers the paper's tables IV-V: full frame and 2x2 chunks with overlap 0/16/32/64 px, for the fp32 and
-int8 models, plus DIS fast/medium on grey images. Inputs stay at their native resolution (the chunker pads to
+int8 models, plus DIS fast/medium on grey images. "+coarse" configs add a fifth pass, the whole frame at a chunk's
+size, fused with the chunks by the coarse flow's speed (coarse_fusion.py; not the paper's layout). Inputs stay at their native resolution (the chunker pads to
 the chunk grid, flow comes back at the input size). Output: a table on stdout and a JSON report with per-pair
 and per-dataset numbers, the int8-vs-fp32 relative EPE difference, the ratio to DIS medium, and the EPE in
 MPI-Sintel's ground-truth speed bands (s0-10, s10-40, s40+ px), which show where the error comes from.
@@ -21,6 +22,7 @@ import numpy as np
 
 from .backends import litert_available, make_backend, resolve_model_path
 from .chunker import ChunkLayout
+from .coarse_fusion import CoarseFusedEstimator, coarse_backend_for
 from .estimator import FlowEstimator
 from .flow import SPEED_BANDS_PX, endpoint_error, endpoint_error_sums_by_speed, speed_band_masks
 from .model.datasets import FlowDataset, detect_datasets
@@ -34,8 +36,8 @@ TFLITE_FILE = "edgeflownet-int8.tflite"
 WORK_HW = (352, 480)  # the daemon's operating point: frames resized to 480x352, 2x2 chunks of 240x176
 DIS_PRESETS = ("fast", "medium")
 REFERENCE = "dis-medium"
-SPEED_TABLE_CONFIGS = ("fp32-full", "int8-full", "int8-2x2+0", "int8-2x2@480x352", "tflite-2x2@480x352",
-                       "dis-fast", "dis-medium")  # rows of the printed speed-band table, where present
+SPEED_TABLE_CONFIGS = ("fp32-full", "int8-full", "int8-2x2+0", "int8-2x2+0+coarse", "int8-2x2@480x352",
+                       "tflite-2x2@480x352", "tflite-2x2+coarse@480x352", "dis-fast", "dis-medium")  # rows of the printed speed-band table, where present
 
 Timer = Callable[[], float]  # monotonic seconds, for the FPS numbers only
 
@@ -53,6 +55,7 @@ class EvalConfig:
     chunks: str = "1x1"
     overlap_px: int = 0
     work_hw: Optional[tuple[int, int]] = None
+    coarse: bool = False  # fuse the chunks with a whole-frame pass at a chunk's size (coarse_fusion.py)
 
 
 def default_configs(models_dir: Path, quick: bool = False) -> tuple[list[EvalConfig], dict[str, str]]:
@@ -64,18 +67,24 @@ def default_configs(models_dir: Path, quick: bool = False) -> tuple[list[EvalCon
         path = models_dir / fname
         names = [f"{prec}-full"] + [f"{prec}-2x2+{d}" for d in overlaps]
         if not path.is_file():
-            skipped.update({n: f"{path} not found" for n in names})
+            skipped.update({n: f"{path} not found" for n in [*names, f"{prec}-2x2+0+coarse"]})
             continue
         configs.append(EvalConfig(names[0], "onnx", str(path)))
         configs += [EvalConfig(n, "onnx", str(path), "2x2", d) for n, d in zip(names[1:], overlaps)]
+        configs.append(EvalConfig(f"{prec}-2x2+0+coarse", "onnx", str(path), "2x2", 0, coarse=True))
     op = f"2x2@{WORK_HW[1]}x{WORK_HW[0]}"
+    op_coarse = f"2x2+coarse@{WORK_HW[1]}x{WORK_HW[0]}"  # + a whole-frame pass at the chunk size, fused
     if (models_dir / MODEL_FILES["int8"]).is_file():
         configs.append(EvalConfig(f"int8-{op}", "onnx", str(models_dir / MODEL_FILES["int8"]), "2x2", 0, WORK_HW))
+        configs.append(EvalConfig(f"int8-{op_coarse}", "onnx", str(models_dir / MODEL_FILES["int8"]), "2x2", 0,
+                                  WORK_HW, coarse=True))
     tfl = models_dir / TFLITE_FILE
     if tfl.is_file() and litert_available():
         configs.append(EvalConfig(f"tflite-{op}", "tflite", str(tfl), "2x2", 0, WORK_HW))
+        configs.append(EvalConfig(f"tflite-{op_coarse}", "tflite", str(tfl), "2x2", 0, WORK_HW, coarse=True))
     else:
-        skipped[f"tflite-{op}"] = f"{tfl} not found" if not tfl.is_file() else "ai-edge-litert not installed"
+        why = f"{tfl} not found" if not tfl.is_file() else "ai-edge-litert not installed"
+        skipped.update({f"tflite-{op}": why, f"tflite-{op_coarse}": why})
     configs += [EvalConfig(f"dis-{p}", "dis", p) for p in DIS_PRESETS]
     return configs, skipped
 
@@ -94,6 +103,8 @@ class _Runner:
             self.backend = backends[cfg.model]
             layout = ChunkLayout.parse(cfg.chunks, cfg.overlap_px)
             self.estimator = FlowEstimator(self.backend, layout, cfg.work_hw)
+            if cfg.coarse:
+                self.estimator = CoarseFusedEstimator(self.estimator, coarse_backend=coarse_backend_for(self.backend))
 
     def __call__(self, img1: np.ndarray, img2: np.ndarray) -> np.ndarray:
         if self.estimator is None:  # DIS: grey, native resolution, no padding

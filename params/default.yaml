@@ -25,6 +25,9 @@ perception:
   pair_stride: 1  # frames, 1-10: flow runs from the frame this many frames back to the newest one: a longer parallax baseline (the flow grows with it, the estimator's px error does not) at the same latency; 1 = consecutive frames
   work_interpolation: auto  # -, one of auto|area|linear: how frames are resized to the work size: area (box average when shrinking), linear (bilinear), auto = area only when shrinking 2x or more (a 640x480 camera -> 480x352: linear, 0.3 ms instead of 1.5 ms per frame; flow-dev Middlebury 640x480 EPE 4.99 vs 4.96 with area)
   dis_preset: medium  # -, one of ultrafast|fast|medium: OpenCV DIS preset when backend is dis (or auto falls back to it)
+  coarse_pass: false  # -, true/false: also run the whole frame resized to one chunk's size and take large motion from it (coarse_fusion.py; +25% inference with a batch-1 interpreter, which the tflite backend opens itself; edgetpu needs a batch-1 compiled file). Measured (session 27, efn-pilot eval): flow-dev int8 2x2 FlyingChairs 3.66 -> 3.24 px, Middlebury 1.35 -> 1.27; TFLite 2x2 at 480x352 3.70 -> 3.34, 1.52 -> 1.50; but the held-out real stereo pairs at 480x352 3.85 -> 4.04 (native-size 2x2 4.20 -> 3.94): off until the closed-loop trials have measured it
+  coarse_blend_lo_px: 12.0  # px of the work frame, 0-1000: coarse_pass: below this coarse-pass speed the chunks' flow is kept
+  coarse_blend_hi_px: 24.0  # px of the work frame, 0-1000: coarse_pass: from this coarse-pass speed on its flow is used alone (linear blend in between; must be > coarse_blend_lo_px)
 mavlink:
   url: udpout:127.0.0.1:14550  # -, string: udpin:HOST:PORT | udpout:HOST:PORT | tcp:HOST:PORT | /dev/DEVICE,BAUD (udpin binds and answers peers it heard; udpout sends)
   setpoint_rate_hz: 20.0  # Hz, 2-100: setpoint stream rate (ArduPilot needs >= 10 Hz for GUID_TIMEOUT)

@@ -124,15 +124,17 @@ def test_bench_reports_every_engine_layout_and_dis(tmp_path, capsys):
     data = json.loads(report.read_text())
     rows = {(r["engine"], r["layout"]): r for r in data["results"]}
     expected = {("onnx-fp32", "full"), ("onnx-fp32", "2x2"), ("onnx-int8", "full"), ("onnx-int8", "2x2"),
+                ("onnx-fp32", "2x2+coarse"), ("onnx-int8", "2x2+coarse"),
                 ("dis-ultrafast", "full"), ("dis-fast", "full"), ("dis-medium", "full")}
     if litert_available():
-        expected.add(("tflite-int8", "2x2"))  # fixed (4,176,240,6): its full-frame layout is skipped
+        expected |= {("tflite-int8", "2x2"), ("tflite-int8", "2x2+coarse")}  # fixed (4,176,240,6): no full frame
         assert any(s["engine"] == "tflite-int8" and s.get("layout") == "full" for s in data["skipped"])
     else:
         assert any(s["engine"] == "tflite-int8" for s in data["skipped"])
     assert set(rows) == expected
     assert rows[("onnx-int8", "full")]["batch_shape"] == [1, 352, 480, 6]
     assert rows[("onnx-int8", "2x2")]["batch_shape"] == [4, 176, 240, 6]
+    assert rows[("onnx-int8", "2x2+coarse")]["batch_shape"] == [4, 176, 240, 6]  # the chunks' batch; + one frame
     assert rows[("dis-medium", "full")]["speed_vs_dis_medium"] == 1.0
     for r in data["results"]:
         lat = r["latency_ms"]

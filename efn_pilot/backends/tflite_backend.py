@@ -62,8 +62,11 @@ class TfliteBackend:
     """Full-integer TFLite flow model on LiteRT; `delegate` = shared library of a delegate (EdgeTPU)."""
 
     def __init__(self, model_path: str | Path, threads: int = 2, delegate: str | None = None,
-                 name: str | None = None, xnnpack: bool = True) -> None:
-        """xnnpack=False runs LiteRT's reference builtin kernels (no default delegate): a baseline only."""
+                 name: str | None = None, xnnpack: bool = True, batch: int | None = None) -> None:
+        """xnnpack=False runs LiteRT's reference builtin kernels (no default delegate): a baseline only.
+
+        batch: resize the model's input batch (LiteRT on the CPU only: an EdgeTPU-compiled file is fixed), e.g. 1
+        for the coarse pass of coarse_fusion.py, so one frame does not pay for a zero-padded batch of four."""
         litert = import_litert()
         delegates = []
         if delegate:
@@ -87,6 +90,8 @@ class TfliteBackend:
         except Exception as exc:  # LiteRT raises ValueError/RuntimeError with the flatbuffer verifier's text
             msg = str(exc).strip().splitlines()[0][:200] if str(exc).strip() else type(exc).__name__
             raise ModelError(f"{path}: not a loadable TFLite model ({msg})") from None
+        if batch is not None:
+            self._resize_batch(path, int(batch), delegate)
         ins, outs = self._interp.get_input_details(), self._interp.get_output_details()
         if len(ins) != 1:
             raise ModelError(f"{path}: expected 1 input (B,H,W,6), model has {len(ins)}")
@@ -165,6 +170,23 @@ class TfliteBackend:
         except Exception as exc:
             raise BackendError(f"{self.name}: invoke failed: {str(exc).splitlines()[0][:200]}") from None
         return self._dequantise(self._interp.get_tensor(self._out["index"]))
+
+    def _resize_batch(self, path: Path, batch: int, delegate: str | None) -> None:
+        """The input batch resized to `batch` before anything reads the tensor details; ModelError if impossible."""
+        shape = [int(d) for d in self._interp.get_input_details()[0]["shape"]]
+        if batch == shape[0]:
+            return
+        if not 1 <= batch <= 64:
+            raise ModelError(f"{path}: batch {batch} is not in [1, 64]")
+        if delegate:
+            raise ModelError(f"{path}: an EdgeTPU model's batch is fixed at compile time ({shape[0]}); compile a "
+                             f"batch-{batch} file for the coarse pass, or run it on the CPU backend (tflite)")
+        try:
+            self._interp.resize_tensor_input(self._interp.get_input_details()[0]["index"], [batch, *shape[1:]])
+            self._interp.allocate_tensors()
+        except Exception as exc:
+            msg = str(exc).strip().splitlines()[0][:200] if str(exc).strip() else type(exc).__name__
+            raise ModelError(f"{path}: cannot run at batch {batch} ({msg})") from None
 
     def infer(self, batch_u8: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(B,H,W,6) u8 -> (flow (B,H,W,2) float32 px, unc (B,H,W,2) float32 px); any B, fixed H,W."""
