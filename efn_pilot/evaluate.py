@@ -202,12 +202,13 @@ def format_table(report: dict) -> str:
     """Rows = configs, columns = EPE per dataset then FPS per dataset."""
     ds = list(report["datasets"])
     names = [c["name"] for c in report["configs"]]
-    head = f"{'config':<20}" + "".join(f"{d[:12]:>13}" for d in ds) + "".join(f"{'fps ' + d[:8]:>13}" for d in ds)
+    width = max([20, *(len(n) + 1 for n in names)])
+    head = f"{'config':<{width}}" + "".join(f"{d[:12]:>13}" for d in ds) + "".join(f"{'fps ' + d[:8]:>13}" for d in ds)
     lines = ["EPE px (lower is better); fps = pairs/s at native resolution", head, "-" * len(head)]
     for n in names:
         epe = "".join(f"{report['datasets'][d]['epe'][n]:>13.3f}" for d in ds)
         fps = "".join(f"{report['datasets'][d]['fps'][n]:>13.1f}" for d in ds)
-        lines.append(f"{n:<20}{epe}{fps}")
+        lines.append(f"{n:<{width}}{epe}{fps}")
     for d in ds:
         rel = report["datasets"][d]["int8_vs_fp32_rel"]
         if rel:
@@ -220,15 +221,16 @@ def format_speed_table(report: dict) -> list[str]:
     bands = [b for b, _, _ in SPEED_BANDS_PX]
     names = [c["name"] for c in report["configs"] if c["name"] in SPEED_TABLE_CONFIGS]
     lines = []
+    width = max([20, *(len(n) + 1 for n in names)])
     for d, rep in report["datasets"].items():
         if "epe_by_speed" not in rep or not names:
             continue
         share = rep["speed_share"]
         lines.append(f"{d}: EPE px by ground-truth speed (share of pixels: "
                      + ", ".join(f"{b} {100 * share[b]:.1f}%" for b in bands) + ")")
-        lines.append(f"  {'config':<20}" + "".join(f"{b:>10}" for b in bands))
+        lines.append(f"  {'config':<{width}}" + "".join(f"{b:>10}" for b in bands))
         for n in names:
-            lines.append(f"  {n:<20}" + "".join(f"{rep['epe_by_speed'][n][b]:>10.2f}" for b in bands))
+            lines.append(f"  {n:<{width}}" + "".join(f"{rep['epe_by_speed'][n][b]:>10.2f}" for b in bands))
     return lines
 
 
