@@ -116,20 +116,19 @@ class CoarseFusedEstimator:
 
     def estimate(self, img1_u8: np.ndarray, img2_u8: np.ndarray,
                  out_hw: tuple[int, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """(H,W,3) u8 x2 -> (flow, unc) (H,W,2) float32 px, or box-averaged onto out_hw (values px of (H,W))."""
-        import cv2
+        """(H,W,3) u8 x2 -> (flow, unc) (H,W,2) float32 px, or on an out_hw grid (values px of (H,W)).
 
+        With out_hw both passes are decoded onto that grid (box averages, pooled in the backend where it can) and
+        fused there: the behaviours only see the grid, and a full-resolution fusion followed by a box average cost
+        ~18 ms more host work per frame on a 2-core EPYC (bench, session 27) for the same grid up to the blend's
+        nonlinearity inside a cell."""
         h, w = img1_u8.shape[:2]
-        fine_flow, fine_unc = self.fine.estimate(img1_u8, img2_u8)
+        fine_flow, fine_unc = self.fine.estimate(img1_u8, img2_u8, out_hw=out_hw)
         t_fine = dict(self.fine.last_timings_ms)
         work_h, work_w = self.fine.work_hw or (h, w)
         chunker = self.fine.chunker_for(work_h, work_w)
         coarse = self._coarse_for(chunker.chunk_hw)
-        coarse_flow, coarse_unc = coarse.estimate(img1_u8, img2_u8)
+        coarse_flow, coarse_unc = coarse.estimate(img1_u8, img2_u8, out_hw=out_hw)
         flow, unc = self.fusion.fuse(fine_flow, fine_unc, coarse_flow, coarse_unc, px_scale=work_w / w)
-        if out_hw is not None and tuple(out_hw) != (h, w):
-            size = (int(out_hw[1]), int(out_hw[0]))
-            flow = cv2.resize(flow, size, interpolation=cv2.INTER_AREA)
-            unc = cv2.resize(unc, size, interpolation=cv2.INTER_AREA)
         self.last_timings_ms = {k: t_fine.get(k, 0.0) + coarse.last_timings_ms.get(k, 0.0) for k in t_fine}
         return flow, unc

@@ -90,8 +90,12 @@ def test_estimator_runs_the_whole_frame_at_the_chunk_size_and_blends_by_its_spee
     # a 40 px shift: the coarse pass sees 20 px and finds it; the fused flow is about the true motion
     inner = np.s_[16:-16, 48:-48]
     assert np.median(np.abs(flow[inner][..., 0] - 40.0)) < 2.0
-    small = est.estimate(a, b, out_hw=(24, 32))[0]
-    assert small.shape == (24, 32, 2) and np.allclose(small, cv2.resize(flow, (32, 24), interpolation=cv2.INTER_AREA))
+    # onto a grid: both passes box-averaged there, then fused (the behaviours see only the grid)
+    small, small_unc = est.estimate(a, b, out_hw=(24, 32))
+    cf, cu = est._coarse[(96, 128)].estimate(a, b, out_hw=(24, 32))
+    ff, fu = fine.estimate(a, b, out_hw=(24, 32))
+    assert small.shape == (24, 32, 2) and np.array_equal(small, CoarseFusion().fuse(ff, fu, cf, cu)[0])
+    assert np.median(np.abs(small[4:-4, 12:-12, 0] - 40.0)) < 2.0
 
 
 def test_estimator_with_a_work_size_measures_the_band_in_work_px(tmp_path: Path) -> None:
