@@ -41,6 +41,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--threads", type=int, default=d.threads, help="backend threads")
     p.add_argument("--work", default=None, help="run at WxH px (e.g. 480x352) instead of the input size")
     p.add_argument("--dis-preset", choices=tuple(DIS_PRESETS), default=d.dis_preset, help="preset for --backend dis")
+    p.add_argument("--coarse", action="store_true",
+                   help="fuse the chunks with a whole-frame pass at one chunk's size (perception.coarse_pass)")
     return p
 
 
@@ -76,7 +78,8 @@ def main(argv: list[str]) -> int:
         raise ConfigError(f"flow: --overlap {args.overlap} must be >= 0 and --threads {args.threads} >= 1")
     params = PerceptionParams(backend=args.backend, model_path=args.model or PerceptionParams().model_path,
                               chunks=args.chunks, overlap_px=args.overlap, threads=args.threads,
-                              work_width=work_w, work_height=work_h, dis_preset=args.dis_preset)
+                              work_width=work_w, work_height=work_h, dis_preset=args.dis_preset,
+                              coarse_pass=args.coarse)
     perception = make_perception(params)
     flow, _ = perception.estimator.estimate(img1, img2)
     try:
@@ -92,6 +95,7 @@ def main(argv: list[str]) -> int:
             raise EfnError(f"{args.viz}: cannot write the colour picture (check the folder and the extension)")
     t = perception.estimator.last_timings_ms
     mag = float(np.nanmax(np.hypot(flow[..., 0], flow[..., 1]))) if flow.size else 0.0
-    print(f"{args.out}: {w}x{h} flow by {perception.name} at {work_w}x{work_h}, max |flow| {mag:.2f} px, "
+    coarse = " + coarse pass" if args.coarse and hasattr(perception.estimator, "fusion") else ""
+    print(f"{args.out}: {w}x{h} flow by {perception.name}{coarse} at {work_w}x{work_h}, max |flow| {mag:.2f} px, "
           f"infer {t['infer']:.1f} ms")
     return 0

@@ -50,6 +50,27 @@ def test_onnx_flow_at_input_resolution_with_viz(tmp_path, capsys):
     assert "77" in capsys.readouterr().out
 
 
+def test_coarse_flag_fuses_a_whole_frame_pass(tmp_path, capsys):
+    """--coarse: the written flow is the chunks' flow blended with the whole-frame pass at a chunk's size."""
+    from efn_pilot.coarse_fusion import CoarseFusedEstimator
+    from efn_pilot.estimator import PerceptionParams, make_perception
+
+    rng = np.random.default_rng(1)
+    a, b = (rng.integers(0, 256, (64, 96, 3), dtype=np.uint8) for _ in range(2))
+    f1, f2 = _write_pair(tmp_path, a, b)
+    model = pointwise_model(tmp_path / "m.onnx", seed=3)
+    args = ["flow", f1, f2, "--backend", "onnx", "--model", str(model), "--threads", "1"]
+    assert main([*args, "--out", str(tmp_path / "plain.flo")]) == 0
+    assert main([*args, "--out", str(tmp_path / "coarse.flo"), "--coarse"]) == 0
+    assert "+ coarse pass" in capsys.readouterr().out
+    perc = make_perception(PerceptionParams(backend="onnx", model_path=str(model), threads=1, work_width=96,
+                                            work_height=64, coarse_pass=True))
+    assert isinstance(perc.estimator, CoarseFusedEstimator)
+    want, _ = perc.estimator.estimate(a, b)
+    np.testing.assert_allclose(read_flo(tmp_path / "coarse.flo"), want, atol=1e-5)
+    assert not np.allclose(read_flo(tmp_path / "plain.flo"), want)
+
+
 def test_work_size_and_dis_recover_a_translation(tmp_path):
     a, b = synthetic_pair(200, 300, shift_px=(4.0, -3.0), seed=1)
     f1, f2 = _write_pair(tmp_path, a, b)
