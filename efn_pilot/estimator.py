@@ -63,8 +63,9 @@ class PerceptionParams:
                               "tflite backend opens itself; edgetpu needs a batch-1 compiled file). Measured (session 27, "
                               "efn-pilot eval): flow-dev int8 2x2 FlyingChairs 3.66 -> 3.24 px, Middlebury 1.35 -> "
                               "1.27; TFLite 2x2 at 480x352 3.70 -> 3.34, 1.52 -> 1.50; but the held-out real stereo "
-                              "pairs at 480x352 3.85 -> 4.04 (native-size 2x2 4.20 -> 3.94): off until the closed-loop "
-                              "trials have measured it")
+                              "pairs at 480x352 3.85 -> 4.04 (native-size 2x2 4.20 -> 3.94); closed loop: dodge 47/50 -> 47/50 "
+                              "(in-loop flow EPE 0.20 -> 0.13 px), gap 46/50 -> 46/50, static not run: off until "
+                              "a candidate-style comparison says otherwise")
     coarse_blend_lo_px: float = param(12.0, "coarse_pass: below this coarse-pass speed the chunks' flow is kept",
                                       unit="px of the work frame", lo=0, hi=1000)
     coarse_blend_hi_px: float = param(24.0, "coarse_pass: from this coarse-pass speed on its flow is used alone "
