@@ -17,7 +17,7 @@ import numpy as np
 
 from ..model.generator import FlowPair
 from ..model.textures import TextureBank, make_texture
-from .renderer import CameraPose, Renderer, rotation_ned_from_body
+from .renderer import CameraPose, Renderer, RenderOutput, rotation_ned_from_body
 from .scenes import ROOM_HEIGHT_M
 from .shapes import Box, Cylinder, Plane, Primitive, Sphere
 
@@ -59,9 +59,13 @@ def _random_scene(rng: np.random.Generator, n_tex: int) -> tuple[list[Primitive]
     return prims, movers
 
 
-def generate_parallax_pair(rng: np.random.Generator, height: int, width: int,
-                           bank: Optional[TextureBank] = None, texture_size: int = 128) -> FlowPair:
-    """One rendered pair (H,W) u8 BGR x2 with exact flow (H,W,2) px and valid (H,W) bool (not occluded, in view)."""
+def _first_view(rng: np.random.Generator, height: int, width: int, bank: Optional[TextureBank],
+                texture_size: int) -> tuple[list[Primitive], list[tuple[int, np.ndarray]], Renderer,
+                                           tuple[float, float, float], RenderOutput]:
+    """Textures, a random scene, a renderer of random FOV and the first view from a slightly tilted camera.
+
+    Shared by both pair kinds (and drawn from rng in this order), so a seed gives them the same first frame.
+    Returns (prims, movers, renderer, (roll, pitch, yaw) rad of the first camera, first render)."""
     if bank is not None:
         textures = [bank.draw() for _ in range(8)]
         size = min(t.shape[0] for t in textures)
@@ -71,8 +75,14 @@ def generate_parallax_pair(rng: np.random.Generator, height: int, width: int,
     prims, movers = _random_scene(rng, len(textures))
     r = Renderer(width, height, float(rng.uniform(60, 110)), textures)
     roll, pitch, yaw = rng.normal(0, [0.05, 0.05, 0.1])
-    p1 = CameraPose.from_body((0.0, 0.0, 0.0), roll, pitch, yaw)
-    first = r.render(prims, p1)
+    first = r.render(prims, CameraPose.from_body((0.0, 0.0, 0.0), roll, pitch, yaw))
+    return prims, movers, r, (roll, pitch, yaw), first
+
+
+def generate_parallax_pair(rng: np.random.Generator, height: int, width: int,
+                           bank: Optional[TextureBank] = None, texture_size: int = 128) -> FlowPair:
+    """One rendered pair (H,W) u8 BGR x2 with exact flow (H,W,2) px and valid (H,W) bool (not occluded, in view)."""
+    prims, movers, r, (roll, pitch, yaw), first = _first_view(rng, height, width, bank, texture_size)
     step_m = rng.normal(0, 0.06, 3) * np.array([2.0, 1.0, 0.7])  # forward motion dominates a flying camera
     d_rot = rng.normal(0, 0.012, 3)
     p2 = CameraPose.from_body(step_m, roll + d_rot[0], pitch + d_rot[1], yaw + d_rot[2])
@@ -97,17 +107,7 @@ def generate_wide_baseline_pair(rng: np.random.Generator, height: int, width: in
     small forward component and a rotation of about 0.2 deg, as for a rectified stereo rig that is not perfect.
     Nothing moves on its own: only the camera does, so all motion is parallax.
     """
-    if bank is not None:
-        textures = [bank.draw() for _ in range(8)]
-        size = min(t.shape[0] for t in textures)
-        textures = [t[:size, :size] for t in textures]
-    else:
-        textures = [make_texture(rng, texture_size) for _ in range(6)]
-    prims, _ = _random_scene(rng, len(textures))
-    r = Renderer(width, height, float(rng.uniform(60, 110)), textures)
-    roll, pitch, yaw = rng.normal(0, [0.05, 0.05, 0.1])
-    p1 = CameraPose.from_body((0.0, 0.0, 0.0), roll, pitch, yaw)
-    first = r.render(prims, p1)
+    prims, _, r, (roll, pitch, yaw), first = _first_view(rng, height, width, bank, texture_size)
     depth = first.depth_m[np.isfinite(first.depth_m)]
     near_m = float(np.percentile(depth, WIDE_NEAR_PERCENTILE)) if depth.size else 1.0
     disparity_px = float(rng.uniform(*WIDE_MAX_DISPARITY_PX))
