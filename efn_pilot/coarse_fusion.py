@@ -17,10 +17,11 @@ and a hard edge would draw a contour into the flow field.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
-from .types import ConfigError
+from .types import ConfigError, ModelError
 
 DEFAULT_BLEND_LO_PX = 12.0  # below this coarse speed (work-frame px) the chunks' flow is used alone
 DEFAULT_BLEND_HI_PX = 24.0  # from this coarse speed on the coarse pass's flow is used alone
@@ -59,16 +60,40 @@ class CoarseFusion:
         return flow.astype(np.float32, copy=False), unc.astype(np.float32, copy=False)
 
 
-def coarse_backend_for(backend: object) -> object | None:
-    """A batch-1 interpreter of the same TFLite file for the coarse pass, or None (use the backend itself).
+COARSE_SUFFIX = "-b1"  # edgeflownet-int8.tflite -> edgeflownet-int8-b1.tflite (its _edgetpu.tflite likewise)
 
-    Only a CPU TFLite backend with a batch over 1 gets one: an ONNX session takes any batch, DIS never chunks, and an
-    EdgeTPU-compiled file cannot be resized (its coarse frame is zero-padded to the compiled batch)."""
+
+def coarse_tflite_path(path: str | Path) -> Path:
+    """The batch-1 sibling of a TFLite file (`efn-pilot export --coarse-tflite` writes it; edgetpu_compiler keeps
+    the name: edgeflownet-int8-b1.tflite -> edgeflownet-int8-b1_edgetpu.tflite)."""
+    p = Path(path)
+    if p.stem.endswith("_edgetpu"):
+        return p.with_name(p.stem[: -len("_edgetpu")] + COARSE_SUFFIX + "_edgetpu.tflite")
+    return p.with_name(p.stem + COARSE_SUFFIX + ".tflite")
+
+
+def coarse_backend_for(backend: object) -> object | None:
+    """A batch-1 interpreter of the same model for the coarse pass, or None (use the backend itself).
+
+    Only a TFLite backend with a batch over 1 gets one: an ONNX session takes any batch and DIS never chunks. On the
+    CPU it is the same file with its input resized to batch 1; an EdgeTPU-compiled file cannot be resized, so there
+    it is the compiled batch-1 sibling (coarse_tflite_path) when that file exists, else None and the coarse frame
+    is zero-padded to the compiled batch (4x the work of one frame)."""
     from .backends.tflite_backend import TfliteBackend
 
-    if isinstance(backend, TfliteBackend) and backend.input_shape[0] != 1 and not backend.delegate:
+    if not isinstance(backend, TfliteBackend) or backend.input_shape[0] == 1:
+        return None
+    if not backend.delegate:
         return TfliteBackend(backend.path, backend.threads, name=f"{backend.name}-b1", batch=1)
-    return None
+    sibling = coarse_tflite_path(backend.path)
+    if not sibling.is_file():
+        return None
+    b1 = TfliteBackend(sibling, backend.threads, delegate=backend.delegate)
+    if b1.input_shape != (1, *backend.input_shape[1:]):
+        raise ModelError(f"{sibling}: input {b1.input_shape}, expected (1, {', '.join(map(str, backend.input_shape[1:]))}) "
+                         f"as the batch-1 copy of {backend.path} (re-run `efn-pilot export --coarse-tflite` and "
+                         "compile both files together)")
+    return b1
 
 
 class CoarseFusedEstimator:

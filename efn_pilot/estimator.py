@@ -331,15 +331,17 @@ def make_perception(params: PerceptionParams, intrinsics: Intrinsics | None = No
     estimator = FlowEstimator(backend, layout, work_hw, timer, history_frames=params.pair_stride,
                               interpolation=params.work_interpolation)
     if params.coarse_pass and not isinstance(backend, DisBackend):
-        from .coarse_fusion import CoarseFusedEstimator, CoarseFusion, coarse_backend_for
+        from .coarse_fusion import CoarseFusedEstimator, CoarseFusion, coarse_backend_for, coarse_tflite_path
 
         if not params.coarse_blend_lo_px < params.coarse_blend_hi_px:
             raise ConfigError(f"perception.coarse_blend_lo_px {params.coarse_blend_lo_px} must be below "
                               f"perception.coarse_blend_hi_px {params.coarse_blend_hi_px}")
         fusion = CoarseFusion(params.coarse_blend_lo_px, params.coarse_blend_hi_px)
-        if getattr(backend, "delegate", None) and int(backend.input_shape[0]) > 1:
-            log.warning("perception.coarse_pass on %s: the compiled batch is %d, so the coarse frame is padded "
-                        "to a whole batch (compile a batch-1 file to pay +25%% instead)", backend.name,
-                        int(backend.input_shape[0]))
-        estimator = CoarseFusedEstimator(estimator, fusion, coarse_backend_for(backend))  # type: ignore[assignment]
+        coarse_backend = coarse_backend_for(backend)
+        if coarse_backend is None and getattr(backend, "delegate", None) and int(backend.input_shape[0]) > 1:
+            log.warning("perception.coarse_pass on %s: no compiled batch-1 file %s, so the coarse frame is padded "
+                        "to the compiled batch of %d (4x the work of one frame; `efn-pilot export --coarse-tflite` "
+                        "and edgetpu_compiler make it +25%%)", backend.name,
+                        coarse_tflite_path(backend.path).name, int(backend.input_shape[0]))
+        estimator = CoarseFusedEstimator(estimator, fusion, coarse_backend)  # type: ignore[assignment]
     return NetworkPerception(estimator, intrinsics, grid_width_px=params.flow_grid_width_px)

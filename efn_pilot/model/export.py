@@ -241,7 +241,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--tflite-only", action="store_true",
                     help="re-convert only the TFLite file from the checkpoint (the ONNX files in OUT_DIR stay; its "
                          "fp32 ONNX is the reference): updates the card's and the --report JSON's tflite entry")
+    ap.add_argument("--coarse-tflite", action="store_true",
+                    help="only write OUT_DIR/edgeflownet-int8-b1.tflite: OUT_DIR's TFLite file with input batch 1, "
+                         "every weight and quantisation the same (checked output byte for byte), for the coarse pass "
+                         "on an EdgeTPU (perception.coarse_pass; compile it together with the batch-4 file). Reads no "
+                         "checkpoint and changes nothing else")
     a = ap.parse_args(argv)
+    if a.coarse_tflite:
+        return _coarse_tflite(a)
     _check_arguments(a)
     eval_measured = read_eval_reports(a.eval_report) if a.eval_report else None
     torch.set_num_threads(2)
@@ -266,6 +273,34 @@ def main(argv: list[str] | None = None) -> int:
     print(text)
     if not a.no_card:
         _write_card(a.out_dir / CARD_NAME, report, eval_measured, argv if argv is not None else sys.argv[1:])
+    return 0
+
+
+def _coarse_tflite(a: argparse.Namespace) -> int:
+    """--coarse-tflite: the batch-1 copy of OUT_DIR's TFLite file (tflite_export.rebatch_tflite), verified against
+    the batch-4 file on generated pairs: every output byte of each item the same, else the copy is removed."""
+    from .quantize import generator_pairs
+    from ..coarse_fusion import coarse_tflite_path
+    from .tflite_export import SHAPE_NHWC, rebatch_tflite, rebatched_mismatch
+
+    if a.tflite_only or a.no_tflite:
+        raise ConfigError("--coarse-tflite works alone: it copies OUT_DIR's existing TFLite file "
+                          f"({'--tflite-only' if a.tflite_only else '--no-tflite'} given)")
+    src = a.out_dir / TFLITE_NAME
+    if not src.is_file():
+        raise ModelError(f"{src}: no TFLite file to copy (run `efn-pilot export` first, or give --out-dir)")
+    dst = coarse_tflite_path(src)
+    check_writable_dir(a.out_dir, "--out-dir")
+    rebatch_tflite(src, dst, 1)
+    pairs = generator_pairs(SHAPE_NHWC[0], a.seed + 1, SHAPE_NHWC[1:3])
+    x = np.stack([np.concatenate([p.img1, p.img2], 2) for p in pairs])
+    bad = rebatched_mismatch(src, dst, x)
+    if bad:
+        dst.unlink()
+        raise ModelError(f"{dst}: batch-1 copy differs from {src} in {bad} output values; not written")
+    print(f"{dst}: batch-1 copy of {src} ({dst.stat().st_size} bytes; outputs identical on {len(pairs)} generated "
+          "pairs)\nEdgeTPU: compile both together so they share the parameter cache:\n"
+          f"    edgetpu_compiler -s -o {a.out_dir} {src} {dst}")
     return 0
 
 

@@ -419,3 +419,84 @@ def convert_tflite(weights: dict[str, np.ndarray], path: Path, calib_frames: int
     report["flow_clip_px"] = output_clip_px(path)
     report["size_bytes"] = path.stat().st_size
     return report
+
+
+# Ops whose computation is per batch item, so a graph of them runs unchanged on any batch (rebatch_tflite);
+# STRIDED_SLICE and CONCATENATION are checked further (batch bit in the slice masks, concat axis not 0).
+_BATCH_FREE_OPS = ("CONV_2D", "DEPTHWISE_CONV_2D", "ADD", "PAD", "STRIDED_SLICE", "CONCATENATION", "DEPTH_TO_SPACE",
+                   "RESIZE_BILINEAR", "QUANTIZE", "DEQUANTIZE", "AVERAGE_POOL_2D", "RELU", "MUL")
+def rebatch_tflite(src: Path, dst: Path, batch: int = 1) -> Path:
+    """A copy of the full-integer TFLite file src with input batch `batch`, every weight and quantisation the same.
+
+    Why: the coarse pass (coarse_fusion.py) runs one whole frame at the chunks' size. LiteRT on the CPU resizes the
+    batch-4 file's input at load time, but an EdgeTPU-compiled file has fixed shapes, so there the coarse frame was
+    zero-padded to a batch of four: 4x the work of one. edgetpu_compiler takes this batch-1 file (compile both
+    together so they share the TPU's parameter cache). Only the activation tensors' leading dimension changes
+    (constant tensors, e.g. a head's (4,3,3,C) filter, are never touched); an op that is not computed per batch item
+    is a ModelError rather than a silently wrong file. rebatched_mismatch checks the result."""
+    import flatbuffers
+
+    try:  # the runtime's copy of the schema: no tensorflow needed on the PC that compiles for the EdgeTPU
+        from ai_edge_litert import schema_py_generated as schema
+    except ModuleNotFoundError:
+        from tensorflow.lite.python import schema_py_generated as schema
+
+    if not 1 <= int(batch) <= 64:
+        raise ModelError(f"batch {batch}: allowed 1-64")
+    try:
+        raw = Path(src).read_bytes()
+        m = schema.ModelT.InitFromObj(schema.Model.GetRootAsModel(raw, 0))
+    except OSError as exc:
+        raise ModelError(f"{src}: cannot read ({exc.strerror or exc})") from None
+    except Exception as exc:  # flatbuffers raises struct/index errors on a file that is not a model
+        raise ModelError(f"{src}: not a TFLite model ({type(exc).__name__})") from None
+    if len(m.subgraphs) != 1:
+        raise ModelError(f"{src}: {len(m.subgraphs)} subgraphs, expected 1")
+    sub = m.subgraphs[0]
+    old = int(sub.tensors[sub.inputs[0]].shape[0])
+    names = {v: k for k, v in vars(schema.BuiltinOperator).items() if not k.startswith("_")}
+
+    def const(i: int) -> bool:
+        d = m.buffers[sub.tensors[i].buffer].data
+        return d is not None and len(d) > 0
+
+    for op in sub.operators:
+        code = m.operatorCodes[op.opcodeIndex]
+        name = names.get(max(code.builtinCode, code.deprecatedBuiltinCode), "?")
+        opts = op.builtinOptions
+        if name not in _BATCH_FREE_OPS:
+            raise ModelError(f"{src}: op {name} is not known to be per batch item; cannot change the batch")
+        if name == "STRIDED_SLICE" and not (opts.beginMask & 1 and opts.endMask & 1) or (
+                name == "CONCATENATION" and opts.axis == 0):
+            raise ModelError(f"{src}: a {name} works across the batch dimension; cannot change the batch")
+    for i, t in enumerate(sub.tensors):
+        if const(i) or t.shape is None or len(t.shape) == 0 or int(t.shape[0]) != old:
+            continue
+        t.shape = np.array([batch, *t.shape[1:]], np.int32)
+        if t.shapeSignature is not None and len(t.shapeSignature) and int(t.shapeSignature[0]) == old:
+            t.shapeSignature = np.array([batch, *t.shapeSignature[1:]], np.int32)
+    builder = flatbuffers.Builder(len(raw) + 1024)
+    builder.Finish(m.Pack(builder), file_identifier=b"TFL3")
+    dst = Path(dst)
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    dst.write_bytes(bytes(builder.Output()))
+    return dst
+
+
+def rebatched_mismatch(src: Path, dst: Path, batch_nhwc_u8: np.ndarray) -> int:
+    """Output bytes that differ between src on a batch and dst run on each item of it (0 = the same model)."""
+    a, b = _interpreter(Path(src), threads=1), _interpreter(Path(dst), threads=1)
+    ia, ib = a.get_input_details()[0], b.get_input_details()[0]
+    n = int(ia["shape"][0])
+    x = batch_nhwc_u8[:n].astype(ia["dtype"])
+    a.set_tensor(ia["index"], x)
+    a.invoke()
+    outs_a = [a.get_tensor(o["index"]) for o in a.get_output_details()]
+    bad = 0
+    k = int(ib["shape"][0])
+    for s in range(0, n - k + 1, k):
+        b.set_tensor(ib["index"], x[s : s + k])
+        b.invoke()
+        for oa, o in zip(outs_a, b.get_output_details()):
+            bad += int(np.count_nonzero(oa[s : s + k] != b.get_tensor(o["index"])))
+    return bad
