@@ -60,7 +60,10 @@ class PerceptionParams:
                             choices=tuple(DIS_PRESETS))
     coarse_pass: bool = param(False, "also run the whole frame resized to one chunk's size and take large motion "
                               "from it (coarse_fusion.py; +25% inference with a batch-1 interpreter, which the "
-                              "tflite backend opens itself; edgetpu needs a batch-1 compiled file). Measured (session 27, "
+                              "tflite backend opens itself; edgetpu opens the compiled batch-1 file "
+                              "models/edgeflownet-int8-b1_edgetpu.tflite when it exists (`efn-pilot export "
+                              "--coarse-tflite`, then edgetpu_compiler on both files), else pads the coarse frame to "
+                              "the compiled batch of 4 with a warning). Measured (session 27, "
                               "efn-pilot eval): flow-dev int8 2x2 FlyingChairs 3.66 -> 3.24 px, Middlebury 1.35 -> "
                               "1.27; TFLite 2x2 at 480x352 3.70 -> 3.34, 1.52 -> 1.50; but the held-out real stereo "
                               "pairs at 480x352 3.85 -> 4.04 (native-size 2x2 4.20 -> 3.94); closed loop: dodge 47/50 -> 47/50 "
@@ -71,6 +74,16 @@ class PerceptionParams:
     coarse_blend_hi_px: float = param(24.0, "coarse_pass: from this coarse-pass speed on its flow is used alone "
                                       "(linear blend in between; must be > coarse_blend_lo_px)",
                                       unit="px of the work frame", lo=0, hi=1000)
+    refine_pass: bool = param(False, "run the chunks a second time on frame 1 and frame 2 warped back by the first "
+                              "flow, and add the residual flow where the first flow is fast (warp_refine.py; 2x the "
+                              "network time). Measured (session 28, efn-pilot eval, shipped int8 files): held-out real "
+                              "stereo pairs TFLite 2x2 at 480x352 3.85 -> 3.05 px (DIS medium 3.43; 2.76 with "
+                              "coarse_pass too); flow-dev see models/README.md; closed loop not run: off until it is")
+    refine_gate_lo_px: float = param(4.0, "refine_pass: below this first-pass speed the first flow is kept as is",
+                                     unit="px of the work frame", lo=0, hi=1000)
+    refine_gate_hi_px: float = param(8.0, "refine_pass: from this first-pass speed on the residual is added in full "
+                                     "(linear in between; must be > refine_gate_lo_px)",
+                                     unit="px of the work frame", lo=0, hi=1000)
 
     def work_hw(self) -> tuple[int, int] | None:
         """(H, W) px to run at, or None for the input resolution."""
@@ -344,4 +357,12 @@ def make_perception(params: PerceptionParams, intrinsics: Intrinsics | None = No
                         "and edgetpu_compiler make it +25%%)", backend.name,
                         coarse_tflite_path(backend.path).name, int(backend.input_shape[0]))
         estimator = CoarseFusedEstimator(estimator, fusion, coarse_backend)  # type: ignore[assignment]
+    if params.refine_pass and not isinstance(backend, DisBackend):
+        from .warp_refine import WarpRefinedEstimator, WarpRefinement
+
+        if not params.refine_gate_lo_px < params.refine_gate_hi_px:
+            raise ConfigError(f"perception.refine_gate_lo_px {params.refine_gate_lo_px} must be below "
+                              f"perception.refine_gate_hi_px {params.refine_gate_hi_px}")
+        estimator = WarpRefinedEstimator(estimator, WarpRefinement(params.refine_gate_lo_px,  # type: ignore[assignment]
+                                                                   params.refine_gate_hi_px))
     return NetworkPerception(estimator, intrinsics, grid_width_px=params.flow_grid_width_px)

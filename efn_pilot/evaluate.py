@@ -2,7 +2,9 @@
 
 One run covers the paper's tables IV-V: full frame and 2x2 chunks with overlap 0/16/32/64 px, for the fp32 and
 int8 models, plus DIS fast/medium on grey images. "+coarse" configs add a fifth pass, the whole frame at a chunk's
-size, fused with the chunks by the coarse flow's speed (coarse_fusion.py; not the paper's layout). Inputs stay at their native resolution (the chunker pads to
+size, fused with the chunks by the coarse flow's speed (coarse_fusion.py; not the paper's layout). "+refine" configs
+add a second chunked pass on frame 1 and frame 2 warped back by the first flow, whose residual is added where the
+first flow is fast (warp_refine.py; 2x the network time). Inputs stay at their native resolution (the chunker pads to
 the chunk grid, flow comes back at the input size). Output: a table on stdout and a JSON report with per-pair
 and per-dataset numbers, the int8-vs-fp32 relative EPE difference, the ratio to DIS medium, and the EPE in
 MPI-Sintel's ground-truth speed bands (s0-10, s10-40, s40+ px), which show where the error comes from.
@@ -28,6 +30,7 @@ from .flow import SPEED_BANDS_PX, endpoint_error, endpoint_error_sums_by_speed, 
 from .model.datasets import FlowDataset, detect_datasets
 from .outputs import check_writable, write_text
 from .types import ConfigError
+from .warp_refine import WarpRefinedEstimator
 
 OVERLAPS_PX = (0, 16, 32, 64)
 QUICK_OVERLAPS_PX = (0, 32)
@@ -36,8 +39,9 @@ TFLITE_FILE = "edgeflownet-int8.tflite"
 WORK_HW = (352, 480)  # the daemon's operating point: frames resized to 480x352, 2x2 chunks of 240x176
 DIS_PRESETS = ("fast", "medium")
 REFERENCE = "dis-medium"
-SPEED_TABLE_CONFIGS = ("fp32-full", "int8-full", "int8-2x2+0", "int8-2x2+0+coarse", "int8-2x2@480x352",
-                       "tflite-2x2@480x352", "tflite-2x2+coarse@480x352", "dis-fast", "dis-medium")  # rows of the printed speed-band table, where present
+SPEED_TABLE_CONFIGS = ("fp32-full", "int8-full", "int8-2x2+0", "int8-2x2+0+coarse", "int8-2x2+0+refine",
+                       "int8-2x2+0+coarse+refine", "int8-2x2@480x352", "tflite-2x2@480x352", "tflite-2x2+coarse@480x352",
+                       "tflite-2x2+refine@480x352", "tflite-2x2+coarse+refine@480x352", "dis-fast", "dis-medium")  # rows of the printed speed-band table, where present
 
 Timer = Callable[[], float]  # monotonic seconds, for the FPS numbers only
 
@@ -56,6 +60,7 @@ class EvalConfig:
     overlap_px: int = 0
     work_hw: Optional[tuple[int, int]] = None
     coarse: bool = False  # fuse the chunks with a whole-frame pass at a chunk's size (coarse_fusion.py)
+    refine: bool = False  # a second chunked pass on frame 2 warped by the first flow (warp_refine.py)
 
 
 def default_configs(models_dir: Path, quick: bool = False) -> tuple[list[EvalConfig], dict[str, str]]:
@@ -66,25 +71,31 @@ def default_configs(models_dir: Path, quick: bool = False) -> tuple[list[EvalCon
     for prec, fname in MODEL_FILES.items():
         path = models_dir / fname
         names = [f"{prec}-full"] + [f"{prec}-2x2+{d}" for d in overlaps]
+        extra = [f"{prec}-2x2+0+coarse", f"{prec}-2x2+0+refine"] + ([f"{prec}-2x2+0+coarse+refine"] if prec == "int8"
+                                                                       else [])
         if not path.is_file():
-            skipped.update({n: f"{path} not found" for n in [*names, f"{prec}-2x2+0+coarse"]})
+            skipped.update({n: f"{path} not found" for n in [*names, *extra]})
             continue
         configs.append(EvalConfig(names[0], "onnx", str(path)))
         configs += [EvalConfig(n, "onnx", str(path), "2x2", d) for n, d in zip(names[1:], overlaps)]
         configs.append(EvalConfig(f"{prec}-2x2+0+coarse", "onnx", str(path), "2x2", 0, coarse=True))
-    op = f"2x2@{WORK_HW[1]}x{WORK_HW[0]}"
-    op_coarse = f"2x2+coarse@{WORK_HW[1]}x{WORK_HW[0]}"  # + a whole-frame pass at the chunk size, fused
+        configs.append(EvalConfig(f"{prec}-2x2+0+refine", "onnx", str(path), "2x2", 0, refine=True))
+        if prec == "int8":
+            configs.append(EvalConfig(f"{prec}-2x2+0+coarse+refine", "onnx", str(path), "2x2", 0, coarse=True,
+                                      refine=True))
+    at = f"@{WORK_HW[1]}x{WORK_HW[0]}"
+    variants = {"": (False, False), "+coarse": (True, False), "+refine": (False, True), "+coarse+refine": (True, True)}
     if (models_dir / MODEL_FILES["int8"]).is_file():
-        configs.append(EvalConfig(f"int8-{op}", "onnx", str(models_dir / MODEL_FILES["int8"]), "2x2", 0, WORK_HW))
-        configs.append(EvalConfig(f"int8-{op_coarse}", "onnx", str(models_dir / MODEL_FILES["int8"]), "2x2", 0,
-                                  WORK_HW, coarse=True))
+        for v, (c, r) in variants.items():
+            configs.append(EvalConfig(f"int8-2x2{v}{at}", "onnx", str(models_dir / MODEL_FILES["int8"]), "2x2", 0,
+                                      WORK_HW, coarse=c, refine=r))
     tfl = models_dir / TFLITE_FILE
     if tfl.is_file() and litert_available():
-        configs.append(EvalConfig(f"tflite-{op}", "tflite", str(tfl), "2x2", 0, WORK_HW))
-        configs.append(EvalConfig(f"tflite-{op_coarse}", "tflite", str(tfl), "2x2", 0, WORK_HW, coarse=True))
+        for v, (c, r) in variants.items():
+            configs.append(EvalConfig(f"tflite-2x2{v}{at}", "tflite", str(tfl), "2x2", 0, WORK_HW, coarse=c, refine=r))
     else:
         why = f"{tfl} not found" if not tfl.is_file() else "ai-edge-litert not installed"
-        skipped.update({f"tflite-{op}": why, f"tflite-{op_coarse}": why})
+        skipped.update({f"tflite-2x2{v}{at}": why for v in variants})
     configs += [EvalConfig(f"dis-{p}", "dis", p) for p in DIS_PRESETS]
     return configs, skipped
 
@@ -105,6 +116,8 @@ class _Runner:
             self.estimator = FlowEstimator(self.backend, layout, cfg.work_hw)
             if cfg.coarse:
                 self.estimator = CoarseFusedEstimator(self.estimator, coarse_backend=coarse_backend_for(self.backend))
+            if cfg.refine:
+                self.estimator = WarpRefinedEstimator(self.estimator)  # type: ignore[arg-type]
 
     def __call__(self, img1: np.ndarray, img2: np.ndarray) -> np.ndarray:
         if self.estimator is None:  # DIS: grey, native resolution, no padding

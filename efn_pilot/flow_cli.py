@@ -43,6 +43,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--dis-preset", choices=tuple(DIS_PRESETS), default=d.dis_preset, help="preset for --backend dis")
     p.add_argument("--coarse", action="store_true",
                    help="fuse the chunks with a whole-frame pass at one chunk's size (perception.coarse_pass)")
+    p.add_argument("--refine", action="store_true",
+                   help="a second chunked pass on frame 2 warped back by the first flow, its residual added where "
+                        "the first flow is fast (perception.refine_pass; 2x the network time)")
     return p
 
 
@@ -79,7 +82,7 @@ def main(argv: list[str]) -> int:
     params = PerceptionParams(backend=args.backend, model_path=args.model or PerceptionParams().model_path,
                               chunks=args.chunks, overlap_px=args.overlap, threads=args.threads,
                               work_width=work_w, work_height=work_h, dis_preset=args.dis_preset,
-                              coarse_pass=args.coarse)
+                              coarse_pass=args.coarse, refine_pass=args.refine)
     perception = make_perception(params)
     flow, _ = perception.estimator.estimate(img1, img2)
     try:
@@ -95,7 +98,10 @@ def main(argv: list[str]) -> int:
             raise EfnError(f"{args.viz}: cannot write the colour picture (check the folder and the extension)")
     t = perception.estimator.last_timings_ms
     mag = float(np.nanmax(np.hypot(flow[..., 0], flow[..., 1]))) if flow.size else 0.0
-    coarse = " + coarse pass" if args.coarse and hasattr(perception.estimator, "fusion") else ""
+    est = perception.estimator
+    refined = hasattr(est, "refinement")
+    coarse = " + coarse pass" if hasattr(getattr(est, "first", est), "fusion") else ""
+    coarse += " + refine pass" if refined else ""
     print(f"{args.out}: {w}x{h} flow by {perception.name}{coarse} at {work_w}x{work_h}, max |flow| {mag:.2f} px, "
           f"infer {t['infer']:.1f} ms")
     return 0

@@ -71,6 +71,28 @@ def test_coarse_flag_fuses_a_whole_frame_pass(tmp_path, capsys):
     assert not np.allclose(read_flo(tmp_path / "plain.flo"), want)
 
 
+def test_refine_flag_adds_the_warped_second_pass(tmp_path, capsys):
+    """--refine (with --coarse too): the written flow is the refined estimator's, and says so."""
+    from efn_pilot.coarse_fusion import CoarseFusedEstimator
+    from efn_pilot.estimator import PerceptionParams, make_perception
+    from efn_pilot.warp_refine import WarpRefinedEstimator
+
+    rng = np.random.default_rng(1)
+    a, b = (rng.integers(0, 256, (64, 96, 3), dtype=np.uint8) for _ in range(2))
+    f1, f2 = _write_pair(tmp_path, a, b)
+    model = pointwise_model(tmp_path / "m.onnx", seed=3)
+    args = ["flow", f1, f2, "--backend", "onnx", "--model", str(model), "--threads", "1"]
+    assert main([*args, "--out", str(tmp_path / "refined.flo"), "--refine", "--coarse"]) == 0
+    assert "+ coarse pass + refine pass" in capsys.readouterr().out
+    perc = make_perception(PerceptionParams(backend="onnx", model_path=str(model), threads=1, work_width=96,
+                                            work_height=64, coarse_pass=True, refine_pass=True))
+    assert isinstance(perc.estimator, WarpRefinedEstimator) and isinstance(perc.estimator.first, CoarseFusedEstimator)
+    want, _ = perc.estimator.estimate(a, b)
+    np.testing.assert_allclose(read_flo(tmp_path / "refined.flo"), want, atol=1e-5)
+    first, _ = perc.estimator.first.estimate(a, b)
+    assert not np.allclose(first, want)
+
+
 def test_work_size_and_dis_recover_a_translation(tmp_path):
     a, b = synthetic_pair(200, 300, shift_px=(4.0, -3.0), seed=1)
     f1, f2 = _write_pair(tmp_path, a, b)
@@ -146,9 +168,10 @@ def test_bench_reports_every_engine_layout_and_dis(tmp_path, capsys):
     rows = {(r["engine"], r["layout"]): r for r in data["results"]}
     expected = {("onnx-fp32", "full"), ("onnx-fp32", "2x2"), ("onnx-int8", "full"), ("onnx-int8", "2x2"),
                 ("onnx-fp32", "2x2+coarse"), ("onnx-int8", "2x2+coarse"),
+                ("onnx-fp32", "2x2+refine"), ("onnx-int8", "2x2+refine"),
                 ("dis-ultrafast", "full"), ("dis-fast", "full"), ("dis-medium", "full")}
     if litert_available():
-        expected |= {("tflite-int8", "2x2"), ("tflite-int8", "2x2+coarse")}  # fixed (4,176,240,6): no full frame
+        expected |= {("tflite-int8", "2x2"), ("tflite-int8", "2x2+coarse"), ("tflite-int8", "2x2+refine")}  # fixed (4,176,240,6): no full frame
         assert any(s["engine"] == "tflite-int8" and s.get("layout") == "full" for s in data["skipped"])
     else:
         assert any(s["engine"] == "tflite-int8" for s in data["skipped"])
@@ -156,6 +179,7 @@ def test_bench_reports_every_engine_layout_and_dis(tmp_path, capsys):
     assert rows[("onnx-int8", "full")]["batch_shape"] == [1, 352, 480, 6]
     assert rows[("onnx-int8", "2x2")]["batch_shape"] == [4, 176, 240, 6]
     assert rows[("onnx-int8", "2x2+coarse")]["batch_shape"] == [4, 176, 240, 6]  # the chunks' batch; + one frame
+    assert rows[("onnx-int8", "2x2+refine")]["batch_shape"] == [4, 176, 240, 6]  # the chunks' batch, run twice
     assert rows[("dis-medium", "full")]["speed_vs_dis_medium"] == 1.0
     for r in data["results"]:
         lat = r["latency_ms"]

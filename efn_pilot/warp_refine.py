@@ -1,0 +1,153 @@
+"""A second pass on the frame pair with frame 2 warped by the first pass's flow: the residual motion it measures is
+small, where the network is precise, and is added back where the first flow is fast.
+
+Why: the network's error grows with the motion it has to find in one go (pure translations of real frames, session
+27: 0.77 px EPE at 15 px, 1.83 at 25, 7.2 at 40), while on small motion it beats DIS medium (held-out real stereo
+pairs, pixels under 10 px: 2.0 vs 2.6 px). Warping frame 2 back by the first estimate leaves only its error to find,
+which is mostly small. Per pixel the result is
+
+    F = F0 + w * R,   R = network(frame1, frame2 sampled at x + F0),   w = clip((|F0| - lo) / (hi - lo), 0, 1)
+
+with |F0| in px of the work frame. The gate keeps the first flow where it is slow: there the residual pass only adds
+the network's own noise twice (flow-dev Yosemite, slow motion and a black sky: 0.73 -> 0.91 px ungated, 0.73 gated
+at 4-8 px). Measured on the shipped int8 ONNX, 2x2 chunks, session 28 (runs of efn-pilot eval, "+refine" configs):
+see results/eval/ and models/README.md. Cost: one more chunked inference per frame (2x the network time) plus one
+remap of the work frame.
+
+The uncertainty is blended with the same weight (the residual pass's uncertainty where its flow is used).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import time
+
+import cv2
+import numpy as np
+
+from .types import ConfigError, SourceError
+
+if TYPE_CHECKING:
+    from .estimator import FlowEstimator
+
+def time_ms() -> float:
+    """Monotonic milliseconds (host-side timings of the warp and the blend)."""
+    return time.perf_counter() * 1e3
+
+
+DEFAULT_GATE_LO_PX = 4.0  # below this first-pass speed (work-frame px) the first flow is kept as is
+DEFAULT_GATE_HI_PX = 8.0  # from this first-pass speed on the residual is added in full
+
+
+@dataclass(frozen=True)
+class WarpRefinement:
+    """The gate band, px of the work frame (the frame the network's chunks are cut from)."""
+
+    gate_lo_px: float = DEFAULT_GATE_LO_PX
+    gate_hi_px: float = DEFAULT_GATE_HI_PX
+
+    def __post_init__(self) -> None:
+        lo, hi = self.gate_lo_px, self.gate_hi_px
+        if not (np.isfinite(lo) and np.isfinite(hi) and 0.0 <= lo < hi <= 1000.0):
+            raise ConfigError(f"warp refinement gate {lo}-{hi} px: need 0 <= refine_gate_lo_px < refine_gate_hi_px "
+                              "<= 1000")
+
+    def weight(self, flow_px: np.ndarray) -> np.ndarray:
+        """(H,W,2) first-pass flow, work px -> (H,W,1) float32 weight of the residual in [0, 1]."""
+        speed = np.hypot(flow_px[..., 0], flow_px[..., 1])
+        w = (speed - np.float32(self.gate_lo_px)) / np.float32(self.gate_hi_px - self.gate_lo_px)
+        return np.clip(w, 0.0, 1.0, out=w)[..., None].astype(np.float32, copy=False)
+
+
+def warp_backward(img: np.ndarray, flow_px: np.ndarray, grid: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+    """img sampled at x + flow(x) (bilinear, edge-replicated): frame 2 brought back onto frame 1 by the flow.
+
+    grid: (gx, gy) float32 pixel coordinates of img's shape, reused between calls."""
+    h, w = flow_px.shape[:2]
+    if img.shape[:2] != (h, w):
+        raise ValueError(f"warp: image {img.shape[:2]} and flow {flow_px.shape[:2]} differ in size")
+    if grid is None:
+        grid = tuple(np.meshgrid(np.arange(w, dtype=np.float32), np.arange(h, dtype=np.float32)))  # type: ignore[assignment]
+    gx, gy = grid  # type: ignore[misc]
+    return cv2.remap(img, gx + flow_px[..., 0], gy + flow_px[..., 1], cv2.INTER_LINEAR,
+                     borderMode=cv2.BORDER_REPLICATE)
+
+
+class WarpRefinedEstimator:
+    """A FlowEstimator (or CoarseFusedEstimator) followed by the warped residual pass (see the module docstring).
+
+    Same interface as FlowEstimator (estimate, working_grid, work_hw, backend, layout, last_timings_ms). The residual
+    pass runs the first pass's backend and chunk layout on the work-size frames, so a fixed-shape TFLite file takes
+    it as it takes the first. last_timings_ms sums both passes; the resize and warp go to "chunk"."""
+
+    def __init__(self, first: "FlowEstimator", refinement: WarpRefinement = WarpRefinement()) -> None:
+        from .estimator import FlowEstimator
+
+        self.first = first
+        self.refinement = refinement
+        self.backend = first.backend
+        self.layout = first.layout
+        base = getattr(first, "fine", first)  # a CoarseFusedEstimator's chunked pass
+        self._resize = base._to_work  # the first pass's resize rule (area/linear), for the residual's frames
+        self.residual = FlowEstimator(first.backend, first.layout, None, interpolation=base.interpolation)
+        self._grid: tuple[np.ndarray, np.ndarray] | None = None
+        self._bufs: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
+        self.last_timings_ms: dict[str, float] = dict(first.last_timings_ms)
+
+    @property
+    def work_hw(self) -> tuple[int, int] | None:
+        """The first pass's work size (H, W) px, None = input resolution."""
+        return self.first.work_hw
+
+    def working_grid(self, height: int, width: int, grid_width_px: int) -> tuple[int, int]:
+        """The grid the behaviours get (the first pass's; the refined flow is box-averaged onto it)."""
+        return self.first.working_grid(height, width, grid_width_px)
+
+    def _work_frames(self, a: np.ndarray, b: np.ndarray, hw: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+        """Both frames at the work size (the input arrays themselves when no resize is needed)."""
+        if a.shape[:2] == hw:
+            return a, b
+        bufs = self._bufs.get(hw)
+        if bufs is None:
+            self._bufs = {hw: (np.empty((*hw, 3), np.uint8), np.empty((*hw, 3), np.uint8))}
+            bufs = self._bufs[hw]
+        return self._resize(a, bufs[0]), self._resize(b, bufs[1])
+
+    def estimate(self, img1_u8: np.ndarray, img2_u8: np.ndarray,
+                 out_hw: tuple[int, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """(H,W,3) u8 x2 -> (flow, unc) (H,W,2) float32 px, or box-averaged onto an out_hw grid (px of (H,W))."""
+        from .estimator import _resize_pair, as_bgr
+
+        a, b = as_bgr(img1_u8, "img1"), as_bgr(img2_u8, "img2")
+        if a.shape != b.shape:
+            raise SourceError(f"frames differ in size: {a.shape[1]}x{a.shape[0]} vs {b.shape[1]}x{b.shape[0]} (WxH)")
+        h, w = a.shape[:2]
+        work = tuple(self.first.work_hw or (h, w))
+        flow0, unc0 = self.first.estimate(img1_u8, img2_u8, out_hw=work)  # on the work grid, px of the input
+        t_first = dict(self.first.last_timings_ms)
+        t0 = time_ms()
+        to_work = np.array([work[1] / w, work[0] / h], np.float32)
+        flow0 = flow0 * to_work
+        unc0 = unc0 * to_work
+        wa, wb = self._work_frames(a, b, work)  # type: ignore[arg-type]
+        if self._grid is None or self._grid[0].shape != work:
+            self._grid = tuple(np.meshgrid(np.arange(work[1], dtype=np.float32),  # type: ignore[assignment]
+                                           np.arange(work[0], dtype=np.float32)))
+        warped = warp_backward(wb, flow0, self._grid)
+        t_warp = time_ms() - t0
+        res, res_unc = self.residual.estimate(wa, warped)
+        t1 = time_ms()
+        g = self.refinement.weight(flow0)
+        flow = flow0 + g * res
+        unc = unc0 + g * (res_unc - unc0)
+        flow /= to_work
+        unc /= to_work
+        target = tuple(out_hw) if out_hw is not None else (h, w)
+        if flow.shape[:2] != target:
+            flow, unc = _resize_pair(flow, unc, target, area=out_hw is not None)  # type: ignore[arg-type]
+        t_res = self.residual.last_timings_ms
+        self.last_timings_ms = {k: t_first.get(k, 0.0) + t_res.get(k, 0.0) for k in t_first}
+        self.last_timings_ms["chunk"] = self.last_timings_ms.get("chunk", 0.0) + t_warp
+        self.last_timings_ms["stitch"] = self.last_timings_ms.get("stitch", 0.0) + (time_ms() - t1)
+        return flow.astype(np.float32, copy=False), unc.astype(np.float32, copy=False)
