@@ -78,7 +78,10 @@ class PerceptionParams:
                               "flow, and add the residual flow where the first flow is fast (warp_refine.py; 2x the "
                               "network time). Measured (session 28, efn-pilot eval, shipped int8 files): held-out real "
                               "stereo pairs TFLite 2x2 at 480x352 3.85 -> 3.05 px (DIS medium 3.43; 2.76 with "
-                              "coarse_pass too); flow-dev see models/README.md; closed loop not run: off until it is")
+                              "coarse_pass too); flow-dev FlyingChairs 3.70 -> 3.57, Middlebury 1.52 -> 1.43; closed loop (lockstep sim, "
+                              "results/sim/s28-refine-*.json): static 25/25 of seeds 1-25, dodge 47/50 -> 48/50, gap "
+                              "46/50 -> 48/50. Off by default: it halves the frame rate, i.e. doubles perception "
+                              "latency, which the lockstep sim does not charge")
     refine_gate_lo_px: float = param(4.0, "refine_pass: below this first-pass speed the first flow is kept as is",
                                      unit="px of the work frame", lo=0, hi=1000)
     refine_gate_hi_px: float = param(8.0, "refine_pass: from this first-pass speed on the residual is added in full "
