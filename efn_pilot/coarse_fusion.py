@@ -27,6 +27,14 @@ DEFAULT_BLEND_LO_PX = 12.0  # below this coarse speed (work-frame px) the chunks
 DEFAULT_BLEND_HI_PX = 24.0  # from this coarse speed on the coarse pass's flow is used alone
 
 
+def speed_ramp(flow: np.ndarray, lo_px: float, hi_px: float, px_scale: float = 1.0) -> np.ndarray:
+    """(H,W,2) flow -> (H,W,1) float32 weight rising linearly from 0 at speed lo_px to 1 at hi_px (speed in px of
+    the flow times px_scale). The band of the coarse fusion and the gate of the warp refinement (warp_refine.py)."""
+    speed = np.hypot(flow[..., 0], flow[..., 1]) * np.float32(px_scale)
+    w = (speed - np.float32(lo_px)) / np.float32(hi_px - lo_px)
+    return np.clip(w, 0.0, 1.0, out=w)[..., None].astype(np.float32, copy=False)
+
+
 @dataclass(frozen=True)
 class CoarseFusion:
     """The blend band, px of the chunked pass's input frame (the work frame, or the input frame without one)."""
@@ -44,9 +52,7 @@ class CoarseFusion:
 
         px_scale: work-frame px per output px (the work width over the input width; 1 without a work size), so
         the band is in the px the network saw whatever the output resolution."""
-        speed = np.hypot(coarse_flow[..., 0], coarse_flow[..., 1]) * np.float32(px_scale)
-        w = (speed - np.float32(self.blend_lo_px)) / np.float32(self.blend_hi_px - self.blend_lo_px)
-        return np.clip(w, 0.0, 1.0, out=w)[..., None].astype(np.float32, copy=False)
+        return speed_ramp(coarse_flow, self.blend_lo_px, self.blend_hi_px, px_scale)
 
     def fuse(self, fine_flow: np.ndarray, fine_unc: np.ndarray, coarse_flow: np.ndarray, coarse_unc: np.ndarray,
              px_scale: float = 1.0) -> tuple[np.ndarray, np.ndarray]:

@@ -134,6 +134,9 @@ class FlowEstimator:
         self._work_bufs: list[np.ndarray] = []  # history_frames + 1 reused work-size frames (made on first use)
         # (img2 object given, index of the buffer with its work copy), oldest first, at most history_frames
         self._work_cache: list[tuple[np.ndarray, int]] = []
+        # the (img1, img2) work-size copies of the last estimate call (None when it ran at the input size); valid
+        # until the next call, for a pass that runs after this one on the same frames (warp_refine.py)
+        self.last_work_pair: tuple[np.ndarray, np.ndarray] | None = None
         if self.work_hw:
             self.chunker_for(*self.work_hw)  # a fixed-shape model that cannot take these chunks fails now
 
@@ -239,6 +242,7 @@ class FlowEstimator:
         resized = self.work_hw is not None and self.work_hw != (h, w)
         if resized:
             a, b = self._work_pair(a, b, img1_u8, img2_u8)
+        self.last_work_pair = (a, b) if resized else None
         chunker = self.chunker_for(*a.shape[:2])
         scale_xy = (w / self.work_hw[1], h / self.work_hw[0]) if resized else (1.0, 1.0)  # type: ignore[index]
         if self._fast_path(chunker):

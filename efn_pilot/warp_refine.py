@@ -18,23 +18,18 @@ The uncertainty is blended with the same weight (the residual pass's uncertainty
 """
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
-
-import time
 
 import cv2
 import numpy as np
 
+from .coarse_fusion import speed_ramp
 from .types import ConfigError, SourceError
 
 if TYPE_CHECKING:
     from .estimator import FlowEstimator
-
-def time_ms() -> float:
-    """Monotonic milliseconds (host-side timings of the warp and the blend)."""
-    return time.perf_counter() * 1e3
-
 
 DEFAULT_GATE_LO_PX = 4.0  # below this first-pass speed (work-frame px) the first flow is kept as is
 DEFAULT_GATE_HI_PX = 8.0  # from this first-pass speed on the residual is added in full
@@ -55,9 +50,7 @@ class WarpRefinement:
 
     def weight(self, flow_px: np.ndarray) -> np.ndarray:
         """(H,W,2) first-pass flow, work px -> (H,W,1) float32 weight of the residual in [0, 1]."""
-        speed = np.hypot(flow_px[..., 0], flow_px[..., 1])
-        w = (speed - np.float32(self.gate_lo_px)) / np.float32(self.gate_hi_px - self.gate_lo_px)
-        return np.clip(w, 0.0, 1.0, out=w)[..., None].astype(np.float32, copy=False)
+        return speed_ramp(flow_px, self.gate_lo_px, self.gate_hi_px)
 
 
 def warp_backward(img: np.ndarray, flow_px: np.ndarray, grid: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
@@ -79,7 +72,8 @@ class WarpRefinedEstimator:
 
     Same interface as FlowEstimator (estimate, working_grid, work_hw, backend, layout, last_timings_ms). The residual
     pass runs the first pass's backend and chunk layout on the work-size frames, so a fixed-shape TFLite file takes
-    it as it takes the first. last_timings_ms sums both passes; the resize and warp go to "chunk"."""
+    it as it takes the first, on the work-size frames the first pass made. last_timings_ms sums both passes; the warp
+    goes to "chunk"."""
 
     def __init__(self, first: "FlowEstimator", refinement: WarpRefinement = WarpRefinement()) -> None:
         from .estimator import FlowEstimator
@@ -88,11 +82,9 @@ class WarpRefinedEstimator:
         self.refinement = refinement
         self.backend = first.backend
         self.layout = first.layout
-        base = getattr(first, "fine", first)  # a CoarseFusedEstimator's chunked pass
-        self._resize = base._to_work  # the first pass's resize rule (area/linear), for the residual's frames
-        self.residual = FlowEstimator(first.backend, first.layout, None, interpolation=base.interpolation)
+        self._base = getattr(first, "fine", first)  # a CoarseFusedEstimator's chunked pass
+        self.residual = FlowEstimator(first.backend, first.layout, None, interpolation=self._base.interpolation)
         self._grid: tuple[np.ndarray, np.ndarray] | None = None
-        self._bufs: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
         self.last_timings_ms: dict[str, float] = dict(first.last_timings_ms)
 
     @property
@@ -103,16 +95,6 @@ class WarpRefinedEstimator:
     def working_grid(self, height: int, width: int, grid_width_px: int) -> tuple[int, int]:
         """The grid the behaviours get (the first pass's; the refined flow is box-averaged onto it)."""
         return self.first.working_grid(height, width, grid_width_px)
-
-    def _work_frames(self, a: np.ndarray, b: np.ndarray, hw: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
-        """Both frames at the work size (the input arrays themselves when no resize is needed)."""
-        if a.shape[:2] == hw:
-            return a, b
-        bufs = self._bufs.get(hw)
-        if bufs is None:
-            self._bufs = {hw: (np.empty((*hw, 3), np.uint8), np.empty((*hw, 3), np.uint8))}
-            bufs = self._bufs[hw]
-        return self._resize(a, bufs[0]), self._resize(b, bufs[1])
 
     def estimate(self, img1_u8: np.ndarray, img2_u8: np.ndarray,
                  out_hw: tuple[int, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -126,18 +108,18 @@ class WarpRefinedEstimator:
         work = tuple(self.first.work_hw or (h, w))
         flow0, unc0 = self.first.estimate(img1_u8, img2_u8, out_hw=work)  # on the work grid, px of the input
         t_first = dict(self.first.last_timings_ms)
-        t0 = time_ms()
+        t0 = time.perf_counter() * 1e3
         to_work = np.array([work[1] / w, work[0] / h], np.float32)
         flow0 = flow0 * to_work
         unc0 = unc0 * to_work
-        wa, wb = self._work_frames(a, b, work)  # type: ignore[arg-type]
+        wa, wb = self._base.last_work_pair or (a, b)  # the work-size copies the first pass made (no resize again)
         if self._grid is None or self._grid[0].shape != work:
             self._grid = tuple(np.meshgrid(np.arange(work[1], dtype=np.float32),  # type: ignore[assignment]
                                            np.arange(work[0], dtype=np.float32)))
         warped = warp_backward(wb, flow0, self._grid)
-        t_warp = time_ms() - t0
+        t_warp = time.perf_counter() * 1e3 - t0
         res, res_unc = self.residual.estimate(wa, warped)
-        t1 = time_ms()
+        t1 = time.perf_counter() * 1e3
         g = self.refinement.weight(flow0)
         flow = flow0 + g * res
         unc = unc0 + g * (res_unc - unc0)
@@ -149,5 +131,5 @@ class WarpRefinedEstimator:
         t_res = self.residual.last_timings_ms
         self.last_timings_ms = {k: t_first.get(k, 0.0) + t_res.get(k, 0.0) for k in t_first}
         self.last_timings_ms["chunk"] = self.last_timings_ms.get("chunk", 0.0) + t_warp
-        self.last_timings_ms["stitch"] = self.last_timings_ms.get("stitch", 0.0) + (time_ms() - t1)
+        self.last_timings_ms["stitch"] = self.last_timings_ms.get("stitch", 0.0) + (time.perf_counter() * 1e3 - t1)
         return flow.astype(np.float32, copy=False), unc.astype(np.float32, copy=False)
