@@ -53,18 +53,29 @@ class WarpRefinement:
         return speed_ramp(flow_px, self.gate_lo_px, self.gate_hi_px)
 
 
-def warp_backward(img: np.ndarray, flow_px: np.ndarray, grid: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+def pixel_grid(h: int, w: int) -> np.ndarray:
+    """(h, w, 2) float32 pixel coordinates (x, y) of every pixel: the identity map for cv2.remap."""
+    gx, gy = np.meshgrid(np.arange(w, dtype=np.float32), np.arange(h, dtype=np.float32))
+    return np.ascontiguousarray(np.stack([gx, gy], axis=-1))
+
+
+def scale_xy(field: np.ndarray, sx: float, sy: float) -> np.ndarray:
+    """(H,W,2) float32 field with x times sx and y times sy, as a new array (cv2.multiply by a per-channel scalar:
+    0.06 ms at 480x352 where numpy's broadcast over the last axis of 2 took 1.3 ms on a 2-core EPYC)."""
+    return cv2.multiply(np.ascontiguousarray(field, np.float32), (float(sx), float(sy), 0.0, 0.0))
+
+
+def warp_backward(img: np.ndarray, flow_px: np.ndarray, grid: np.ndarray | None = None) -> np.ndarray:
     """img sampled at x + flow(x) (bilinear, edge-replicated): frame 2 brought back onto frame 1 by the flow.
 
-    grid: (gx, gy) float32 pixel coordinates of img's shape, reused between calls."""
+    grid: pixel_grid of img's shape, reused between calls (one (H,W,2) map: one add and one remap, no per-axis
+    copies)."""
     h, w = flow_px.shape[:2]
     if img.shape[:2] != (h, w):
         raise ValueError(f"warp: image {img.shape[:2]} and flow {flow_px.shape[:2]} differ in size")
-    if grid is None:
-        grid = tuple(np.meshgrid(np.arange(w, dtype=np.float32), np.arange(h, dtype=np.float32)))  # type: ignore[assignment]
-    gx, gy = grid  # type: ignore[misc]
-    return cv2.remap(img, gx + flow_px[..., 0], gy + flow_px[..., 1], cv2.INTER_LINEAR,
-                     borderMode=cv2.BORDER_REPLICATE)
+    if grid is None or grid.shape[:2] != (h, w):
+        grid = pixel_grid(h, w)
+    return cv2.remap(img, grid + flow_px, None, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
 
 
 class WarpRefinedEstimator:
@@ -84,7 +95,7 @@ class WarpRefinedEstimator:
         self.layout = first.layout
         self._base = getattr(first, "fine", first)  # a CoarseFusedEstimator's chunked pass
         self.residual = FlowEstimator(first.backend, first.layout, None, interpolation=self._base.interpolation)
-        self._grid: tuple[np.ndarray, np.ndarray] | None = None
+        self._grid: np.ndarray | None = None  # pixel_grid of the work size
         self.last_timings_ms: dict[str, float] = dict(first.last_timings_ms)
 
     @property
@@ -109,23 +120,26 @@ class WarpRefinedEstimator:
         flow0, unc0 = self.first.estimate(img1_u8, img2_u8, out_hw=work)  # on the work grid, px of the input
         t_first = dict(self.first.last_timings_ms)
         t0 = time.perf_counter() * 1e3
-        to_work = np.array([work[1] / w, work[0] / h], np.float32)
-        flow0 = flow0 * to_work
-        unc0 = unc0 * to_work
+        kx, ky = work[1] / w, work[0] / h  # input px -> work px
+        flow0 = scale_xy(flow0, kx, ky)
         wa, wb = self._base.last_work_pair or (a, b)  # the work-size copies the first pass made (no resize again)
-        if self._grid is None or self._grid[0].shape != work:
-            self._grid = tuple(np.meshgrid(np.arange(work[1], dtype=np.float32),  # type: ignore[assignment]
-                                           np.arange(work[0], dtype=np.float32)))
+        if self._grid is None or self._grid.shape[:2] != work:
+            self._grid = pixel_grid(*work)
         warped = warp_backward(wb, flow0, self._grid)
         t_warp = time.perf_counter() * 1e3 - t0
-        res, res_unc = self.residual.estimate(wa, warped)
-        t1 = time.perf_counter() * 1e3
-        g = self.refinement.weight(flow0)
-        flow = flow0 + g * res
-        unc = unc0 + g * (res_unc - unc0)
-        flow /= to_work
-        unc /= to_work
         target = tuple(out_hw) if out_hw is not None else (h, w)
+        on_grid = out_hw is not None and target != work
+        # on a behaviours' grid: the residual is decoded straight onto it (pooled in the backend) and blended there,
+        # as the coarse pass is, with the gate taken from the first flow's box average (a full-size blend then a box
+        # average cost ~8 ms more host work per frame, bench of session 29)
+        res, res_unc = self.residual.estimate(wa, warped, out_hw=target if on_grid else None)
+        t1 = time.perf_counter() * 1e3
+        if on_grid:
+            flow0, unc0 = _resize_pair(flow0, unc0, target, area=True)  # type: ignore[arg-type]
+        unc0 = scale_xy(unc0, kx, ky)
+        g = self.refinement.weight(flow0)
+        flow = scale_xy(flow0 + g * res, 1.0 / kx, 1.0 / ky)  # back to px of the input
+        unc = scale_xy(unc0 + g * (res_unc - unc0), 1.0 / kx, 1.0 / ky)
         if flow.shape[:2] != target:
             flow, unc = _resize_pair(flow, unc, target, area=out_hw is not None)  # type: ignore[arg-type]
         t_res = self.residual.last_timings_ms

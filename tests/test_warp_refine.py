@@ -12,7 +12,7 @@ from efn_pilot.backends.dis_backend import DisBackend
 from efn_pilot.chunker import ChunkLayout
 from efn_pilot.estimator import FlowEstimator
 from efn_pilot.types import ConfigError
-from efn_pilot.warp_refine import WarpRefinedEstimator, WarpRefinement, warp_backward
+from efn_pilot.warp_refine import WarpRefinedEstimator, WarpRefinement, pixel_grid, scale_xy, warp_backward
 
 REPO = Path(__file__).resolve().parents[1]
 SHIPPED_ONNX = REPO / "models" / "edgeflownet-int8.onnx"
@@ -84,9 +84,40 @@ def test_second_pass_sees_the_warped_frame_and_its_residual_is_gated() -> None:
         assert np.allclose(flow, want, atol=1e-5) and flow.shape == unc.shape == (176, 240, 2)
         if gated_out:  # slow everywhere: the first flow as it was
             assert np.array_equal(flow, f0) and np.array_equal(unc, u0)
-    small, _ = est.estimate(a, b, out_hw=(22, 30))  # onto a grid: the refined flow box-averaged
-    assert small.shape == (22, 30, 2)
-    assert np.allclose(small, flow.reshape(22, 8, 30, 8, 2).mean(axis=(1, 3)), atol=1e-4)
+    small, small_unc = est.estimate(a, b, out_hw=(22, 30))  # onto a grid: both passes box-averaged, blended there
+    assert small.shape == small_unc.shape == (22, 30, 2)
+
+    def box(x: np.ndarray) -> np.ndarray:
+        return x.reshape(22, 8, 30, 8, 2).mean(axis=(1, 3))
+
+    f0g = box(f0)
+    assert np.allclose(small, f0g + WarpRefinement(4.0, 8.0).weight(f0g) * box(r), atol=1e-4)
+    assert not np.allclose(small, f0g, atol=0.05)  # the residual was added on the grid
+
+
+def test_grid_path_decodes_the_residual_onto_the_grid() -> None:
+    """On a behaviours' grid the residual pass is asked for the grid (a pooling backend decodes only that), not
+    for the full frame to be averaged afterwards."""
+    first = FlowEstimator(DisBackend("medium"), ChunkLayout(2, 2))
+    est = WarpRefinedEstimator(first)
+    asked: list = []
+    inner = est.residual.estimate
+    est.residual.estimate = lambda x, y, out_hw=None: (asked.append(out_hw), inner(x, y, out_hw=out_hw))[1]
+    a, b = _textured_pair(12.0)
+    est.estimate(a, b, out_hw=(22, 30))
+    est.estimate(a, b)
+    assert asked == [(22, 30), None]
+
+
+def test_scale_xy_scales_each_axis_and_the_pixel_grid_is_the_identity_map() -> None:
+    f = np.random.default_rng(1).normal(0, 5, (7, 9, 2)).astype(np.float32)
+    out = scale_xy(f, 0.75, -2.0)
+    assert out.dtype == np.float32 and out.shape == f.shape and out is not f
+    assert np.array_equal(out, f * np.float32([0.75, -2.0]))
+    g = pixel_grid(7, 9)
+    assert g.shape == (7, 9, 2) and g[3, 5].tolist() == [5.0, 3.0]
+    img = np.random.default_rng(2).integers(0, 255, (7, 9, 3), dtype=np.uint8)
+    assert np.array_equal(warp_backward(img, np.zeros((7, 9, 2), np.float32), g), img)
 
 
 @pytest.mark.skipif(not SHIPPED_ONNX.is_file(), reason="shipped int8 ONNX model not present")
