@@ -80,8 +80,13 @@ class PerceptionParams:
                               "stereo pairs TFLite 2x2 at 480x352 3.85 -> 3.05 px (DIS medium 3.43; 2.76 with "
                               "coarse_pass too); flow-dev FlyingChairs 3.70 -> 3.57, Middlebury 1.52 -> 1.43; closed loop (lockstep sim, "
                               "results/sim/s28-refine-*.json): static 25/25 of seeds 1-25, dodge 47/50 -> 48/50, gap "
-                              "46/50 -> 48/50. Off by default: it halves the frame rate, i.e. doubles perception "
-                              "latency, which the lockstep sim does not charge")
+                              "46/50 -> 48/50. On a behaviours' grid the residual is decoded onto the grid and blended "
+                              "there (session 29: host work 5.7 ms p50 vs 1.7 plain, bench-s29-refine-grid.json); with "
+                              "that path and +10 ms control latency charged: dodge 1-50 48/50, gap 101-150 46/50 (as "
+                              "without it; s29-refine-grid-*.json). "
+                              "Off by default: it doubles the network time per frame (on a Coral ~10 -> ~20 ms: "
+                              "efn-pilot maxspeed V_max 15.9 -> 13.4 m/s at the same per-frame DR; it does not raise DR "
+                              "in the sim)")
     refine_gate_lo_px: float = param(4.0, "refine_pass: below this first-pass speed the first flow is kept as is",
                                      unit="px of the work frame", lo=0, hi=1000)
     refine_gate_hi_px: float = param(8.0, "refine_pass: from this first-pass speed on the residual is added in full "
