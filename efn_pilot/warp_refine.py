@@ -130,8 +130,9 @@ class WarpRefinedEstimator:
         target = tuple(out_hw) if out_hw is not None else (h, w)
         on_grid = out_hw is not None and target != work
         # on a behaviours' grid: the residual is decoded straight onto it (pooled in the backend) and blended there,
-        # as the coarse pass is, with the gate taken from the first flow's box average (a full-size blend then a box
-        # average cost ~8 ms more host work per frame, bench of session 29)
+        # as the coarse pass is, with the gate taken from the first flow's box average (a second full-size decode, a
+        # full-size blend and a box average cost ~5 ms more host work per frame in a session-29 probe, TFLite 2x2 at
+        # 480x352 on a 2-core EPYC; the per-axis scaling by cv2.multiply took the rest of the 20 -> 5.7 ms)
         res, res_unc = self.residual.estimate(wa, warped, out_hw=target if on_grid else None)
         t1 = time.perf_counter() * 1e3
         if on_grid:
