@@ -145,6 +145,8 @@ def weights_nhwc(net: EdgeFlowNet) -> dict[str, np.ndarray]:
     out = {k.removeprefix("net."): v.detach().float().numpy() for k, v in wrapper.state_dict().items()}
     if wrapper.net.prefilter is not None:  # non-persistent buffers: not in the state dict
         out["prefilter.taps"] = wrapper.net.prefilter.weight_x.detach().float().numpy()[0, 0, 0]
+    for i, block in enumerate(wrapper.net.context):  # the builder needs each block's dilation
+        out[f"context.{i}.dilation"] = np.array(block.conv.dilation[0])
     return out
 
 

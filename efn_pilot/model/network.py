@@ -35,6 +35,12 @@ Deviations from the released TensorFlow layout (all recorded in models/edgeflown
   With enc1's output trained rounded, these two were what int8 still lost most on (step 143750, 2x2 Middlebury:
   int8 1.785 px; 1.753 with only enc2's output in float, 1.727 with only res2's second conv in float; every other
   tensor within 0.01 of the int8 file). Neither can be equalised: enc2's output also feeds the skip add.
+- with NetworkSpec.context_dilations (not in the paper; empty = the paper's layout) one ContextBlock per entry sits
+  after res4 at 1/16 resolution: a dilated 3x3 conv and a 1x1 conv with an identity skip, the 1x1 zero-initialised
+  so that adding the blocks to trained weights leaves the function unchanged. Why: on its own training mix the
+  network kept 0.78 of 40-60 px motion and 0.27 of 60+ px (along the true direction; 10-40 px: 0.97), and those
+  pixels carry most of dev FlyingChairs' error; the trunk's effective reach at 1/16 is a few cells (~50 px), and a
+  dilation-d block adds +-16*d px of context for 7% more MACs per block (results/train/train_bands_probe.py, results/train/context-blocks.md).
 """
 from __future__ import annotations
 
@@ -57,6 +63,13 @@ class NetworkSpec:
     enc1_int8_weights: bool = False  # enc1 computes with int8-rounded weights, straight-through gradients
     enc1_int8_activations: bool = False  # enc1's output rounded to 256 levels per channel, straight-through
     trunk_int8_activations: bool = False  # enc2's output and res2's conv2 output rounded per tensor, straight-through
+    context_dilations: tuple[int, ...] = ()  # one ContextBlock after res4 per entry, its dilation (cells at 1/16)
+
+    def __post_init__(self) -> None:
+        # a checkpoint's spec comes back from torch.save as a list; frozen dataclass: set through object
+        object.__setattr__(self, "context_dilations", tuple(int(d) for d in self.context_dilations))
+        if any(d < 1 or d > 8 for d in self.context_dilations):
+            raise ValueError(f"context_dilations {self.context_dilations}: each dilation must be 1-8")
 
 
 def _conv(cin: int, cout: int, k: int, stride: int = 1) -> nn.Conv2d:
@@ -73,6 +86,20 @@ class ResidualBlock(nn.Module):
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return F.relu(x + self.conv2(F.relu(self.conv1(x))))
+
+
+class ContextBlock(nn.Module):
+    """relu(x + conv1x1(relu(conv3x3_dilated(x)))): long-range context at 1/16 resolution (see the module doc).
+
+    The 1x1 conv starts at zero, so on x >= 0 (res4's output is post-ReLU) the block starts as the identity."""
+
+    def __init__(self, ch: int, dilation: int) -> None:
+        super().__init__()
+        self.conv = nn.Conv2d(ch, ch, 3, padding=dilation, dilation=dilation)
+        self.mix = nn.Conv2d(ch, ch, 1)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return F.relu(x + self.mix(F.relu(self.conv(x))))
 
 
 class UpConv(nn.Module):
@@ -187,6 +214,7 @@ class EdgeFlowNet(nn.Module):
         self.res3 = ResidualBlock(4 * c)
         self.enc4 = _conv(4 * c, 8 * c, 3, 2)  # /16, 256
         self.res4 = ResidualBlock(8 * c)
+        self.context = nn.ModuleList(ContextBlock(8 * c, d) for d in spec.context_dilations)
         self.up3 = UpConv(8 * c, 4 * c)  # /8, 128
         self.dres3 = ResidualBlock(4 * c)
         self.up2 = UpConv(4 * c, 2 * c)  # /4, 64: trunk T4
@@ -217,6 +245,9 @@ class EdgeFlowNet(nn.Module):
             nn.init.zeros_(head.bias)
             with torch.no_grad():
                 head.weight.mul_(0.1)
+        for block in self.context:
+            with torch.no_grad():
+                block.mix.weight.zero_()  # identity at start: trained weights keep their function
 
     def enc1_input(self, x: torch.Tensor) -> torch.Tensor:
         """What enc1 sees of raw (B,6,H,W) frames: the input scale, then the prefilter when there is one."""
@@ -275,6 +306,8 @@ class EdgeFlowNet(nn.Module):
         x = self._res2(x)
         x = self.res3(F.relu(self.enc3(x)))
         x = self.res4(F.relu(self.enc4(x)))
+        for block in self.context:
+            x = block(x)
         x = self.dres3(self.up3(x))
         t4 = self.up2(x)
         out1 = self._head(self.head1, t4)
@@ -333,7 +366,8 @@ class ExportWrapper(nn.Module):
                 head.weight.mul_(s.flow_scale)
                 head.bias.mul_(s.flow_scale)
         self.net.spec = NetworkSpec(width=s.width, flow_scale=1.0, input_scale=1.0,
-                                    prefilter_sigma_px=s.prefilter_sigma_px)  # enc1 already rounded: plain conv
+                                    prefilter_sigma_px=s.prefilter_sigma_px,
+                                    context_dilations=s.context_dilations)  # enc1 already rounded: plain conv
         for name in ("enc1", *TRUNK_ROUNDED_TENSORS):  # the int8 graphs' calibration rounds those tensors
             self.net._buffers.pop(f"{name}_act_range", None)
 

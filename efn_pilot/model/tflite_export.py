@@ -58,6 +58,12 @@ def _kernel(w: dict[str, np.ndarray], name: str) -> tuple[np.ndarray, np.ndarray
     return np.ascontiguousarray(k), np.ascontiguousarray(b)
 
 
+def context_dilations(w: dict[str, np.ndarray]) -> list[int]:
+    """The dilations of the network's context blocks (weights_nhwc records them as context.I.dilation)."""
+    n = sum(1 for k in w if k.startswith("context.") and k.endswith(".conv.weight"))
+    return [int(w[f"context.{i}.dilation"]) for i in range(n)]
+
+
 def build_keras(w: dict[str, np.ndarray], shape_nhwc: tuple[int, int, int, int] = SHAPE_NHWC,
                 pool_factor: int = POOL_FACTOR):
     """Keras model (B,H,W,6) float 0-255 -> (B,H,W,4) px mirroring ExportWrapper.forward; with pool_factor k > 1
@@ -67,13 +73,14 @@ def build_keras(w: dict[str, np.ndarray], shape_nhwc: tuple[int, int, int, int] 
     L = keras.layers
     convs: list[tuple[object, str]] = []
 
-    def conv(x, name: str, relu: bool = False):
+    def conv(x, name: str, relu: bool = False, dilation: int = 1):
         k, _ = _kernel(w, name)
         stride = 2 if name in _STRIDE2 else 1
         if stride == 2:
             x = L.ZeroPadding2D(k.shape[0] // 2, name=f"{name}_pad")(x)
+        # stride 1 "same" pads (k-1)*dilation/2 on each side for odd k: torch's padding=dilation for 3x3
         layer = L.Conv2D(k.shape[-1], k.shape[0], strides=stride, padding="valid" if stride == 2 else "same",
-                         activation="relu" if relu else None, name=name.replace(".", "_"))
+                         dilation_rate=dilation, activation="relu" if relu else None, name=name.replace(".", "_"))
         convs.append((layer, name))
         return layer(x)
 
@@ -109,6 +116,9 @@ def build_keras(w: dict[str, np.ndarray], shape_nhwc: tuple[int, int, int, int] 
     x = res(x, "res2")
     x = res(conv(x, "enc3", relu=True), "res3")
     x = res(conv(x, "enc4", relu=True), "res4")
+    for i, d in enumerate(context_dilations(w)):  # network.ContextBlock: relu(x + mix(relu(dilated conv(x))))
+        y = conv(conv(x, f"context.{i}.conv", relu=True, dilation=d), f"context.{i}.mix")
+        x = L.ReLU(name=f"context_{i}_relu")(L.Add(name=f"context_{i}_add")([x, y]))
     x = res(up(x, "up3"), "dres3")
     t4 = up(x, "up2")
     out1 = conv(t4, "head1")

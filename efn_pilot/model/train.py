@@ -56,6 +56,8 @@ class TrainConfig:
     enc1_int8_weights: bool = False
     enc1_int8_activations: bool = False
     trunk_int8_activations: bool = False
+    context_dilations: list[int] = field(default_factory=list)
+    context_lr_scale: float = 1.0
     parallax_cache: str = "runs/parallax-cache"
     parallax_fraction: float = 0.0
     video_dirs: list[str] = field(default_factory=list)
@@ -129,6 +131,12 @@ class TrainConfig:
             raise ValueError(f"enc1_int8_activations: {self.enc1_int8_activations!r} is not true or false")
         if not isinstance(self.trunk_int8_activations, bool):
             raise ValueError(f"trunk_int8_activations: {self.trunk_int8_activations!r} is not true or false")
+        d = self.context_dilations
+        if not isinstance(d, list) or len(d) > 4 or not all(
+                isinstance(v, int) and not isinstance(v, bool) and 1 <= v <= 8 for v in d):
+            raise ValueError(f"context_dilations: {d!r} is not a list of at most 4 dilations, each an integer 1-8 "
+                             f"([] = the paper's layout)")
+        self.context_lr_scale = _in_range("context_lr_scale", self.context_lr_scale, 0.1, 100.0, "x lr")
         if not isinstance(self.uncertainty_stop_grad, bool):
             raise ValueError(f"uncertainty_stop_grad: {self.uncertainty_stop_grad!r} is not true or false")
         if self.bf16 not in (True, False, "auto"):
@@ -600,6 +608,19 @@ def evaluate_step(run: Path, judged: EdgeFlowNet, cfg: TrainConfig, step: int, s
     return dev
 
 
+def param_groups(net: EdgeFlowNet, context_lr_scale: float) -> list[dict]:
+    """AdamW groups: the context blocks' weights at context_lr_scale x lr, the rest at lr ("lr_scale" per group).
+
+    Why: the blocks join trained weights late in training (lr 1e-5): Adam moves a weight by ~lr per step, so a block
+    starting from its identity init would need ~10^4 steps to move its weights by 0.1 at the trunk's rate."""
+    ctx = [p for n, p in net.named_parameters() if n.startswith("context.")]
+    rest = [p for n, p in net.named_parameters() if not n.startswith("context.")]
+    groups = [{"params": rest, "lr_scale": 1.0}]
+    if ctx:
+        groups.append({"params": ctx, "lr_scale": float(context_lr_scale)})
+    return groups
+
+
 def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = None) -> dict:
     """Train until total_samples (or max_minutes); returns the last metrics."""
     torch.manual_seed(cfg.seed)
@@ -611,9 +632,10 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
     net = EdgeFlowNet(NetworkSpec(width=cfg.width, flow_scale=cfg.flow_scale, prefilter_sigma_px=cfg.prefilter_sigma_px,
                                   enc1_int8_weights=cfg.enc1_int8_weights,
                                   enc1_int8_activations=cfg.enc1_int8_activations,
-                                  trunk_int8_activations=cfg.trunk_int8_activations)).to(device)
+                                  trunk_int8_activations=cfg.trunk_int8_activations,
+                                  context_dilations=tuple(cfg.context_dilations))).to(device)
     net = net.to(memory_format=torch.channels_last)  # 1.45x faster bf16 training on AMX CPUs (measured)
-    opt = torch.optim.AdamW(net.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    opt = torch.optim.AdamW(param_groups(net, cfg.context_lr_scale), lr=cfg.lr, weight_decay=cfg.weight_decay)
     step = samples = 0
     local, shipped = run / "ckpt.pt", Path(cfg.shipped_checkpoint)
     src = local if (resume and local.exists()) else (shipped if resume and shipped.exists() else None)
@@ -666,7 +688,7 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
         valid = valid.to(device, non_blocking=True)
         lr = cfg.lr * min(1.0, (step + 1) / max(cfg.lr_warmup_steps, 1))
         for g in opt.param_groups:
-            g["lr"] = lr
+            g["lr"] = lr * g.get("lr_scale", 1.0)
         with torch.autocast(device_type=device, dtype=torch.bfloat16, enabled=use_bf16):
             outs = net(x)
         loss, parts = multiscale_loss(outs, gt, valid, label_clip_px=cfg.label_clip_px,
