@@ -105,3 +105,23 @@ def test_bad_context_lr_scale_names_the_key() -> None:
         TrainConfig(context_lr_scale=0.0)
     with pytest.raises(ValueError, match=r"context_dilations .*1-8"):
         NetworkSpec(context_dilations=(0,))
+
+
+def test_training_applies_the_scale_and_a_resume_takes_the_configs_scale(tmp_path: Path) -> None:
+    """The context group trains at lr x context_lr_scale; a resumed run uses the config's scale, not the one saved
+    in the optimiser state (torch's load_state_dict would bring the old one back)."""
+    from efn_pilot.model import train as tr
+
+    def run(scale: float, samples: int) -> list[float]:
+        cfg = tr.TrainConfig(batch_size=1, total_samples=samples, threads=1, workers=0, bf16=False, log_every=1,
+                             lr=1e-4, lr_warmup_steps=0, run_dir=str(tmp_path / "run"),
+                             shipped_checkpoint=str(tmp_path / "ship.pt"), dev_pairs=str(tmp_path / "none.csv"),
+                             width=8, context_dilations=[2], context_lr_scale=scale, eval_every=10**6,
+                             stages=[{"until_samples": 10**9, "height": 64, "width": 96,
+                                      "max_fg_shift_px": 4.0, "max_bg_shift_px": 2.0}])
+        tr.train(cfg, resume=True)
+        blob = torch.load(tmp_path / "run" / "ckpt.pt", map_location="cpu", weights_only=False)
+        return [g["lr"] for g in blob["optimizer"]["param_groups"]]
+
+    assert run(10.0, 1) == pytest.approx([1e-4, 1e-3])
+    assert run(30.0, 2) == pytest.approx([1e-4, 3e-3])

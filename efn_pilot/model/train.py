@@ -646,6 +646,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
         params = {n for n, _ in net.named_parameters()}
         if "optimizer" in blob and not params.intersection(reinit):  # a new buffer leaves the optimiser's state valid
             opt.load_state_dict(blob["optimizer"])
+            for group, fresh in zip(opt.param_groups, param_groups(net, cfg.context_lr_scale)):
+                group["lr_scale"] = fresh["lr_scale"]  # the saved groups' scale would override the config's
         step, samples = int(blob["step"]), int(blob["samples"])
         print(f"resumed from {src} at step {step}, {samples} samples"
               + (f"; layout changed, re-initialised: {', '.join(reinit)}" if reinit else ""), flush=True)
