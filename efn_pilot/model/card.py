@@ -97,7 +97,7 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
                 "stereo-like step apart, the nearest surfaces moving 5-100 px; wide_fraction 0.1, from the generated "
                 "pairs' share): on held-out real stereo pairs the network lost to DIS medium on 40-60 px motion"),
     (2_032_000, "two context blocks after res4 (network.ContextBlock, context_dilations [2, 4]: a dilated 3x3 conv and "
-                "a zero-initialised 1x1 with an identity skip at 1/16, their lr 30x): on its own training mix the "
+                "a zero-initialised 1x1 with an identity skip at 1/16, their lr 10x, 30x from step 254750): on its own training mix the "
                 "network kept 0.38 of 60+ px motion (results/train/context-blocks.md)"),
 )
 

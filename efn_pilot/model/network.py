@@ -38,7 +38,7 @@ Deviations from the released TensorFlow layout (all recorded in models/edgeflown
 - with NetworkSpec.context_dilations (not in the paper; empty = the paper's layout) one ContextBlock per entry sits
   after res4 at 1/16 resolution: a dilated 3x3 conv and a 1x1 conv with an identity skip, the 1x1 zero-initialised
   so that adding the blocks to trained weights leaves the function unchanged. Why: on its own training mix the
-  network kept 0.78 of 40-60 px motion and 0.27 of 60+ px (along the true direction; 10-40 px: 0.97), and those
+  network kept 0.84 of 40-60 px motion and 0.38 of 60+ px (along the true direction; 10-40 px: 0.98; step 254000), and those
   pixels carry most of dev FlyingChairs' error; the trunk's effective reach at 1/16 is a few cells (~50 px), and a
   dilation-d block adds +-16*d px of context for 7% more MACs per block (results/train/train_bands_probe.py, results/train/context-blocks.md).
 """
