@@ -1,6 +1,6 @@
 # EdgeFlowNet model card, written by efn_pilot/model/card.py (do not edit by hand)
 name: EdgeFlowNet (efn-pilot int8 layout)
-written: '2026-12-21'
+written: '2026-12-24'
 files:
   fp32_onnx: models/edgeflownet-fp32.onnx
   int8_onnx: models/edgeflownet-int8.onnx
@@ -48,9 +48,9 @@ quantisation:
     layers: enc1 -> enc2
     alpha: 1.0
     scale_min: 1.0
-    scale_max: 7.55586576461792
+    scale_max: 7.437893390655518
     channels: 32
-    fp32_max_abs_change_px: 10.791699409484863
+    fp32_max_abs_change_px: 13.983859062194824
     why: 'before both int8 exports, enc1''s output channels are scaled to a common range on the calibration frames
       and enc2''s input channels inversely (the same fp32 function, ReLU is positively homogeneous): int8 then keeps
       the small channels'' resolution (efn_pilot/model/equalize.py)'
@@ -104,12 +104,18 @@ network_deviations:
   Middlebury: int8 1.785 px; 1.753 with only enc2''s output in float, 1.727 with only res2''s second conv in float;
   every other tensor within 0.01 of the int8 file). Neither can be equalised: enc2''s output also feeds the skip
   add.'
+- 'with NetworkSpec.context_dilations (not in the paper; empty = the paper''s layout) one ContextBlock per entry
+  sits after res4 at 1/16 resolution: a dilated 3x3 conv and a 1x1 conv with an identity skip, the 1x1 zero-initialised
+  so that adding the blocks to trained weights leaves the function unchanged. Why: on its own training mix the network
+  kept 0.84 of 40-60 px motion and 0.38 of 60+ px (along the true direction; 10-40 px: 0.98; step 254000), and those
+  pixels carry most of dev FlyingChairs'' error; the trunk''s effective reach at 1/16 is a few cells (~50 px), and
+  a dilation-d block adds +-16*d px of context for 7% more MACs per block (results/train/train_bands_probe.py, results/train/context-blocks.md).'
 training:
   command: efn-pilot train --config params/train.yaml
   checkpoint: models/shipped-fp16.pt
-  step: 240500
-  samples: 1924000
-  params: 3765816
+  step: 280500
+  samples: 2244000
+  params: 5077560
   width: 32
   data:
   - procedural FlyingChairs-style pairs (efn_pilot/model/generator.py, seeded), curriculum of crop size and motion
@@ -181,23 +187,29 @@ training:
     backgrounds), 65 in all'
   - 'from 1862k samples: the photo bank''s 42 photographs again: with the wallpapers dev FlyingChairs had risen
     ~0.05 px'
+  - 'from 1928k samples: 10% of samples are rendered wide-baseline pairs (the simulator''s rooms from two camera
+    centres a stereo-like step apart, the nearest surfaces moving 5-100 px; wide_fraction 0.1, from the generated
+    pairs'' share): on held-out real stereo pairs the network lost to DIS medium on 40-60 px motion'
+  - 'from 2032k samples: two context blocks after res4 (network.ContextBlock, context_dilations [2, 4]: a dilated
+    3x3 conv and a zero-initialised 1x1 with an identity skip at 1/16, their lr 10x, 30x from step 254750): on its
+    own training mix the network kept 0.38 of 60+ px motion (results/train/context-blocks.md)'
   weight_average_of:
-  - step: 238500
-    samples: 1908000
-  - step: 239000
-    samples: 1912000
-  - step: 239500
-    samples: 1916000
-  - step: 240000
-    samples: 1920000
-  - step: 240500
-    samples: 1924000
+  - step: 278500
+    samples: 2228000
+  - step: 279000
+    samples: 2232000
+  - step: 279500
+    samples: 2236000
+  - step: 280000
+    samples: 2240000
+  - step: 280500
+    samples: 2244000
 export:
   command: efn-pilot export --checkpoint models/shipped-fp16.pt --out-dir models
 measured:
   export_command: efn-pilot export --checkpoint models/shipped-fp16.pt --out-dir models --calib-frames 64 --report
-    results/eval/export.json --eval-report results/eval/flow-dev.json --eval-report results/eval/heldout-stereo.json
-  fp32_onnx_vs_torch_max_abs_px: 2.4991469383239746
+    results/eval/export.json --eval-report runs/s31/cand-278500-280500/flow-dev.json --eval-report runs/s31/cand-278500-280500/heldout-stereo.json
+  fp32_onnx_vs_torch_max_abs_px: 4.597623825073242
   int8:
     method: percentile
     activations: uint8
@@ -212,294 +224,434 @@ measured:
     tie_break: video_int8_vs_fp32_px
     scores:
       minmax:
-        epe_fp32: 2.7293498627841473
-        epe_int8: 2.7302213720977306
-        int8_vs_fp32_px: 0.16831569839268923
-        video_int8_vs_fp32_px: 0.16073102758012034
-        parallax_epe_fp32: 0.752862244223555
-        parallax_epe_int8: 0.7582178140679995
-        worst_ratio: 1.0071136119330408
+        epe_fp32: 2.7364816926419735
+        epe_int8: 2.7330883219838142
+        int8_vs_fp32_px: 0.1460923608392477
+        video_int8_vs_fp32_px: 0.1490335361185399
+        parallax_epe_fp32: 0.7202967734386524
+        parallax_epe_int8: 0.7230138493080934
+        worst_ratio: 1.0037721616556323
       percentile:
-        epe_fp32: 2.7293498627841473
-        epe_int8: 2.728226885199547
-        int8_vs_fp32_px: 0.12768211029469967
-        video_int8_vs_fp32_px: 0.13447716205634855
-        parallax_epe_fp32: 0.752862244223555
-        parallax_epe_int8: 0.761882151166598
-        worst_ratio: 1.0119808198807279
+        epe_fp32: 2.7364816926419735
+        epe_int8: 2.7272356562316418
+        int8_vs_fp32_px: 0.13105077296495438
+        video_int8_vs_fp32_px: 0.11363205694678155
+        parallax_epe_fp32: 0.7202967734386524
+        parallax_epe_int8: 0.7256726877142986
+        worst_ratio: 1.0074634712716841
       percentile-99.99:
-        epe_fp32: 2.7293498627841473
-        epe_int8: 2.723420847207308
-        int8_vs_fp32_px: 0.18297324143350124
-        video_int8_vs_fp32_px: 0.13004034080288626
-        parallax_epe_fp32: 0.752862244223555
-        parallax_epe_int8: 0.8011930299301943
-        worst_ratio: 1.0641960545603983
+        epe_fp32: 2.7364816926419735
+        epe_int8: 2.711049012839794
+        int8_vs_fp32_px: 0.18331061443313956
+        video_int8_vs_fp32_px: 0.10479528329927813
+        parallax_epe_fp32: 0.7202967734386524
+        parallax_epe_int8: 0.7627284085998932
+        worst_ratio: 1.0589085453745333
       entropy:
-        epe_fp32: 2.7293498627841473
-        epe_int8: 2.7302213720977306
-        int8_vs_fp32_px: 0.16831569839268923
-        video_int8_vs_fp32_px: 0.16073102758012034
-        parallax_epe_fp32: 0.752862244223555
-        parallax_epe_int8: 0.7582178140679995
-        worst_ratio: 1.0071136119330408
-    size_bytes: 3854687
+        epe_fp32: 2.7364816926419735
+        epe_int8: 2.7330883219838142
+        int8_vs_fp32_px: 0.1460923608392477
+        video_int8_vs_fp32_px: 0.1490335361185399
+        parallax_epe_fp32: 0.7202967734386524
+        parallax_epe_int8: 0.7230138493080934
+        worst_ratio: 1.0037721616556323
+    size_bytes: 5191774
   prefilter_sigma_px: 1.0
   enc1_int8_weights: true
   equalisation:
     layers: enc1 -> enc2
     alpha: 1.0
     scale_min: 1.0
-    scale_max: 7.55586576461792
+    scale_max: 7.437893390655518
     channels: 32
-    fp32_max_abs_change_px: 10.791699409484863
+    fp32_max_abs_change_px: 13.983859062194824
   tflite:
     shape_in:
     - 4
     - 176
     - 240
     - 6
-    keras_vs_onnx_max_abs_px: 3.0517578125e-05
+    keras_vs_onnx_max_abs_px: 4.9591064453125e-05
     calibration: percentile-99.9999
     calibration_scores:
       percentile-99.9999:
-        epe_fp32: 2.7293498627841473
-        epe_int8: 2.7737295106053352
-        int8_vs_fp32_px: 0.2613629996776581
-        parallax_epe_fp32: 0.752862244223555
-        parallax_epe_int8: 0.8242433021465937
-        video_int8_vs_fp32_px: 0.2585297226905823
-        worst_ratio: 1.0948129069703258
+        epe_fp32: 2.7364816926419735
+        epe_int8: 2.774517647922039
+        int8_vs_fp32_px: 0.2757073938846588
+        parallax_epe_fp32: 0.7202967734386524
+        parallax_epe_int8: 0.7797176136324803
+        video_int8_vs_fp32_px: 0.2344682663679123
+        worst_ratio: 1.08249494150884
       minmax:
-        epe_fp32: 2.7293498627841473
-        epe_int8: 2.7763621881604195
-        int8_vs_fp32_px: 0.313119113445282
-        parallax_epe_fp32: 0.752862244223555
-        parallax_epe_int8: 0.8219262628505627
-        video_int8_vs_fp32_px: 0.284910649061203
-        worst_ratio: 1.0917352665204179
+        epe_fp32: 2.7364816926419735
+        epe_int8: 2.7747601941227913
+        int8_vs_fp32_px: 0.2886334955692291
+        parallax_epe_fp32: 0.7202967734386524
+        parallax_epe_int8: 0.789560821528236
+        video_int8_vs_fp32_px: 0.2417801469564438
+        worst_ratio: 1.0961604308720159
     selection: smallest worst_ratio (int8/fp32 EPE, generator and parallax pairs), ties within 0.01 by video_int8_vs_fp32_px
-    epe_int8: 3.047029495239258
+    epe_int8: 3.0267534255981445
     pool_factor: 4
-    pooled_vs_host_pool_max_abs_px: 0.19279861450195312
-    epe_fp32: 3.008449077606201
-    int8_vs_fp32_px: 0.26721981167793274
-    flow_clip_px: 46.27040505409241
-    size_bytes: 3855096
+    pooled_vs_host_pool_max_abs_px: 0.17327117919921875
+    epe_fp32: 3.004570722579956
+    int8_vs_fp32_px: 0.3225405216217041
+    flow_clip_px: 41.93055436015129
+    size_bytes: 5197432
   eval:
     command:
-    - efn-pilot eval --data ../shared/data/flow-dev --models-dir runs/s26/cand --report runs/s26/cand/flow-dev.json
-    - efn-pilot eval --data runs/heldout --models-dir runs/s26/cand --report runs/s26/cand/heldout-stereo.json
+    - efn-pilot eval --data ../shared/data/flow-dev --models-dir runs/s31/cand-278500-280500 --report runs/s31/cand-278500-280500/flow-dev.json
+    - efn-pilot eval --data runs/heldout --models-dir runs/s31/cand-278500-280500 --report runs/s31/cand-278500-280500/heldout-stereo.json
     datasets:
       FlyingChairs:
         pairs: 9
         epe:
-          fp32-full: 3.266449146800571
-          fp32-2x2+0: 3.634678363800049
-          fp32-2x2+16: 3.4786890612708197
-          fp32-2x2+32: 3.4064570400449963
-          fp32-2x2+64: 3.2779200077056885
-          int8-full: 3.2784030437469482
-          int8-2x2+0: 3.655572493871053
-          int8-2x2+16: 3.4919850826263428
-          int8-2x2+32: 3.4172965023252697
-          int8-2x2+64: 3.2894443008634777
-          int8-2x2@480x352: 3.696330534087287
-          tflite-2x2@480x352: 3.7040470838546753
+          fp32-full: 3.218482401635912
+          fp32-2x2+0: 3.5751985576417713
+          fp32-2x2+16: 3.4400363763173423
+          fp32-2x2+32: 3.3442586925294666
+          fp32-2x2+64: 3.2332500881618924
+          fp32-2x2+0+coarse: 3.1187300549613104
+          fp32-2x2+0+refine: 3.3465247419145374
+          int8-full: 3.2211921479966907
+          int8-2x2+0: 3.57137578063541
+          int8-2x2+16: 3.439886622958713
+          int8-2x2+32: 3.3413859605789185
+          int8-2x2+64: 3.238498157925076
+          int8-2x2+0+coarse: 3.1144386927286782
+          int8-2x2+0+refine: 3.3532213237550526
+          int8-2x2+0+coarse+refine: 2.9310109615325928
+          int8-2x2@480x352: 3.5905912584728665
+          int8-2x2+coarse@480x352: 3.218576126628452
+          int8-2x2+refine@480x352: 3.410971270667182
+          int8-2x2+coarse+refine@480x352: 3.004209372732374
+          tflite-2x2@480x352: 3.6456346114476523
+          tflite-2x2+coarse@480x352: 3.2810795307159424
+          tflite-2x2+refine@480x352: 3.4428648551305137
+          tflite-2x2+coarse+refine@480x352: 3.103504048453437
           dis-fast: 4.069361527760823
           dis-medium: 3.6987739933861628
         fps:
-          fp32-full: 7.486530533716308
-          fp32-2x2+0: 7.434126404172034
-          fp32-2x2+16: 6.542848184038206
-          fp32-2x2+32: 6.028763936095952
-          fp32-2x2+64: 4.457897368248416
-          int8-full: 8.783718602281333
-          int8-2x2+0: 9.58304031857718
-          int8-2x2+16: 7.676540118274547
-          int8-2x2+32: 6.680802591717745
-          int8-2x2+64: 5.527682533709548
-          int8-2x2@480x352: 10.237373653014476
-          tflite-2x2@480x352: 9.205410552877613
-          dis-fast: 80.42526233453745
-          dis-medium: 37.74874219099301
+          fp32-full: 18.74506372172017
+          fp32-2x2+0: 20.529192491284338
+          fp32-2x2+16: 18.076993313013215
+          fp32-2x2+32: 15.373837824920505
+          fp32-2x2+64: 12.333945623263276
+          fp32-2x2+0+coarse: 15.163667861216553
+          fp32-2x2+0+refine: 9.463313345503312
+          int8-full: 19.892195044604176
+          int8-2x2+0: 24.958207689164226
+          int8-2x2+16: 20.788728997854893
+          int8-2x2+32: 18.939164971565408
+          int8-2x2+64: 14.8779518709637
+          int8-2x2+0+coarse: 18.87143600008027
+          int8-2x2+0+refine: 11.78921448805475
+          int8-2x2+0+coarse+refine: 10.509418083326045
+          int8-2x2@480x352: 26.432510260736652
+          int8-2x2+coarse@480x352: 20.578161887060453
+          int8-2x2+refine@480x352: 13.36714817839052
+          int8-2x2+coarse+refine@480x352: 11.621561063851768
+          tflite-2x2@480x352: 52.95310431312383
+          tflite-2x2+coarse@480x352: 46.58312759123176
+          tflite-2x2+refine@480x352: 37.435570731322656
+          tflite-2x2+coarse+refine@480x352: 30.708886599687578
+          dis-fast: 177.4852820306488
+          dis-medium: 87.79648384758849
         int8_vs_fp32_rel:
-          full: 0.0036595998924660754
-          2x2+0: 0.005748549934734695
-          2x2+16: 0.0038221356152670504
-          2x2+32: 0.0031820340467673294
-          2x2+64: 0.0035157334927936306
+          full: 0.000841932943116756
+          2x2+0: -0.001069248866805037
+          2x2+16: -4.353249275507005e-05
+          2x2+32: -0.0008590041066396497
+          2x2+64: 0.0016231561494109877
+          2x2+0+coarse: -0.0013759966900006014
+          2x2+0+refine: 0.0020010555298282484
         ratio_to_dis_medium:
-          fp32-full: 0.8831167172261298
-          fp32-2x2+0: 0.9826711148881428
-          fp32-2x2+16: 0.9404978696971266
-          fp32-2x2+32: 0.9209692309224994
-          fp32-2x2+64: 0.88621797751552
-          int8-full: 0.8863485710695256
-          int8-2x2+0: 0.9883200488614987
-          int8-2x2+16: 0.9440925801009787
-          int8-2x2+32: 0.92389978637132
-          int8-2x2+64: 0.8893336837409871
-          int8-2x2@480x352: 0.9993393866986074
-          tflite-2x2@480x352: 1.0014256319737138
+          fp32-full: 0.8701484349654593
+          fp32-2x2+0: 0.9665901631282802
+          fp32-2x2+16: 0.9300477354032787
+          fp32-2x2+32: 0.9041532947158678
+          fp32-2x2+64: 0.8741410245511942
+          fp32-2x2+0+coarse: 0.8431794049968886
+          fp32-2x2+0+refine: 0.904765943498714
+          int8-full: 0.8708810415982583
+          int8-2x2+0: 0.9655566376916903
+          int8-2x2+16: 0.9300072481069753
+          int8-2x2+32: 0.9033766233226751
+          int8-2x2+64: 0.8755598919306469
+          int8-2x2+0+coarse: 0.8420191929265363
+          int8-2x2+0+refine: 0.9065764303931523
+          int8-2x2+0+coarse+refine: 0.7924276981436499
+          int8-2x2@480x352: 0.9707517314908293
+          int8-2x2+coarse@480x352: 0.8701737744408389
+          int8-2x2+refine@480x352: 0.9221896976583037
+          int8-2x2+coarse+refine@480x352: 0.8122176099713714
+          tflite-2x2@480x352: 0.9856332444119241
+          tflite-2x2+coarse@480x352: 0.887072185697989
+          tflite-2x2+refine@480x352: 0.9308124425246732
+          tflite-2x2+coarse+refine@480x352: 0.8390629040873712
           dis-fast: 1.1001919920052736
           dis-medium: 1.0
       Middlebury:
         pairs: 4
         epe:
-          fp32-full: 1.2567138820886612
-          fp32-2x2+0: 1.297749176621437
-          fp32-2x2+16: 1.27517469227314
-          fp32-2x2+32: 1.2606360763311386
-          fp32-2x2+64: 1.2583941966295242
-          int8-full: 1.3096836656332016
-          int8-2x2+0: 1.344584122300148
-          int8-2x2+16: 1.3326012939214706
-          int8-2x2+32: 1.3151348382234573
-          int8-2x2+64: 1.311944156885147
-          int8-2x2@480x352: 1.4427851438522339
-          tflite-2x2@480x352: 1.5168130993843079
+          fp32-full: 1.2007946074008942
+          fp32-2x2+0: 1.244192659854889
+          fp32-2x2+16: 1.215921550989151
+          fp32-2x2+32: 1.2088428437709808
+          fp32-2x2+64: 1.202538162469864
+          fp32-2x2+0+coarse: 1.178226888179779
+          fp32-2x2+0+refine: 1.144463136792183
+          int8-full: 1.2057173401117325
+          int8-2x2+0: 1.2569888830184937
+          int8-2x2+16: 1.2248846292495728
+          int8-2x2+32: 1.2175047844648361
+          int8-2x2+64: 1.2079031318426132
+          int8-2x2+0+coarse: 1.1831174492835999
+          int8-2x2+0+refine: 1.1558628678321838
+          int8-2x2+0+coarse+refine: 1.0968561470508575
+          int8-2x2@480x352: 1.3491647690534592
+          int8-2x2+coarse@480x352: 1.3170989602804184
+          int8-2x2+refine@480x352: 1.276500478386879
+          int8-2x2+coarse+refine@480x352: 1.2678029984235764
+          tflite-2x2@480x352: 1.4422796070575714
+          tflite-2x2+coarse@480x352: 1.409488469362259
+          tflite-2x2+refine@480x352: 1.3765102922916412
+          tflite-2x2+coarse+refine@480x352: 1.3673295080661774
           dis-fast: 1.0679696425795555
           dis-medium: 0.9537476524710655
         fps:
-          fp32-full: 4.830813580166833
-          fp32-2x2+0: 4.7694017106427
-          fp32-2x2+16: 4.108194368199007
-          fp32-2x2+32: 3.4551487874415883
-          fp32-2x2+64: 2.8920226520138224
-          int8-full: 5.4762459978237255
-          int8-2x2+0: 5.816034910314614
-          int8-2x2+16: 5.114770056783124
-          int8-2x2+32: 4.590410622341481
-          int8-2x2+64: 3.8738835178383333
-          int8-2x2@480x352: 11.110882319527606
-          tflite-2x2@480x352: 10.257268053324685
-          dis-fast: 51.9164301231028
-          dis-medium: 23.980331140581907
+          fp32-full: 13.158651056291715
+          fp32-2x2+0: 12.745787780031327
+          fp32-2x2+16: 11.109378140694853
+          fp32-2x2+32: 10.15724218402815
+          fp32-2x2+64: 8.184056551025382
+          fp32-2x2+0+coarse: 8.817644613002237
+          fp32-2x2+0+refine: 5.140710618575895
+          int8-full: 11.33866090141686
+          int8-2x2+0: 12.482891066553801
+          int8-2x2+16: 10.978102193606917
+          int8-2x2+32: 10.886908032318896
+          int8-2x2+64: 9.250471097592818
+          int8-2x2+0+coarse: 10.556620206837467
+          int8-2x2+0+refine: 6.776264787490441
+          int8-2x2+0+coarse+refine: 5.890147555351881
+          int8-2x2@480x352: 23.204815570120978
+          int8-2x2+coarse@480x352: 18.41476716258746
+          int8-2x2+refine@480x352: 11.943084953981852
+          int8-2x2+coarse+refine@480x352: 10.254791787283454
+          tflite-2x2@480x352: 56.470948054804694
+          tflite-2x2+coarse@480x352: 41.74134366949605
+          tflite-2x2+refine@480x352: 35.910946885055836
+          tflite-2x2+coarse+refine@480x352: 29.118808297405998
+          dis-fast: 116.9632230161262
+          dis-medium: 56.96275880266407
         int8_vs_fp32_rel:
-          full: 0.042149437751498785
-          2x2+0: 0.036089366514291406
-          2x2+16: 0.04503430157162343
-          2x2+32: 0.04323116156641167
-          2x2+64: 0.04255420153641106
+          full: 0.004099562640020107
+          2x2+0: 0.01028476021157139
+          2x2+16: 0.007371428077025444
+          2x2+32: 0.007165481219075917
+          2x2+64: 0.004461371406068601
+          2x2+0+coarse: 0.004150780425131987
+          2x2+0+refine: 0.00996076734455007
         ratio_to_dis_medium:
-          fp32-full: 1.3176586897306015
-          fp32-2x2+0: 1.3606840061509957
-          fp32-2x2+16: 1.337014763778751
-          fp32-2x2+32: 1.3217710922432737
-          fp32-2x2+64: 1.3194204917507788
-          int8-full: 1.3731972626511229
-          int8-2x2+0: 1.4097902299591134
-          int8-2x2+16: 1.397226289856476
-          int8-2x2+32: 1.3789127918858552
-          int8-2x2+64: 1.3755673772680121
-          int8-2x2@480x352: 1.5127535466159427
-          tflite-2x2@480x352: 1.59037151541542
+          fp32-full: 1.2590275889956368
+          fp32-2x2+0: 1.3045302461623987
+          fp32-2x2+16: 1.274888119345635
+          fp32-2x2+32: 1.2674661275852046
+          fp32-2x2+64: 1.2608556984168788
+          fp32-2x2+0+coarse: 1.2353654398279357
+          fp32-2x2+0+refine: 1.199964302745063
+          int8-full: 1.264189051462238
+          int8-2x2+0: 1.317947026932921
+          int8-2x2+16: 1.2842858654236455
+          int8-2x2+32: 1.2765481323182313
+          int8-2x2+64: 1.2664808439769746
+          int8-2x2+0+coarse: 1.240493170513458
+          int8-2x2+0+refine: 1.211916867986472
+          int8-2x2+0+coarse+refine: 1.1500485943100485
+          int8-2x2@480x352: 1.4145930168823033
+          int8-2x2+coarse@480x352: 1.380972164773298
+          int8-2x2+refine@480x352: 1.3384048443837244
+          int8-2x2+coarse+refine@480x352: 1.3292855768911458
+          tflite-2x2@480x352: 1.5122234936261894
+          tflite-2x2+coarse@480x352: 1.4778421374987547
+          tflite-2x2+refine@480x352: 1.4432646714518664
+          tflite-2x2+coarse+refine@480x352: 1.4336386616769774
           dis-fast: 1.11976122804869
           dis-medium: 1.0
       Yosemite:
         pairs: 1
         epe:
-          fp32-full: 0.63559490442276
-          fp32-2x2+0: 0.6856018900871277
-          fp32-2x2+16: 0.6742509603500366
-          fp32-2x2+32: 0.6467555165290833
-          fp32-2x2+64: 0.6410478353500366
-          int8-full: 0.6796337962150574
-          int8-2x2+0: 0.7282586097717285
-          int8-2x2+16: 0.7235968112945557
-          int8-2x2+32: 0.6950616240501404
-          int8-2x2+64: 0.6891952753067017
-          int8-2x2@480x352: 0.5401142239570618
-          tflite-2x2@480x352: 0.551776111125946
+          fp32-full: 0.6264708638191223
+          fp32-2x2+0: 0.663072943687439
+          fp32-2x2+16: 0.658553421497345
+          fp32-2x2+32: 0.6297577023506165
+          fp32-2x2+64: 0.6297455430030823
+          fp32-2x2+0+coarse: 0.663072943687439
+          fp32-2x2+0+refine: 0.6645374298095703
+          int8-full: 0.6139097809791565
+          int8-2x2+0: 0.6674590110778809
+          int8-2x2+16: 0.655370831489563
+          int8-2x2+32: 0.6219244599342346
+          int8-2x2+64: 0.6201114058494568
+          int8-2x2+0+coarse: 0.6674590110778809
+          int8-2x2+0+refine: 0.6695038676261902
+          int8-2x2+0+coarse+refine: 0.6695038676261902
+          int8-2x2@480x352: 0.5135971903800964
+          int8-2x2+coarse@480x352: 0.5135971903800964
+          int8-2x2+refine@480x352: 0.5030964016914368
+          int8-2x2+coarse+refine@480x352: 0.5030964016914368
+          tflite-2x2@480x352: 0.5626217722892761
+          tflite-2x2+coarse@480x352: 0.5626217722892761
+          tflite-2x2+refine@480x352: 0.5578261017799377
+          tflite-2x2+coarse+refine@480x352: 0.5578261017799377
           dis-fast: 0.6123946309089661
           dis-medium: 0.5637086629867554
         fps:
-          fp32-full: 11.774073612305116
-          fp32-2x2+0: 11.265406499528174
-          fp32-2x2+16: 13.224822081138418
-          fp32-2x2+32: 13.84320688299221
-          fp32-2x2+64: 9.804914748816746
-          int8-full: 21.99098360874517
-          int8-2x2+0: 22.559531840892593
-          int8-2x2+16: 21.606242648232396
-          int8-2x2+32: 16.80594933282722
-          int8-2x2+64: 10.357371362954558
-          int8-2x2@480x352: 12.210034274561112
-          tflite-2x2@480x352: 11.110895065838172
-          dis-fast: 235.66286069748938
-          dis-medium: 105.69138601268297
+          fp32-full: 45.65781821227294
+          fp32-2x2+0: 44.98609299903069
+          fp32-2x2+16: 38.17653739574619
+          fp32-2x2+32: 31.6626835011909
+          fp32-2x2+64: 23.277903059406817
+          fp32-2x2+0+coarse: 33.66221315605047
+          fp32-2x2+0+refine: 21.00561393943071
+          int8-full: 52.11325774454231
+          int8-2x2+0: 53.33980238549404
+          int8-2x2+16: 43.77784024427063
+          int8-2x2+32: 37.77894556638594
+          int8-2x2+64: 27.818521866973278
+          int8-2x2+0+coarse: 39.10857937788974
+          int8-2x2+0+refine: 25.265500618309407
+          int8-2x2+0+coarse+refine: 21.702925237454277
+          int8-2x2@480x352: 27.416535224904134
+          int8-2x2+coarse@480x352: 21.09761524782604
+          int8-2x2+refine@480x352: 12.706761565125284
+          int8-2x2+coarse+refine@480x352: 11.270248649928616
+          tflite-2x2@480x352: 68.98487106784486
+          tflite-2x2+coarse@480x352: 47.0957998275151
+          tflite-2x2+refine@480x352: 37.254803783179064
+          tflite-2x2+coarse+refine@480x352: 29.689040257838073
+          dis-fast: 412.1892607898653
+          dis-medium: 204.06526579234443
         int8_vs_fp32_rel:
-          full: 0.06928767283352119
-          2x2+0: 0.06221791436307144
-          2x2+16: 0.07318617821308138
-          2x2+32: 0.07468990412373994
-          2x2+64: 0.07510740587771378
+          full: -0.020050545947804074
+          2x2+0: 0.006614758500098611
+          2x2+16: -0.004832698311012895
+          2x2+32: -0.012438501962173212
+          2x2+64: -0.015298460244248737
+          2x2+0+coarse: 0.006614758500098611
+          2x2+0+refine: 0.007473526085721092
         ratio_to_dis_medium:
-          fp32-full: 1.1275237479146096
-          fp32-2x2+0: 1.216234440064364
-          fp32-2x2+16: 1.196098276683533
-          fp32-2x2+32: 1.147322294289948
-          fp32-2x2+64: 1.137197061960175
-          int8-full: 1.2056472444721427
-          int8-2x2+0: 1.2919060103017068
-          int8-2x2+16: 1.2836361383212536
-          int8-2x2+32: 1.2330156864494934
-          int8-2x2+64: 1.2226089832557614
-          int8-2x2@480x352: 0.9581442674578021
-          tflite-2x2@480x352: 0.978832058748954
+          fp32-full: 1.1113380101342198
+          fp32-2x2+0: 1.176268855217182
+          fp32-2x2+16: 1.168251376532097
+          fp32-2x2+32: 1.1171687499246628
+          fp32-2x2+64: 1.117147179655599
+          fp32-2x2+0+coarse: 1.176268855217182
+          fp32-2x2+0+refine: 1.1788668038000047
+          int8-full: 1.0890550762984825
+          int8-2x2+0: 1.1840495896256311
+          int8-2x2+16: 1.162605570077892
+          int8-2x2+32: 1.1032728442366462
+          int8-2x2+64: 1.1000565479406632
+          int8-2x2+0+coarse: 1.1840495896256311
+          int8-2x2+0+refine: 1.1876770956097946
+          int8-2x2+0+coarse+refine: 1.1876770956097946
+          int8-2x2@480x352: 0.9111039515675559
+          int8-2x2+coarse@480x352: 0.9111039515675559
+          int8-2x2+refine@480x352: 0.8924759094987641
+          int8-2x2+coarse+refine@480x352: 0.8924759094987641
+          tflite-2x2@480x352: 0.9980718928608965
+          tflite-2x2+coarse@480x352: 0.9980718928608965
+          tflite-2x2+refine@480x352: 0.9895645364475163
+          tflite-2x2+coarse+refine@480x352: 0.9895645364475163
           dis-fast: 1.086367251594561
           dis-medium: 1.0
       MiddleburyStereo:
         pairs: 3
         epe:
-          fp32-full: 3.9064505894978843
-          fp32-2x2+0: 4.2098493576049805
-          fp32-2x2+16: 4.099690198898315
-          fp32-2x2+32: 4.029205163319905
-          fp32-2x2+64: 3.9540565808614097
-          int8-full: 3.9460652669270835
-          int8-2x2+0: 4.195490996042888
-          int8-2x2+16: 4.1017165184021
-          int8-2x2+32: 4.046826998392741
-          int8-2x2+64: 3.98321000734965
-          int8-2x2@480x352: 3.8339411417643228
-          tflite-2x2@480x352: 3.8476928075154624
+          fp32-full: 3.9190358320871987
+          fp32-2x2+0: 4.043367306391398
+          fp32-2x2+16: 3.993867556254069
+          fp32-2x2+32: 3.964263677597046
+          fp32-2x2+64: 3.9602582454681396
+          fp32-2x2+0+coarse: 3.801943381627401
+          fp32-2x2+0+refine: 2.900031884511312
+          int8-full: 3.7077550888061523
+          int8-2x2+0: 3.8810744285583496
+          int8-2x2+16: 3.8483194510142007
+          int8-2x2+32: 3.8090184529622397
+          int8-2x2+64: 3.7513102690378823
+          int8-2x2+0+coarse: 3.7980265617370605
+          int8-2x2+0+refine: 2.860581159591675
+          int8-2x2+0+coarse+refine: 2.7511562506357827
+          int8-2x2@480x352: 3.6870930989583335
+          int8-2x2+coarse@480x352: 3.8447697957356772
+          int8-2x2+refine@480x352: 2.8754217624664307
+          int8-2x2+coarse+refine@480x352: 2.719015200932821
+          tflite-2x2@480x352: 3.6398771603902182
+          tflite-2x2+coarse@480x352: 3.877769867579142
+          tflite-2x2+refine@480x352: 2.894311229387919
+          tflite-2x2+coarse+refine@480x352: 2.775405446688334
           dis-fast: 4.308725516001384
           dis-medium: 3.424821058909098
         fps:
-          fp32-full: 6.586202315806381
-          fp32-2x2+0: 7.821606835331708
-          fp32-2x2+16: 6.658227348711556
-          fp32-2x2+32: 6.185031781870081
-          fp32-2x2+64: 4.643886899890361
-          int8-full: 8.345249074040186
-          int8-2x2+0: 10.078656963364544
-          int8-2x2+16: 8.967652726051007
-          int8-2x2+32: 7.324199009009279
-          int8-2x2+64: 6.159038924837799
-          int8-2x2@480x352: 12.023149805484856
-          tflite-2x2@480x352: 9.140889842277337
-          dis-fast: 94.76363028814515
-          dis-medium: 42.24787776201753
+          fp32-full: 18.408306962055743
+          fp32-2x2+0: 19.639757743620063
+          fp32-2x2+16: 16.829920448007556
+          fp32-2x2+32: 15.097225300605839
+          fp32-2x2+64: 11.803603012850342
+          fp32-2x2+0+coarse: 14.825522502719219
+          fp32-2x2+0+refine: 9.414335210752306
+          int8-full: 15.829442693765479
+          int8-2x2+0: 23.257093634430408
+          int8-2x2+16: 21.45684204404235
+          int8-2x2+32: 18.999586404292774
+          int8-2x2+64: 14.414019929100059
+          int8-2x2+0+coarse: 17.772244632966466
+          int8-2x2+0+refine: 10.917054364299148
+          int8-2x2+0+coarse+refine: 9.494001103027708
+          int8-2x2@480x352: 26.55191401437553
+          int8-2x2+coarse@480x352: 19.34066013418403
+          int8-2x2+refine@480x352: 12.309997294722997
+          int8-2x2+coarse+refine@480x352: 11.183604519704952
+          tflite-2x2@480x352: 53.287272287768985
+          tflite-2x2+coarse@480x352: 40.5648076140242
+          tflite-2x2+refine@480x352: 35.9784834280938
+          tflite-2x2+coarse+refine@480x352: 29.389608398824386
+          dis-fast: 168.3557329839906
+          dis-medium: 85.57517715180717
         int8_vs_fp32_rel:
-          full: 0.010140836680668498
-          2x2+0: -0.003410659228495862
-          2x2+16: 0.0004942616162383929
-          2x2+32: 0.004373526380154885
-          2x2+64: 0.007373042315415996
+          full: -0.05391140891113582
+          2x2+0: -0.040138049683616554
+          2x2+16: -0.036442897314396865
+          2x2+32: -0.039161175254848
+          2x2+64: -0.052761199770081584
+          2x2+0+coarse: -0.0010302152076404
+          2x2+0+refine: -0.013603548681770815
         ratio_to_dis_medium:
-          fp32-full: 1.1406291080043167
-          fp32-2x2+0: 1.22921731827529
-          fp32-2x2+16: 1.1970523797830717
-          fp32-2x2+32: 1.176471732103668
-          fp32-2x2+64: 1.1545293937549215
-          int8-full: 1.152196041501805
-          int8-2x2+0: 1.2250248768848875
-          int8-2x2+16: 1.1976440368270254
-          int8-2x2+32: 1.18161706225953
-          int8-2x2+64: 1.163041787829468
-          int8-2x2@480x352: 1.1194573602001678
-          tflite-2x2@480x352: 1.1234726548723866
+          fp32-full: 1.144303823375672
+          fp32-2x2+0: 1.1806068804305134
+          fp32-2x2+16: 1.1661536435209343
+          fp32-2x2+32: 1.1575097236933527
+          fp32-2x2+64: 1.1563401933558517
+          fp32-2x2+0+coarse: 1.1101144603561937
+          fp32-2x2+0+refine: 0.8467688777395727
+          int8-full: 1.08261279203509
+          int8-2x2+0: 1.133219622806974
+          int8-2x2+16: 1.123655626037291
+          int8-2x2+32: 1.1121802825446065
+          int8-2x2+64: 1.095330297412029
+          int8-2x2+0+coarse: 1.108970803556913
+          int8-2x2+0+refine: 0.8352498160890339
+          int8-2x2+0+coarse+refine: 0.8032992682870571
+          int8-2x2@480x352: 1.0765797790710783
+          int8-2x2+coarse@480x352: 1.122619176185615
+          int8-2x2+refine@480x352: 0.839583065219277
+          int8-2x2+coarse+refine@480x352: 0.7939145298875567
+          tflite-2x2@480x352: 1.0627933832985779
+          tflite-2x2+coarse@480x352: 1.1322547370735687
+          tflite-2x2+refine@480x352: 0.8450985262014941
+          tflite-2x2+coarse+refine@480x352: 0.8103796954496592
           dis-fast: 1.2580877779856428
           dis-medium: 1.0
