@@ -28,7 +28,7 @@ from efn_pilot.sim.autopilot import SimArduCopter, free_udp_port
 from efn_pilot.sim.dynamics import QuadDynamics, QuadParams
 
 from test_camera import Unpluggable
-from test_pilot import last_vel, make_pilot, run_until
+from test_pilot import make_pilot, run_until, settled_vel
 
 REPO = Path(__file__).resolve().parents[1]
 VIDEO_DIR = REPO / ".." / "shared" / "data" / "video"
@@ -171,8 +171,7 @@ def test_truncated_avi_mid_run_ends_cleanly_with_final_hold(tmp_path: Path, capl
         rc = daemon_cli.main(daemon_args(cut, vehicle.port))
     assert rc == 0
     assert "truncated or corrupt" in caplog.text and "source ended" in caplog.text
-    time.sleep(0.1)
-    assert vehicle.setpoints_received > 0 and last_vel(vehicle) == HOLD
+    assert vehicle.setpoints_received > 0 and settled_vel(vehicle, HOLD) == HOLD
 
 
 def test_camera_vanishes_mid_run_then_returns(tmp_path: Path, vehicle, caplog) -> None:
@@ -190,8 +189,7 @@ def test_camera_vanishes_mid_run_then_returns(tmp_path: Path, vehicle, caplog) -
         assert run_until(pilot, lambda: pilot.health.report.state is Health.ACTIVE)
         plug["unplug_at"] = plug["reads"] + 1  # the device vanishes
         assert run_until(pilot, lambda: pilot.health.report.state is Health.DEGRADED, timeout_s=3)
-        time.sleep(0.15)
-        assert last_vel(vehicle) == HOLD
+        assert settled_vel(vehicle, HOLD) == HOLD
         run_until(pilot, lambda: cam.reconnects >= 3, timeout_s=3)
         plug["present"] = True
         assert run_until(pilot, lambda: pilot.health.report.state is Health.ACTIVE, timeout_s=5)
@@ -302,7 +300,6 @@ def test_sigterm_to_subprocess_daemon_sends_final_hold(vehicle, tmp_path: Path) 
     rx.close()
     assert proc.returncode == 0, out
     assert "SIGTERM: stopping" in out and "ACTIVE->TERMINATION" in out
-    time.sleep(0.1)
-    assert last_vel(vehicle) == HOLD  # the final setpoint the vehicle obeyed is a zero-velocity hold
+    assert settled_vel(vehicle, HOLD) == HOLD  # the final setpoint the vehicle obeyed is a zero-velocity hold
     assert "READY=1\nSTATUS=running" in msgs and "WATCHDOG=1" in msgs and msgs[-1] == "STOPPING=1"
     assert list(tmp_path.glob("flight-*.jsonl")) and list(tmp_path.glob("mavlink-*.tlog"))

@@ -162,6 +162,22 @@ def last_vel(vehicle) -> tuple[float, float, float]:
     return sp.vel_m_s
 
 
+def settled_vel(vehicle, want: tuple[float, float, float], timeout_s: float = 2.0) -> tuple[float, float, float]:
+    """The vehicle's last accepted velocity 0.1 s after it first equals `want` (or after timeout_s).
+
+    The setpoints travel over UDP to a vehicle that drains its socket on its own 100 Hz thread, so the last
+    packet the pilot sent can still be in flight when the pilot returns; waiting for it (bounded) keeps the
+    assertion about what the vehicle ends up obeying, not about thread timing. The extra 0.1 s lets a stray
+    later setpoint, if the pilot sent one, overwrite the hold and fail the caller's assertion."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if vehicle.last_setpoint is not None and last_vel(vehicle) == want:
+            time.sleep(0.1)
+            break
+        time.sleep(0.01)
+    return last_vel(vehicle)
+
+
 @needs_video
 def test_active_loop_streams_behaviour_setpoints_and_logs(vehicle, tmp_path: Path) -> None:
     pilot, _ = make_pilot(vehicle, tmp_path, viz=True)
@@ -174,7 +190,7 @@ def test_active_loop_streams_behaviour_setpoints_and_logs(vehicle, tmp_path: Pat
     assert r.frames > 10 and r.perceived > 5 and r.faults == 0
     moving = [a for a in vehicle.accepted[n0:] if a.kind != "vel" or any(v != 0.0 for v in a.vel_m_s)]
     assert moving, "only holds reached the vehicle while ACTIVE"  # the behaviour's commands got through
-    assert last_vel(vehicle) == (0.0, 0.0, 0.0)  # shutdown leaves a hold
+    assert settled_vel(vehicle, (0.0, 0.0, 0.0)) == (0.0, 0.0, 0.0)  # shutdown leaves a hold
     assert {"grab", "chunk", "infer", "stitch", "perceive", "behave", "send", "e2e"} <= set(r.stage_ms)
     assert r.stage_ms["e2e"]["p99"] >= r.stage_ms["e2e"]["p50"] > 0
     states = pilot.commander.states
@@ -202,8 +218,7 @@ def test_perception_fault_holds_once_logged_and_recovers(vehicle, tmp_path: Path
         assert src.i < 25, "too slow to reach ACTIVE before the injected fault"
         assert run_until(pilot, lambda: src.i >= 28)
         assert pilot.health.report.state is Health.DEGRADED
-        time.sleep(0.15)  # let the hold reach the vehicle
-        assert last_vel(vehicle) == (0.0, 0.0, 0.0)
+        assert settled_vel(vehicle, (0.0, 0.0, 0.0)) == (0.0, 0.0, 0.0)  # the hold reaches the vehicle
         assert run_until(pilot, lambda: pilot.health.report.state is Health.ACTIVE)  # recovers by itself
     pilot.shutdown()
     assert pilot.result.faults == 6
