@@ -99,6 +99,9 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (2_032_000, "two context blocks after res4 (network.ContextBlock, context_dilations [2, 4]: a dilated 3x3 conv and "
                 "a zero-initialised 1x1 with an identity skip at 1/16, their lr 10x, 30x from step 254750): on its own training mix the "
                 "network kept 0.38 of 60+ px motion (results/train/context-blocks.md)"),
+    (2_314_000, "decoder skips (network decoder_skips: res3's output into the decoder at 1/8 and res2's into trunk T4, "
+                "each through a zero-initialised 1x1 conv, at the context blocks' lr): on pure translations the 1/2 "
+                "and full-resolution heads added nothing to the 1/4 scale's flow (results/train/decoder-skips.md)"),
 )
 
 

@@ -41,6 +41,13 @@ Deviations from the released TensorFlow layout (all recorded in models/edgeflown
   network kept 0.84 of 40-60 px motion and 0.38 of 60+ px (along the true direction; 10-40 px: 0.98; step 254000), and those
   pixels carry most of dev FlyingChairs' error; the trunk's effective reach at 1/16 is a few cells (~50 px), and a
   dilation-d block adds +-16*d px of context for 7% more MACs per block (results/train/train_bands_probe.py, results/train/context-blocks.md).
+- with NetworkSpec.decoder_skips (not in the paper, whose decoder has no encoder-decoder skips) two 1x1 convs
+  carry encoder features into the decoder: res3's output (1/8) is added to up3's output before dres3 and res2's
+  output (1/4) to up2's output (trunk T4), each followed by a ReLU; both 1x1 convs start at zero, so adding them
+  to trained weights leaves the function unchanged (both sums are post-ReLU). Why: on pure translations of real
+  photos the 1/2 and full-resolution heads add nothing to the 1/4 scale's flow (EPE 1.83 / 1.81 / 1.81 px at
+  25 px, step 288000; results/train/decoder-skips.md): the decoder sees the image only through the 1/16
+  bottleneck, so the finer scales have nothing to refine against. +20.7k parameters, two adds.
 """
 from __future__ import annotations
 
@@ -64,6 +71,7 @@ class NetworkSpec:
     enc1_int8_activations: bool = False  # enc1's output rounded to 256 levels per channel, straight-through
     trunk_int8_activations: bool = False  # enc2's output and res2's conv2 output rounded per tensor, straight-through
     context_dilations: tuple[int, ...] = ()  # one ContextBlock after res4 per entry, its dilation (cells at 1/16)
+    decoder_skips: bool = False  # res3 -> before dres3 and res2 -> T4 through zero-initialised 1x1 convs
 
     def __post_init__(self) -> None:
         # a checkpoint's spec comes back from torch.save as a list; frozen dataclass: set through object
@@ -216,6 +224,9 @@ class EdgeFlowNet(nn.Module):
         self.res4 = ResidualBlock(8 * c)
         self.context = nn.ModuleList(ContextBlock(8 * c, d) for d in spec.context_dilations)
         self.up3 = UpConv(8 * c, 4 * c)  # /8, 128
+        if spec.decoder_skips:  # zero-initialised in _init_weights: identity when added to trained weights
+            self.skip3 = nn.Conv2d(4 * c, 4 * c, 1)  # res3 (/8) -> the decoder at /8
+            self.skip2 = nn.Conv2d(2 * c, 2 * c, 1)  # res2 (/4) -> T4
         self.dres3 = ResidualBlock(4 * c)
         self.up2 = UpConv(4 * c, 2 * c)  # /4, 64: trunk T4
         self.head1 = _conv(2 * c, 4, 3)
@@ -248,6 +259,10 @@ class EdgeFlowNet(nn.Module):
         for block in self.context:
             with torch.no_grad():
                 block.mix.weight.zero_()  # identity at start: trained weights keep their function
+        if self.spec.decoder_skips:
+            for skip in (self.skip3, self.skip2):
+                nn.init.zeros_(skip.weight)  # no contribution at start: trained weights keep their function
+                nn.init.zeros_(skip.bias)
 
     def enc1_input(self, x: torch.Tensor) -> torch.Tensor:
         """What enc1 sees of raw (B,6,H,W) frames: the input scale, then the prefilter when there is one."""
@@ -303,13 +318,18 @@ class EdgeFlowNet(nn.Module):
         x = F.relu(self.enc2(x))
         if self.spec.trunk_int8_activations:
             x = self._round_per_tensor("enc2", x)
-        x = self._res2(x)
-        x = self.res3(F.relu(self.enc3(x)))
+        x = s2 = self._res2(x)
+        x = s3 = self.res3(F.relu(self.enc3(x)))
         x = self.res4(F.relu(self.enc4(x)))
         for block in self.context:
             x = block(x)
-        x = self.dres3(self.up3(x))
+        x = self.up3(x)
+        if self.spec.decoder_skips:
+            x = F.relu(x + self.skip3(s3))
+        x = self.dres3(x)
         t4 = self.up2(x)
+        if self.spec.decoder_skips:
+            t4 = F.relu(t4 + self.skip2(s2))
         out1 = self._head(self.head1, t4)
         t2 = self.up1(t4)
         out2 = _up2(out1) + self._head(self.head2, t2)
@@ -367,7 +387,8 @@ class ExportWrapper(nn.Module):
                 head.bias.mul_(s.flow_scale)
         self.net.spec = NetworkSpec(width=s.width, flow_scale=1.0, input_scale=1.0,
                                     prefilter_sigma_px=s.prefilter_sigma_px,
-                                    context_dilations=s.context_dilations)  # enc1 already rounded: plain conv
+                                    context_dilations=s.context_dilations,
+                                    decoder_skips=s.decoder_skips)  # enc1 already rounded: plain conv
         for name in ("enc1", *TRUNK_ROUNDED_TENSORS):  # the int8 graphs' calibration rounds those tensors
             self.net._buffers.pop(f"{name}_act_range", None)
 

@@ -58,6 +58,7 @@ class TrainConfig:
     trunk_int8_activations: bool = False
     context_dilations: list[int] = field(default_factory=list)
     context_lr_scale: float = 1.0
+    decoder_skips: bool = False
     parallax_cache: str = "runs/parallax-cache"
     parallax_fraction: float = 0.0
     video_dirs: list[str] = field(default_factory=list)
@@ -137,6 +138,8 @@ class TrainConfig:
             raise ValueError(f"context_dilations: {d!r} is not a list of at most 4 dilations, each an integer 1-8 "
                              f"([] = the paper's layout)")
         self.context_lr_scale = _in_range("context_lr_scale", self.context_lr_scale, 0.1, 100.0, "x lr")
+        if not isinstance(self.decoder_skips, bool):
+            raise ValueError(f"decoder_skips: {self.decoder_skips!r} is not true or false")
         if not isinstance(self.uncertainty_stop_grad, bool):
             raise ValueError(f"uncertainty_stop_grad: {self.uncertainty_stop_grad!r} is not true or false")
         if self.bf16 not in (True, False, "auto"):
@@ -608,13 +611,17 @@ def evaluate_step(run: Path, judged: EdgeFlowNet, cfg: TrainConfig, step: int, s
     return dev
 
 
-def param_groups(net: EdgeFlowNet, context_lr_scale: float) -> list[dict]:
-    """AdamW groups: the context blocks' weights at context_lr_scale x lr, the rest at lr ("lr_scale" per group).
+LATE_LAYERS = ("context.", "skip3.", "skip2.")  # layers added to trained weights: they train at context_lr_scale
 
-    Why: the blocks join trained weights late in training (lr 1e-5): Adam moves a weight by ~lr per step, so a block
+
+def param_groups(net: EdgeFlowNet, context_lr_scale: float) -> list[dict]:
+    """AdamW groups: the context blocks' and decoder skips' weights at context_lr_scale x lr, the rest at lr
+    ("lr_scale" per group).
+
+    Why: they join trained weights late in training (lr 1e-5): Adam moves a weight by ~lr per step, so a layer
     starting from its identity init would need ~10^4 steps to move its weights by 0.1 at the trunk's rate."""
-    ctx = [p for n, p in net.named_parameters() if n.startswith("context.")]
-    rest = [p for n, p in net.named_parameters() if not n.startswith("context.")]
+    ctx = [p for n, p in net.named_parameters() if n.startswith(LATE_LAYERS)]
+    rest = [p for n, p in net.named_parameters() if not n.startswith(LATE_LAYERS)]
     groups = [{"params": rest, "lr_scale": 1.0}]
     if ctx:
         groups.append({"params": ctx, "lr_scale": float(context_lr_scale)})
@@ -633,7 +640,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
                                   enc1_int8_weights=cfg.enc1_int8_weights,
                                   enc1_int8_activations=cfg.enc1_int8_activations,
                                   trunk_int8_activations=cfg.trunk_int8_activations,
-                                  context_dilations=tuple(cfg.context_dilations))).to(device)
+                                  context_dilations=tuple(cfg.context_dilations),
+                                  decoder_skips=cfg.decoder_skips)).to(device)
     net = net.to(memory_format=torch.channels_last)  # 1.45x faster bf16 training on AMX CPUs (measured)
     opt = torch.optim.AdamW(param_groups(net, cfg.context_lr_scale), lr=cfg.lr, weight_decay=cfg.weight_decay)
     step = samples = 0
