@@ -75,6 +75,21 @@ def test_fp32_onnx_of_a_skip_net_matches_torch(tmp_path: Path) -> None:
     assert export.verify_fp32(net, fp32, x) < 1e-3
 
 
+def test_the_quantisers_flow_tail_names_still_find_the_flow_ops(tmp_path: Path) -> None:
+    """quantize.FLOW_TAIL_PRODUCERS names net-level ONNX nodes (/net/Add is scale 2's flow sum): the skips' adds must
+    not take those names, or the int8 export would keep the wrong ops in float."""
+    onnx = pytest.importorskip("onnx", reason="export needs onnx")
+    from efn_pilot.model.quantize import flow_tail_nodes
+
+    fp32 = export.export_onnx(_trained_like(SPEC), tmp_path / "fp32.onnx")
+    nodes = {n.name: n for n in onnx.load(str(fp32)).graph.node}
+    producer = {o: n.name for n in nodes.values() for o in n.output}
+    assert set(flow_tail_nodes(fp32)) <= set(nodes)
+    assert {producer[i] for i in nodes["/net/Add"].input} == {"/net/Resize", "/net/head2/Conv"}
+    assert {producer[i] for i in nodes["/net/Add_1"].input} == {"/net/head3_up/Conv", "/net/head3/Conv"}
+    assert any(n.startswith("/net/skip3/") for n in nodes) and any(n.startswith("/net/skip2/") for n in nodes)
+
+
 def test_keras_rebuild_of_a_skip_net_matches_the_onnx_graph(tmp_path: Path) -> None:
     pytest.importorskip("onnx", reason="export needs onnx")
     pytest.importorskip("tensorflow", reason="TFLite export needs tensorflow-cpu (export-time tool only)")

@@ -110,6 +110,20 @@ class ContextBlock(nn.Module):
         return F.relu(x + self.mix(F.relu(self.conv(x))))
 
 
+class DecoderSkip(nn.Conv2d):
+    """relu(x + conv1x1(feature)): an encoder feature carried into the decoder (see the module doc).
+
+    A Conv2d subclass so that its weights keep the plain names skip3.weight / skip3.bias, and a module of its own so
+    that the exported ONNX names its ops /net/skip3/...: the quantiser finds the flow tail by the net-level node
+    names (/net/Add, /net/Add_1: quantize.FLOW_TAIL_PRODUCERS), which net-level adds here would renumber."""
+
+    def __init__(self, ch: int) -> None:
+        super().__init__(ch, ch, 1)
+
+    def forward(self, x: torch.Tensor, feature: torch.Tensor) -> torch.Tensor:  # type: ignore[override]
+        return F.relu(x + super().forward(feature))
+
+
 class UpConv(nn.Module):
     """Stride-2 upsampling: conv kxk to 4*cout, PixelShuffle(2), ReLU (int8-friendly transposed conv)."""
 
@@ -225,8 +239,8 @@ class EdgeFlowNet(nn.Module):
         self.context = nn.ModuleList(ContextBlock(8 * c, d) for d in spec.context_dilations)
         self.up3 = UpConv(8 * c, 4 * c)  # /8, 128
         if spec.decoder_skips:  # zero-initialised in _init_weights: identity when added to trained weights
-            self.skip3 = nn.Conv2d(4 * c, 4 * c, 1)  # res3 (/8) -> the decoder at /8
-            self.skip2 = nn.Conv2d(2 * c, 2 * c, 1)  # res2 (/4) -> T4
+            self.skip3 = DecoderSkip(4 * c)  # res3 (/8) -> the decoder at /8
+            self.skip2 = DecoderSkip(2 * c)  # res2 (/4) -> T4
         self.dres3 = ResidualBlock(4 * c)
         self.up2 = UpConv(4 * c, 2 * c)  # /4, 64: trunk T4
         self.head1 = _conv(2 * c, 4, 3)
@@ -325,11 +339,11 @@ class EdgeFlowNet(nn.Module):
             x = block(x)
         x = self.up3(x)
         if self.spec.decoder_skips:
-            x = F.relu(x + self.skip3(s3))
+            x = self.skip3(x, s3)
         x = self.dres3(x)
         t4 = self.up2(x)
         if self.spec.decoder_skips:
-            t4 = F.relu(t4 + self.skip2(s2))
+            t4 = self.skip2(t4, s2)
         out1 = self._head(self.head1, t4)
         t2 = self.up1(t4)
         out2 = _up2(out1) + self._head(self.head2, t2)
