@@ -48,9 +48,9 @@ quantisation:
     layers: enc1 -> enc2
     alpha: 1.0
     scale_min: 1.0
-    scale_max: 7.437893390655518
+    scale_max: 7.304421901702881
     channels: 32
-    fp32_max_abs_change_px: 13.983859062194824
+    fp32_max_abs_change_px: 13.833837509155273
     why: 'before both int8 exports, enc1''s output channels are scaled to a common range on the calibration frames
       and enc2''s input channels inversely (the same fp32 function, ReLU is positively homogeneous): int8 then keeps
       the small channels'' resolution (efn_pilot/model/equalize.py)'
@@ -110,12 +110,19 @@ network_deviations:
   kept 0.84 of 40-60 px motion and 0.38 of 60+ px (along the true direction; 10-40 px: 0.98; step 254000), and those
   pixels carry most of dev FlyingChairs'' error; the trunk''s effective reach at 1/16 is a few cells (~50 px), and
   a dilation-d block adds +-16*d px of context for 7% more MACs per block (results/train/train_bands_probe.py, results/train/context-blocks.md).'
+- 'with NetworkSpec.decoder_skips (not in the paper, whose decoder has no encoder-decoder skips) two 1x1 convs carry
+  encoder features into the decoder: res3''s output (1/8) is added to up3''s output before dres3 and res2''s output
+  (1/4) to up2''s output (trunk T4), each followed by a ReLU; both 1x1 convs start at zero, so adding them to trained
+  weights leaves the function unchanged (both sums are post-ReLU). Why: on pure translations of real photos the
+  1/2 and full-resolution heads add nothing to the 1/4 scale''s flow (EPE 1.83 / 1.81 / 1.81 px at 25 px, step 288000;
+  results/train/decoder-skips.md): the decoder sees the image only through the 1/16 bottleneck, so the finer scales
+  have nothing to refine against. +20.7k parameters, two adds.'
 training:
   command: efn-pilot train --config params/train.yaml
   checkpoint: models/shipped-fp16.pt
-  step: 280500
-  samples: 2244000
-  params: 5077560
+  step: 309000
+  samples: 2472000
+  params: 5098232
   width: 32
   data:
   - procedural FlyingChairs-style pairs (efn_pilot/model/generator.py, seeded), curriculum of crop size and motion
@@ -193,23 +200,26 @@ training:
   - 'from 2032k samples: two context blocks after res4 (network.ContextBlock, context_dilations [2, 4]: a dilated
     3x3 conv and a zero-initialised 1x1 with an identity skip at 1/16, their lr 10x, 30x from step 254750): on its
     own training mix the network kept 0.38 of 60+ px motion (results/train/context-blocks.md)'
+  - 'from 2314k samples: decoder skips (network decoder_skips: res3''s output into the decoder at 1/8 and res2''s
+    into trunk T4, each through a zero-initialised 1x1 conv, at the context blocks'' lr): on pure translations the
+    1/2 and full-resolution heads added nothing to the 1/4 scale''s flow (results/train/decoder-skips.md)'
   weight_average_of:
-  - step: 278500
-    samples: 2228000
-  - step: 279000
-    samples: 2232000
-  - step: 279500
-    samples: 2236000
-  - step: 280000
-    samples: 2240000
-  - step: 280500
-    samples: 2244000
+  - step: 307000
+    samples: 2456000
+  - step: 307500
+    samples: 2460000
+  - step: 308000
+    samples: 2464000
+  - step: 308500
+    samples: 2468000
+  - step: 309000
+    samples: 2472000
 export:
   command: efn-pilot export --checkpoint models/shipped-fp16.pt --out-dir models
 measured:
   export_command: efn-pilot export --checkpoint models/shipped-fp16.pt --out-dir models --calib-frames 64 --report
-    results/eval/export.json --eval-report runs/s31/cand-278500-280500/flow-dev.json --eval-report runs/s31/cand-278500-280500/heldout-stereo.json
-  fp32_onnx_vs_torch_max_abs_px: 4.597623825073242
+    results/eval/export.json --eval-report runs/s32/cand-307000-309000/flow-dev.json --eval-report runs/s32/cand-307000-309000/heldout-stereo.json
+  fp32_onnx_vs_torch_max_abs_px: 1.8592948913574219
   int8:
     method: percentile
     activations: uint8
@@ -224,434 +234,434 @@ measured:
     tie_break: video_int8_vs_fp32_px
     scores:
       minmax:
-        epe_fp32: 2.7364816926419735
-        epe_int8: 2.7330883219838142
-        int8_vs_fp32_px: 0.1460923608392477
-        video_int8_vs_fp32_px: 0.1490335361185399
-        parallax_epe_fp32: 0.7202967734386524
-        parallax_epe_int8: 0.7230138493080934
-        worst_ratio: 1.0037721616556323
+        epe_fp32: 2.780804358422756
+        epe_int8: 2.7881454676389694
+        int8_vs_fp32_px: 0.14765102230012417
+        video_int8_vs_fp32_px: 0.1553697923029011
+        parallax_epe_fp32: 0.7091350210830569
+        parallax_epe_int8: 0.7143348225702842
+        worst_ratio: 1.0073325972242715
       percentile:
-        epe_fp32: 2.7364816926419735
-        epe_int8: 2.7272356562316418
-        int8_vs_fp32_px: 0.13105077296495438
-        video_int8_vs_fp32_px: 0.11363205694678155
-        parallax_epe_fp32: 0.7202967734386524
-        parallax_epe_int8: 0.7256726877142986
-        worst_ratio: 1.0074634712716841
+        epe_fp32: 2.780804358422756
+        epe_int8: 2.7934599928557873
+        int8_vs_fp32_px: 0.11123316828161478
+        video_int8_vs_fp32_px: 0.12921870161186566
+        parallax_epe_fp32: 0.7091350210830569
+        parallax_epe_int8: 0.7103442953278621
+        worst_ratio: 1.0045510696912923
       percentile-99.99:
-        epe_fp32: 2.7364816926419735
-        epe_int8: 2.711049012839794
-        int8_vs_fp32_px: 0.18331061443313956
-        video_int8_vs_fp32_px: 0.10479528329927813
-        parallax_epe_fp32: 0.7202967734386524
-        parallax_epe_int8: 0.7627284085998932
-        worst_ratio: 1.0589085453745333
+        epe_fp32: 2.780804358422756
+        epe_int8: 2.776853486895561
+        int8_vs_fp32_px: 0.15907998848706484
+        video_int8_vs_fp32_px: 0.10623697733337228
+        parallax_epe_fp32: 0.7091350210830569
+        parallax_epe_int8: 0.7511564427986741
+        worst_ratio: 1.0592572929925788
       entropy:
-        epe_fp32: 2.7364816926419735
-        epe_int8: 2.7330883219838142
-        int8_vs_fp32_px: 0.1460923608392477
-        video_int8_vs_fp32_px: 0.1490335361185399
-        parallax_epe_fp32: 0.7202967734386524
-        parallax_epe_int8: 0.7230138493080934
-        worst_ratio: 1.0037721616556323
-    size_bytes: 5191774
+        epe_fp32: 2.780804358422756
+        epe_int8: 2.7881454676389694
+        int8_vs_fp32_px: 0.14765102230012417
+        video_int8_vs_fp32_px: 0.1553697923029011
+        parallax_epe_fp32: 0.7091350210830569
+        parallax_epe_int8: 0.7143348225702842
+        worst_ratio: 1.0073325972242715
+    size_bytes: 5220118
   prefilter_sigma_px: 1.0
   enc1_int8_weights: true
   equalisation:
     layers: enc1 -> enc2
     alpha: 1.0
     scale_min: 1.0
-    scale_max: 7.437893390655518
+    scale_max: 7.304421901702881
     channels: 32
-    fp32_max_abs_change_px: 13.983859062194824
+    fp32_max_abs_change_px: 13.833837509155273
   tflite:
     shape_in:
     - 4
     - 176
     - 240
     - 6
-    keras_vs_onnx_max_abs_px: 4.9591064453125e-05
+    keras_vs_onnx_max_abs_px: 6.103515625e-05
     calibration: percentile-99.9999
     calibration_scores:
       percentile-99.9999:
-        epe_fp32: 2.7364816926419735
-        epe_int8: 2.774517647922039
-        int8_vs_fp32_px: 0.2757073938846588
-        parallax_epe_fp32: 0.7202967734386524
-        parallax_epe_int8: 0.7797176136324803
-        video_int8_vs_fp32_px: 0.2344682663679123
-        worst_ratio: 1.08249494150884
+        epe_fp32: 2.780804358422756
+        epe_int8: 2.841220296919346
+        int8_vs_fp32_px: 0.26108402013778687
+        parallax_epe_fp32: 0.7091350210830569
+        parallax_epe_int8: 0.7749411246428887
+        video_int8_vs_fp32_px: 0.2267400622367859
+        worst_ratio: 1.0927977065063386
       minmax:
-        epe_fp32: 2.7364816926419735
-        epe_int8: 2.7747601941227913
-        int8_vs_fp32_px: 0.2886334955692291
-        parallax_epe_fp32: 0.7202967734386524
-        parallax_epe_int8: 0.789560821528236
-        video_int8_vs_fp32_px: 0.2417801469564438
-        worst_ratio: 1.0961604308720159
+        epe_fp32: 2.780804358422756
+        epe_int8: 2.844694845378399
+        int8_vs_fp32_px: 0.2933914065361023
+        parallax_epe_fp32: 0.7091350210830569
+        parallax_epe_int8: 0.7801252907762924
+        video_int8_vs_fp32_px: 0.2521483600139618
+        worst_ratio: 1.100108255244273
     selection: smallest worst_ratio (int8/fp32 EPE, generator and parallax pairs), ties within 0.01 by video_int8_vs_fp32_px
-    epe_int8: 3.0267534255981445
+    epe_int8: 3.115550994873047
     pool_factor: 4
-    pooled_vs_host_pool_max_abs_px: 0.17327117919921875
-    epe_fp32: 3.004570722579956
-    int8_vs_fp32_px: 0.3225405216217041
-    flow_clip_px: 41.93055436015129
-    size_bytes: 5197432
+    pooled_vs_host_pool_max_abs_px: 0.1760234832763672
+    epe_fp32: 3.059558153152466
+    int8_vs_fp32_px: 0.2769651412963867
+    flow_clip_px: 42.244462966918945
+    size_bytes: 5224760
   eval:
     command:
-    - efn-pilot eval --data ../shared/data/flow-dev --models-dir runs/s31/cand-278500-280500 --report runs/s31/cand-278500-280500/flow-dev.json
-    - efn-pilot eval --data runs/heldout --models-dir runs/s31/cand-278500-280500 --report runs/s31/cand-278500-280500/heldout-stereo.json
+    - efn-pilot eval --data ../shared/data/flow-dev --models-dir runs/s32/cand-307000-309000 --report runs/s32/cand-307000-309000/flow-dev.json
+    - efn-pilot eval --data runs/heldout --models-dir runs/s32/cand-307000-309000 --report runs/s32/cand-307000-309000/heldout-stereo.json
     datasets:
       FlyingChairs:
         pairs: 9
         epe:
-          fp32-full: 3.218482401635912
-          fp32-2x2+0: 3.5751985576417713
-          fp32-2x2+16: 3.4400363763173423
-          fp32-2x2+32: 3.3442586925294666
-          fp32-2x2+64: 3.2332500881618924
-          fp32-2x2+0+coarse: 3.1187300549613104
-          fp32-2x2+0+refine: 3.3465247419145374
-          int8-full: 3.2211921479966907
-          int8-2x2+0: 3.57137578063541
-          int8-2x2+16: 3.439886622958713
-          int8-2x2+32: 3.3413859605789185
-          int8-2x2+64: 3.238498157925076
-          int8-2x2+0+coarse: 3.1144386927286782
-          int8-2x2+0+refine: 3.3532213237550526
-          int8-2x2+0+coarse+refine: 2.9310109615325928
-          int8-2x2@480x352: 3.5905912584728665
-          int8-2x2+coarse@480x352: 3.218576126628452
-          int8-2x2+refine@480x352: 3.410971270667182
-          int8-2x2+coarse+refine@480x352: 3.004209372732374
-          tflite-2x2@480x352: 3.6456346114476523
-          tflite-2x2+coarse@480x352: 3.2810795307159424
-          tflite-2x2+refine@480x352: 3.4428648551305137
-          tflite-2x2+coarse+refine@480x352: 3.103504048453437
+          fp32-full: 3.13107701142629
+          fp32-2x2+0: 3.504203862614102
+          fp32-2x2+16: 3.3645503918329873
+          fp32-2x2+32: 3.3205699258380466
+          fp32-2x2+64: 3.1641677485571966
+          fp32-2x2+0+coarse: 3.131410664982266
+          fp32-2x2+0+refine: 3.2421364651785956
+          int8-full: 3.1487647427452936
+          int8-2x2+0: 3.5288043949339123
+          int8-2x2+16: 3.38097001446618
+          int8-2x2+32: 3.330419990751478
+          int8-2x2+64: 3.1830688979890613
+          int8-2x2+0+coarse: 3.1627543105019464
+          int8-2x2+0+refine: 3.231516374482049
+          int8-2x2+0+coarse+refine: 2.9298541810777454
+          int8-2x2@480x352: 3.5362466308805676
+          int8-2x2+coarse@480x352: 3.2582930856280856
+          int8-2x2+refine@480x352: 3.3283535639444985
+          int8-2x2+coarse+refine@480x352: 3.0412910249498157
+          tflite-2x2@480x352: 3.6084576977623835
+          tflite-2x2+coarse@480x352: 3.304577430089315
+          tflite-2x2+refine@480x352: 3.3643896447287664
+          tflite-2x2+coarse+refine@480x352: 3.104979462093777
           dis-fast: 4.069361527760823
           dis-medium: 3.6987739933861628
         fps:
-          fp32-full: 18.74506372172017
-          fp32-2x2+0: 20.529192491284338
-          fp32-2x2+16: 18.076993313013215
-          fp32-2x2+32: 15.373837824920505
-          fp32-2x2+64: 12.333945623263276
-          fp32-2x2+0+coarse: 15.163667861216553
-          fp32-2x2+0+refine: 9.463313345503312
-          int8-full: 19.892195044604176
-          int8-2x2+0: 24.958207689164226
-          int8-2x2+16: 20.788728997854893
-          int8-2x2+32: 18.939164971565408
-          int8-2x2+64: 14.8779518709637
-          int8-2x2+0+coarse: 18.87143600008027
-          int8-2x2+0+refine: 11.78921448805475
-          int8-2x2+0+coarse+refine: 10.509418083326045
-          int8-2x2@480x352: 26.432510260736652
-          int8-2x2+coarse@480x352: 20.578161887060453
-          int8-2x2+refine@480x352: 13.36714817839052
-          int8-2x2+coarse+refine@480x352: 11.621561063851768
-          tflite-2x2@480x352: 52.95310431312383
-          tflite-2x2+coarse@480x352: 46.58312759123176
-          tflite-2x2+refine@480x352: 37.435570731322656
-          tflite-2x2+coarse+refine@480x352: 30.708886599687578
-          dis-fast: 177.4852820306488
-          dis-medium: 87.79648384758849
+          fp32-full: 19.665592843254597
+          fp32-2x2+0: 18.164215002525623
+          fp32-2x2+16: 18.197588690195108
+          fp32-2x2+32: 14.838215352144365
+          fp32-2x2+64: 12.11093250854693
+          fp32-2x2+0+coarse: 15.674025085100773
+          fp32-2x2+0+refine: 9.897011924755551
+          int8-full: 17.91642375328614
+          int8-2x2+0: 24.948689070341484
+          int8-2x2+16: 19.046235263003997
+          int8-2x2+32: 17.205819858096945
+          int8-2x2+64: 13.94774464754934
+          int8-2x2+0+coarse: 20.78631752208085
+          int8-2x2+0+refine: 13.091807179301579
+          int8-2x2+0+coarse+refine: 11.460581465658374
+          int8-2x2@480x352: 30.93672111964996
+          int8-2x2+coarse@480x352: 22.74748254452392
+          int8-2x2+refine@480x352: 14.700512774449003
+          int8-2x2+coarse+refine@480x352: 12.632746727285314
+          tflite-2x2@480x352: 49.29367638861081
+          tflite-2x2+coarse@480x352: 48.58418216564506
+          tflite-2x2+refine@480x352: 38.766826724688656
+          tflite-2x2+coarse+refine@480x352: 29.496998404046234
+          dis-fast: 190.17875093241742
+          dis-medium: 91.32541395248133
         int8_vs_fp32_rel:
-          full: 0.000841932943116756
-          2x2+0: -0.001069248866805037
-          2x2+16: -4.353249275507005e-05
-          2x2+32: -0.0008590041066396497
-          2x2+64: 0.0016231561494109877
-          2x2+0+coarse: -0.0013759966900006014
-          2x2+0+refine: 0.0020010555298282484
+          full: 0.005649088557852605
+          2x2+0: 0.007020291422616791
+          2x2+16: 0.0048801832996911085
+          2x2+32: 0.0029663778006258044
+          2x2+64: 0.0059734979096741315
+          2x2+0+coarse: 0.010009433087198738
+          2x2+0+refine: -0.003275645800418692
         ratio_to_dis_medium:
-          fp32-full: 0.8701484349654593
-          fp32-2x2+0: 0.9665901631282802
-          fp32-2x2+16: 0.9300477354032787
-          fp32-2x2+32: 0.9041532947158678
-          fp32-2x2+64: 0.8741410245511942
-          fp32-2x2+0+coarse: 0.8431794049968886
-          fp32-2x2+0+refine: 0.904765943498714
-          int8-full: 0.8708810415982583
-          int8-2x2+0: 0.9655566376916903
-          int8-2x2+16: 0.9300072481069753
-          int8-2x2+32: 0.9033766233226751
-          int8-2x2+64: 0.8755598919306469
-          int8-2x2+0+coarse: 0.8420191929265363
-          int8-2x2+0+refine: 0.9065764303931523
-          int8-2x2+0+coarse+refine: 0.7924276981436499
-          int8-2x2@480x352: 0.9707517314908293
-          int8-2x2+coarse@480x352: 0.8701737744408389
-          int8-2x2+refine@480x352: 0.9221896976583037
-          int8-2x2+coarse+refine@480x352: 0.8122176099713714
-          tflite-2x2@480x352: 0.9856332444119241
-          tflite-2x2+coarse@480x352: 0.887072185697989
-          tflite-2x2+refine@480x352: 0.9308124425246732
-          tflite-2x2+coarse+refine@480x352: 0.8390629040873712
+          fp32-full: 0.8465175263546838
+          fp32-2x2+0: 0.9473960476849965
+          fp32-2x2+16: 0.9096393555943656
+          fp32-2x2+32: 0.8977488031914388
+          fp32-2x2+64: 0.8554639332425004
+          fp32-2x2+0+coarse: 0.8466077328816499
+          fp32-2x2+0+refine: 0.8765435441516329
+          int8-full: 0.8512995788268357
+          int8-2x2+0: 0.9540470440323805
+          int8-2x2+16: 0.9140785623862789
+          int8-2x2+32: 0.9004118653117643
+          int8-2x2+64: 0.860574045259526
+          int8-2x2+0+coarse: 0.8550817963350338
+          int8-2x2+0+refine: 0.8736722979723485
+          int8-2x2+0+coarse+refine: 0.7921149511477762
+          int8-2x2@480x352: 0.9560591258627283
+          int8-2x2+coarse@480x352: 0.8809116457113335
+          int8-2x2+refine@480x352: 0.8998531864601571
+          int8-2x2+coarse+refine@480x352: 0.8222430000827293
+          tflite-2x2@480x352: 0.9755820994239509
+          tflite-2x2+coarse@480x352: 0.8934250743620137
+          tflite-2x2+refine@480x352: 0.9095958960305998
+          tflite-2x2+coarse+refine@480x352: 0.8394617967050274
           dis-fast: 1.1001919920052736
           dis-medium: 1.0
       Middlebury:
         pairs: 4
         epe:
-          fp32-full: 1.2007946074008942
-          fp32-2x2+0: 1.244192659854889
-          fp32-2x2+16: 1.215921550989151
-          fp32-2x2+32: 1.2088428437709808
-          fp32-2x2+64: 1.202538162469864
-          fp32-2x2+0+coarse: 1.178226888179779
-          fp32-2x2+0+refine: 1.144463136792183
-          int8-full: 1.2057173401117325
-          int8-2x2+0: 1.2569888830184937
-          int8-2x2+16: 1.2248846292495728
-          int8-2x2+32: 1.2175047844648361
-          int8-2x2+64: 1.2079031318426132
-          int8-2x2+0+coarse: 1.1831174492835999
-          int8-2x2+0+refine: 1.1558628678321838
-          int8-2x2+0+coarse+refine: 1.0968561470508575
-          int8-2x2@480x352: 1.3491647690534592
-          int8-2x2+coarse@480x352: 1.3170989602804184
-          int8-2x2+refine@480x352: 1.276500478386879
-          int8-2x2+coarse+refine@480x352: 1.2678029984235764
-          tflite-2x2@480x352: 1.4422796070575714
-          tflite-2x2+coarse@480x352: 1.409488469362259
-          tflite-2x2+refine@480x352: 1.3765102922916412
-          tflite-2x2+coarse+refine@480x352: 1.3673295080661774
+          fp32-full: 1.1505014896392822
+          fp32-2x2+0: 1.1974565982818604
+          fp32-2x2+16: 1.1686319708824158
+          fp32-2x2+32: 1.1596460789442062
+          fp32-2x2+64: 1.1534793078899384
+          fp32-2x2+0+coarse: 1.1340502202510834
+          fp32-2x2+0+refine: 1.0986428260803223
+          int8-full: 1.1771448254585266
+          int8-2x2+0: 1.230357900261879
+          int8-2x2+16: 1.198900729417801
+          int8-2x2+32: 1.1892003566026688
+          int8-2x2+64: 1.1798845380544662
+          int8-2x2+0+coarse: 1.1675263494253159
+          int8-2x2+0+refine: 1.1225325465202332
+          int8-2x2+0+coarse+refine: 1.0836670994758606
+          int8-2x2@480x352: 1.349445328116417
+          int8-2x2+coarse@480x352: 1.3294379264116287
+          int8-2x2+refine@480x352: 1.2870008051395416
+          int8-2x2+coarse+refine@480x352: 1.2811479568481445
+          tflite-2x2@480x352: 1.3591650277376175
+          tflite-2x2+coarse@480x352: 1.3345889896154404
+          tflite-2x2+refine@480x352: 1.3003297299146652
+          tflite-2x2+coarse+refine@480x352: 1.2937676757574081
           dis-fast: 1.0679696425795555
           dis-medium: 0.9537476524710655
         fps:
-          fp32-full: 13.158651056291715
-          fp32-2x2+0: 12.745787780031327
-          fp32-2x2+16: 11.109378140694853
-          fp32-2x2+32: 10.15724218402815
-          fp32-2x2+64: 8.184056551025382
-          fp32-2x2+0+coarse: 8.817644613002237
-          fp32-2x2+0+refine: 5.140710618575895
-          int8-full: 11.33866090141686
-          int8-2x2+0: 12.482891066553801
-          int8-2x2+16: 10.978102193606917
-          int8-2x2+32: 10.886908032318896
-          int8-2x2+64: 9.250471097592818
-          int8-2x2+0+coarse: 10.556620206837467
-          int8-2x2+0+refine: 6.776264787490441
-          int8-2x2+0+coarse+refine: 5.890147555351881
-          int8-2x2@480x352: 23.204815570120978
-          int8-2x2+coarse@480x352: 18.41476716258746
-          int8-2x2+refine@480x352: 11.943084953981852
-          int8-2x2+coarse+refine@480x352: 10.254791787283454
-          tflite-2x2@480x352: 56.470948054804694
-          tflite-2x2+coarse@480x352: 41.74134366949605
-          tflite-2x2+refine@480x352: 35.910946885055836
-          tflite-2x2+coarse+refine@480x352: 29.118808297405998
-          dis-fast: 116.9632230161262
-          dis-medium: 56.96275880266407
+          fp32-full: 13.945918349263435
+          fp32-2x2+0: 13.676738549874617
+          fp32-2x2+16: 11.99386942964048
+          fp32-2x2+32: 11.125530509492407
+          fp32-2x2+64: 8.383136938562366
+          fp32-2x2+0+coarse: 10.219090452409356
+          fp32-2x2+0+refine: 6.460299150518479
+          int8-full: 15.572893039183292
+          int8-2x2+0: 17.270774317228323
+          int8-2x2+16: 15.194112017128278
+          int8-2x2+32: 13.300776004220339
+          int8-2x2+64: 10.572853484007812
+          int8-2x2+0+coarse: 12.64529419304887
+          int8-2x2+0+refine: 7.99713162088133
+          int8-2x2+0+coarse+refine: 6.928441872823965
+          int8-2x2@480x352: 28.212799157194258
+          int8-2x2+coarse@480x352: 20.223954408658226
+          int8-2x2+refine@480x352: 13.548595036937021
+          int8-2x2+coarse+refine@480x352: 11.731873234583945
+          tflite-2x2@480x352: 54.290948944056325
+          tflite-2x2+coarse@480x352: 49.190609715170226
+          tflite-2x2+refine@480x352: 39.25237223504717
+          tflite-2x2+coarse+refine@480x352: 29.219914482550415
+          dis-fast: 133.99133349832337
+          dis-medium: 62.023572704355914
         int8_vs_fp32_rel:
-          full: 0.004099562640020107
-          2x2+0: 0.01028476021157139
-          2x2+16: 0.007371428077025444
-          2x2+32: 0.007165481219075917
-          2x2+64: 0.004461371406068601
-          2x2+0+coarse: 0.004150780425131987
-          2x2+0+refine: 0.00996076734455007
+          full: 0.023158019402128627
+          2x2+0: 0.0274759870438947
+          2x2+16: 0.025901018703544165
+          2x2+32: 0.025485601335685164
+          2x2+64: 0.022891810875074147
+          2x2+0+coarse: 0.029519088816737527
+          2x2+0+refine: 0.021744756232690586
         ratio_to_dis_medium:
-          fp32-full: 1.2590275889956368
-          fp32-2x2+0: 1.3045302461623987
-          fp32-2x2+16: 1.274888119345635
-          fp32-2x2+32: 1.2674661275852046
-          fp32-2x2+64: 1.2608556984168788
-          fp32-2x2+0+coarse: 1.2353654398279357
-          fp32-2x2+0+refine: 1.199964302745063
-          int8-full: 1.264189051462238
-          int8-2x2+0: 1.317947026932921
-          int8-2x2+16: 1.2842858654236455
-          int8-2x2+32: 1.2765481323182313
-          int8-2x2+64: 1.2664808439769746
-          int8-2x2+0+coarse: 1.240493170513458
-          int8-2x2+0+refine: 1.211916867986472
-          int8-2x2+0+coarse+refine: 1.1500485943100485
-          int8-2x2@480x352: 1.4145930168823033
-          int8-2x2+coarse@480x352: 1.380972164773298
-          int8-2x2+refine@480x352: 1.3384048443837244
-          int8-2x2+coarse+refine@480x352: 1.3292855768911458
-          tflite-2x2@480x352: 1.5122234936261894
-          tflite-2x2+coarse@480x352: 1.4778421374987547
-          tflite-2x2+refine@480x352: 1.4432646714518664
-          tflite-2x2+coarse+refine@480x352: 1.4336386616769774
+          fp32-full: 1.2062954877618277
+          fp32-2x2+0: 1.2555277018814874
+          fp32-2x2+16: 1.2253052134436255
+          fp32-2x2+32: 1.2158835473300285
+          fp32-2x2+64: 1.2094177164173228
+          fp32-2x2+0+coarse: 1.1890464079391145
+          fp32-2x2+0+refine: 1.1519219190043066
+          int8-full: 1.2342309020721165
+          int8-2x2+0: 1.290024564751634
+          int8-2x2+16: 1.257041866694579
+          int8-2x2+32: 1.2468710706879
+          int8-2x2+64: 1.2371034780505121
+          int8-2x2+0+coarse: 1.224145974462292
+          int8-2x2+0+refine: 1.1769701803321484
+          int8-2x2+0+coarse+refine: 1.1362199389620375
+          int8-2x2@480x352: 1.4148871817614839
+          int8-2x2+coarse@480x352: 1.393909513661383
+          int8-2x2+refine@480x352: 1.3494143883919927
+          int8-2x2+coarse+refine@480x352: 1.3432777040434305
+          tflite-2x2@480x352: 1.4250782418348877
+          tflite-2x2+coarse@480x352: 1.3993103795932318
+          tflite-2x2+refine@480x352: 1.3633897043370329
+          tflite-2x2+coarse+refine@480x352: 1.3565094209200772
           dis-fast: 1.11976122804869
           dis-medium: 1.0
       Yosemite:
         pairs: 1
         epe:
-          fp32-full: 0.6264708638191223
-          fp32-2x2+0: 0.663072943687439
-          fp32-2x2+16: 0.658553421497345
-          fp32-2x2+32: 0.6297577023506165
-          fp32-2x2+64: 0.6297455430030823
-          fp32-2x2+0+coarse: 0.663072943687439
-          fp32-2x2+0+refine: 0.6645374298095703
-          int8-full: 0.6139097809791565
-          int8-2x2+0: 0.6674590110778809
-          int8-2x2+16: 0.655370831489563
-          int8-2x2+32: 0.6219244599342346
-          int8-2x2+64: 0.6201114058494568
-          int8-2x2+0+coarse: 0.6674590110778809
-          int8-2x2+0+refine: 0.6695038676261902
-          int8-2x2+0+coarse+refine: 0.6695038676261902
-          int8-2x2@480x352: 0.5135971903800964
-          int8-2x2+coarse@480x352: 0.5135971903800964
-          int8-2x2+refine@480x352: 0.5030964016914368
-          int8-2x2+coarse+refine@480x352: 0.5030964016914368
-          tflite-2x2@480x352: 0.5626217722892761
-          tflite-2x2+coarse@480x352: 0.5626217722892761
-          tflite-2x2+refine@480x352: 0.5578261017799377
-          tflite-2x2+coarse+refine@480x352: 0.5578261017799377
+          fp32-full: 0.5569210052490234
+          fp32-2x2+0: 0.5813126564025879
+          fp32-2x2+16: 0.5616552233695984
+          fp32-2x2+32: 0.5606736540794373
+          fp32-2x2+64: 0.5637792944908142
+          fp32-2x2+0+coarse: 0.5813126564025879
+          fp32-2x2+0+refine: 0.5819761157035828
+          int8-full: 0.5767702460289001
+          int8-2x2+0: 0.5750306844711304
+          int8-2x2+16: 0.5817775726318359
+          int8-2x2+32: 0.587799608707428
+          int8-2x2+64: 0.586535632610321
+          int8-2x2+0+coarse: 0.5750306844711304
+          int8-2x2+0+refine: 0.5757880806922913
+          int8-2x2+0+coarse+refine: 0.5757880806922913
+          int8-2x2@480x352: 0.47653985023498535
+          int8-2x2+coarse@480x352: 0.47653985023498535
+          int8-2x2+refine@480x352: 0.4721847474575043
+          int8-2x2+coarse+refine@480x352: 0.4721847474575043
+          tflite-2x2@480x352: 0.5347138047218323
+          tflite-2x2+coarse@480x352: 0.5347138047218323
+          tflite-2x2+refine@480x352: 0.5331562161445618
+          tflite-2x2+coarse+refine@480x352: 0.5331562161445618
           dis-fast: 0.6123946309089661
           dis-medium: 0.5637086629867554
         fps:
-          fp32-full: 45.65781821227294
-          fp32-2x2+0: 44.98609299903069
-          fp32-2x2+16: 38.17653739574619
-          fp32-2x2+32: 31.6626835011909
-          fp32-2x2+64: 23.277903059406817
-          fp32-2x2+0+coarse: 33.66221315605047
-          fp32-2x2+0+refine: 21.00561393943071
-          int8-full: 52.11325774454231
-          int8-2x2+0: 53.33980238549404
-          int8-2x2+16: 43.77784024427063
-          int8-2x2+32: 37.77894556638594
-          int8-2x2+64: 27.818521866973278
-          int8-2x2+0+coarse: 39.10857937788974
-          int8-2x2+0+refine: 25.265500618309407
-          int8-2x2+0+coarse+refine: 21.702925237454277
-          int8-2x2@480x352: 27.416535224904134
-          int8-2x2+coarse@480x352: 21.09761524782604
-          int8-2x2+refine@480x352: 12.706761565125284
-          int8-2x2+coarse+refine@480x352: 11.270248649928616
-          tflite-2x2@480x352: 68.98487106784486
-          tflite-2x2+coarse@480x352: 47.0957998275151
-          tflite-2x2+refine@480x352: 37.254803783179064
-          tflite-2x2+coarse+refine@480x352: 29.689040257838073
-          dis-fast: 412.1892607898653
-          dis-medium: 204.06526579234443
+          fp32-full: 49.80684656069285
+          fp32-2x2+0: 49.12489646254562
+          fp32-2x2+16: 40.99711544333513
+          fp32-2x2+32: 32.9815357825192
+          fp32-2x2+64: 24.12190070207465
+          fp32-2x2+0+coarse: 31.127066568627573
+          fp32-2x2+0+refine: 23.621941968206507
+          int8-full: 35.3770902426347
+          int8-2x2+0: 57.72321624902162
+          int8-2x2+16: 48.39933243261574
+          int8-2x2+32: 40.8643847149421
+          int8-2x2+64: 30.088493871569394
+          int8-2x2+0+coarse: 44.53708951325801
+          int8-2x2+0+refine: 27.724673476284018
+          int8-2x2+0+coarse+refine: 18.370877896529137
+          int8-2x2@480x352: 27.90787420813488
+          int8-2x2+coarse@480x352: 21.974496881996764
+          int8-2x2+refine@480x352: 14.183433091658161
+          int8-2x2+coarse+refine@480x352: 12.2139437872497
+          tflite-2x2@480x352: 78.3381102671076
+          tflite-2x2+coarse@480x352: 63.783214632512134
+          tflite-2x2+refine@480x352: 41.1433405140754
+          tflite-2x2+coarse+refine@480x352: 30.92940989893136
+          dis-fast: 440.18540655699525
+          dis-medium: 211.49625984467073
         int8_vs_fp32_rel:
-          full: -0.020050545947804074
-          2x2+0: 0.006614758500098611
-          2x2+16: -0.004832698311012895
-          2x2+32: -0.012438501962173212
-          2x2+64: -0.015298460244248737
-          2x2+0+coarse: 0.006614758500098611
-          2x2+0+refine: 0.007473526085721092
+          full: 0.03564103453235932
+          2x2+0: -0.010806528745362361
+          2x2+16: 0.03582687105002849
+          2x2+32: 0.04838100458372433
+          2x2+64: 0.04036391251306873
+          2x2+0+coarse: -0.010806528745362361
+          2x2+0+refine: -0.010632798914454504
         ratio_to_dis_medium:
-          fp32-full: 1.1113380101342198
-          fp32-2x2+0: 1.176268855217182
-          fp32-2x2+16: 1.168251376532097
-          fp32-2x2+32: 1.1171687499246628
-          fp32-2x2+64: 1.117147179655599
-          fp32-2x2+0+coarse: 1.176268855217182
-          fp32-2x2+0+refine: 1.1788668038000047
-          int8-full: 1.0890550762984825
-          int8-2x2+0: 1.1840495896256311
-          int8-2x2+16: 1.162605570077892
-          int8-2x2+32: 1.1032728442366462
-          int8-2x2+64: 1.1000565479406632
-          int8-2x2+0+coarse: 1.1840495896256311
-          int8-2x2+0+refine: 1.1876770956097946
-          int8-2x2+0+coarse+refine: 1.1876770956097946
-          int8-2x2@480x352: 0.9111039515675559
-          int8-2x2+coarse@480x352: 0.9111039515675559
-          int8-2x2+refine@480x352: 0.8924759094987641
-          int8-2x2+coarse+refine@480x352: 0.8924759094987641
-          tflite-2x2@480x352: 0.9980718928608965
-          tflite-2x2+coarse@480x352: 0.9980718928608965
-          tflite-2x2+refine@480x352: 0.9895645364475163
-          tflite-2x2+coarse+refine@480x352: 0.9895645364475163
+          fp32-full: 0.9879589259782381
+          fp32-2x2+0: 1.03122888572008
+          fp32-2x2+16: 0.9963572679435561
+          fp32-2x2+32: 0.9946159973997252
+          fp32-2x2+64: 1.0001252978864732
+          fp32-2x2+0+coarse: 1.03122888572008
+          fp32-2x2+0+refine: 1.032405839960023
+          int8-full: 1.0231708041755812
+          int8-2x2+0: 1.020084881123498
+          int8-2x2+16: 1.0320536313019286
+          int8-2x2+32: 1.0427365185289668
+          int8-2x2+64: 1.0404942679124696
+          int8-2x2+0+coarse: 1.020084881123498
+          int8-2x2+0+refine: 1.0214284762656196
+          int8-2x2+0+coarse+refine: 1.0214284762656196
+          int8-2x2@480x352: 0.8453654902340607
+          int8-2x2+coarse@480x352: 0.8453654902340607
+          int8-2x2+refine@480x352: 0.837639685996095
+          int8-2x2+coarse+refine@480x352: 0.837639685996095
+          tflite-2x2@480x352: 0.9485641073683405
+          tflite-2x2+coarse@480x352: 0.9485641073683405
+          tflite-2x2+refine@480x352: 0.9458009981959219
+          tflite-2x2+coarse+refine@480x352: 0.9458009981959219
           dis-fast: 1.086367251594561
           dis-medium: 1.0
       MiddleburyStereo:
         pairs: 3
         epe:
-          fp32-full: 3.9190358320871987
-          fp32-2x2+0: 4.043367306391398
-          fp32-2x2+16: 3.993867556254069
-          fp32-2x2+32: 3.964263677597046
-          fp32-2x2+64: 3.9602582454681396
-          fp32-2x2+0+coarse: 3.801943381627401
-          fp32-2x2+0+refine: 2.900031884511312
-          int8-full: 3.7077550888061523
-          int8-2x2+0: 3.8810744285583496
-          int8-2x2+16: 3.8483194510142007
-          int8-2x2+32: 3.8090184529622397
-          int8-2x2+64: 3.7513102690378823
-          int8-2x2+0+coarse: 3.7980265617370605
-          int8-2x2+0+refine: 2.860581159591675
-          int8-2x2+0+coarse+refine: 2.7511562506357827
-          int8-2x2@480x352: 3.6870930989583335
-          int8-2x2+coarse@480x352: 3.8447697957356772
-          int8-2x2+refine@480x352: 2.8754217624664307
-          int8-2x2+coarse+refine@480x352: 2.719015200932821
-          tflite-2x2@480x352: 3.6398771603902182
-          tflite-2x2+coarse@480x352: 3.877769867579142
-          tflite-2x2+refine@480x352: 2.894311229387919
-          tflite-2x2+coarse+refine@480x352: 2.775405446688334
+          fp32-full: 3.754941463470459
+          fp32-2x2+0: 3.920692761739095
+          fp32-2x2+16: 3.8602515856424966
+          fp32-2x2+32: 3.8460934162139893
+          fp32-2x2+64: 3.8267608483632407
+          fp32-2x2+0+coarse: 3.6922404766082764
+          fp32-2x2+0+refine: 2.8480513095855713
+          int8-full: 3.835808436075846
+          int8-2x2+0: 4.001797993977864
+          int8-2x2+16: 3.965752204259237
+          int8-2x2+32: 3.941612958908081
+          int8-2x2+64: 3.8760898113250732
+          int8-2x2+0+coarse: 3.6991823514302573
+          int8-2x2+0+refine: 2.841938853263855
+          int8-2x2+0+coarse+refine: 2.718421220779419
+          int8-2x2@480x352: 3.5748554865519204
+          int8-2x2+coarse@480x352: 3.7823259830474854
+          int8-2x2+refine@480x352: 2.8539374669392905
+          int8-2x2+coarse+refine@480x352: 2.6841224431991577
+          tflite-2x2@480x352: 3.5558040936787925
+          tflite-2x2+coarse@480x352: 3.813157876332601
+          tflite-2x2+refine@480x352: 2.856299559275309
+          tflite-2x2+coarse+refine@480x352: 2.732920487721761
           dis-fast: 4.308725516001384
           dis-medium: 3.424821058909098
         fps:
-          fp32-full: 18.408306962055743
-          fp32-2x2+0: 19.639757743620063
-          fp32-2x2+16: 16.829920448007556
-          fp32-2x2+32: 15.097225300605839
-          fp32-2x2+64: 11.803603012850342
-          fp32-2x2+0+coarse: 14.825522502719219
-          fp32-2x2+0+refine: 9.414335210752306
-          int8-full: 15.829442693765479
-          int8-2x2+0: 23.257093634430408
-          int8-2x2+16: 21.45684204404235
-          int8-2x2+32: 18.999586404292774
-          int8-2x2+64: 14.414019929100059
-          int8-2x2+0+coarse: 17.772244632966466
-          int8-2x2+0+refine: 10.917054364299148
-          int8-2x2+0+coarse+refine: 9.494001103027708
-          int8-2x2@480x352: 26.55191401437553
-          int8-2x2+coarse@480x352: 19.34066013418403
-          int8-2x2+refine@480x352: 12.309997294722997
-          int8-2x2+coarse+refine@480x352: 11.183604519704952
-          tflite-2x2@480x352: 53.287272287768985
-          tflite-2x2+coarse@480x352: 40.5648076140242
-          tflite-2x2+refine@480x352: 35.9784834280938
-          tflite-2x2+coarse+refine@480x352: 29.389608398824386
-          dis-fast: 168.3557329839906
-          dis-medium: 85.57517715180717
+          fp32-full: 20.19782748644011
+          fp32-2x2+0: 20.606945147954566
+          fp32-2x2+16: 18.71816402919598
+          fp32-2x2+32: 16.972704903352952
+          fp32-2x2+64: 13.474462941838445
+          fp32-2x2+0+coarse: 15.380221058215751
+          fp32-2x2+0+refine: 10.609776122736715
+          int8-full: 18.840485435117525
+          int8-2x2+0: 26.167910935136852
+          int8-2x2+16: 23.496085469713847
+          int8-2x2+32: 20.77167132847723
+          int8-2x2+64: 16.407728464626782
+          int8-2x2+0+coarse: 19.48457644782042
+          int8-2x2+0+refine: 12.129299349674186
+          int8-2x2+0+coarse+refine: 10.717624483977094
+          int8-2x2@480x352: 26.73148112343959
+          int8-2x2+coarse@480x352: 22.113958506315203
+          int8-2x2+refine@480x352: 14.445438183303342
+          int8-2x2+coarse+refine@480x352: 12.307176087800038
+          tflite-2x2@480x352: 64.54135706924805
+          tflite-2x2+coarse@480x352: 49.40893572426366
+          tflite-2x2+refine@480x352: 40.08644883282421
+          tflite-2x2+coarse+refine@480x352: 32.364780245146285
+          dis-fast: 187.78201336974666
+          dis-medium: 90.96047806978171
         int8_vs_fp32_rel:
-          full: -0.05391140891113582
-          2x2+0: -0.040138049683616554
-          2x2+16: -0.036442897314396865
-          2x2+32: -0.039161175254848
-          2x2+64: -0.052761199770081584
-          2x2+0+coarse: -0.0010302152076404
-          2x2+0+refine: -0.013603548681770815
+          full: 0.02153614733867167
+          2x2+0: 0.020686454452705796
+          2x2+16: 0.02732998517742485
+          2x2+32: 0.02483547131003364
+          2x2+64: 0.012890526718681995
+          2x2+0+coarse: 0.0018801253238948856
+          2x2+0+refine: -0.0021461889752982543
         ratio_to_dis_medium:
-          fp32-full: 1.144303823375672
-          fp32-2x2+0: 1.1806068804305134
-          fp32-2x2+16: 1.1661536435209343
-          fp32-2x2+32: 1.1575097236933527
-          fp32-2x2+64: 1.1563401933558517
-          fp32-2x2+0+coarse: 1.1101144603561937
-          fp32-2x2+0+refine: 0.8467688777395727
-          int8-full: 1.08261279203509
-          int8-2x2+0: 1.133219622806974
-          int8-2x2+16: 1.123655626037291
-          int8-2x2+32: 1.1121802825446065
-          int8-2x2+64: 1.095330297412029
-          int8-2x2+0+coarse: 1.108970803556913
-          int8-2x2+0+refine: 0.8352498160890339
-          int8-2x2+0+coarse+refine: 0.8032992682870571
-          int8-2x2@480x352: 1.0765797790710783
-          int8-2x2+coarse@480x352: 1.122619176185615
-          int8-2x2+refine@480x352: 0.839583065219277
-          int8-2x2+coarse+refine@480x352: 0.7939145298875567
-          tflite-2x2@480x352: 1.0627933832985779
-          tflite-2x2+coarse@480x352: 1.1322547370735687
-          tflite-2x2+refine@480x352: 0.8450985262014941
-          tflite-2x2+coarse+refine@480x352: 0.8103796954496592
+          fp32-full: 1.0963905555598614
+          fp32-2x2+0: 1.144787623732945
+          fp32-2x2+16: 1.127139642989726
+          fp32-2x2+32: 1.1230056549112315
+          fp32-2x2+64: 1.1173608146354286
+          fp32-2x2+0+coarse: 1.0780827415796022
+          fp32-2x2+0+refine: 0.8315912745796873
+          int8-full: 1.1200025841051267
+          int8-2x2+0: 1.168469220769318
+          int8-2x2+16: 1.1579443527255233
+          int8-2x2+32: 1.150896029634785
+          int8-2x2+64: 1.1317641840708947
+          int8-2x2+0+coarse: 1.0801096722433
+          int8-2x2+0+refine: 0.8298065225542302
+          int8-2x2+0+coarse+refine: 0.7937410959640947
+          int8-2x2@480x352: 1.0438079610765452
+          int8-2x2+coarse@480x352: 1.1043864534786125
+          int8-2x2+refine@480x352: 0.8333099504615724
+          int8-2x2+coarse+refine@480x352: 0.7837263311076831
+          tflite-2x2@480x352: 1.0382452199740375
+          tflite-2x2+coarse@480x352: 1.113388936456493
+          tflite-2x2+refine@480x352: 0.8339996484911597
+          tflite-2x2+coarse+refine@480x352: 0.7979746797610131
           dis-fast: 1.2580877779856428
           dis-medium: 1.0
