@@ -7,7 +7,8 @@ same pair. The per-pixel difference (2x2 EPE - full EPE) is split into three gro
 the whole penalty: pixels whose match (p + gt flow) lies in another chunk (the chunk cannot contain it), pixels
 whose match stays but that lie within 32 px of an inner chunk boundary, and the rest (interior). Why: fp32 full
 frame FlyingChairs fell from ~3.2 to ~3.1 px over steps 288000-317000 while the 2x2 layout stayed at 3.51-3.57,
-so the question is whether the chunk penalty is a border effect or lost context everywhere.
+so the question is whether the chunk penalty is a border effect or lost context everywhere. Replaces
+chunk_border_probe.py (session 30: the first group only), with the same definition of a match in another chunk.
 """
 from __future__ import annotations
 
@@ -56,7 +57,8 @@ def main() -> None:
             yy, xx = np.mgrid[0:h, 0:w]
             dist = np.minimum(np.abs(xx - w / 2 + 0.5), np.abs(yy - h / 2 + 0.5))
             tx, ty = xx + g[..., 0], yy + g[..., 1]
-            leaves = ((xx < w // 2) != (tx < w // 2)) | ((yy < h // 2) != (ty < h // 2))
+            inside = (tx >= 0) & (tx < w) & (ty >= 0) & (ty < h)  # a match off the frame is no chunk's
+            leaves = (((xx < w // 2) != (tx < w // 2)) | ((yy < h // 2) != (ty < h // 2))) & inside
             groups = {"match_in_other_chunk": leaves, "near_boundary": ~leaves & (dist < BORDER_PX),
                       "interior": ~leaves & (dist >= BORDER_PX)}
             diff = e_2x2 - e_full
