@@ -283,7 +283,9 @@ def test_replay_open_loop_reports_stats(vehicle, tmp_path: Path, capsys) -> None
     for img in video_frames(8):
         w.write(img)
     w.release()
-    rc = replay.main([str(short), "--mavlink", f"udpout:127.0.0.1:{vehicle.port}", "--loop", "--asap",
+    # video-paced (30 fps: 1 s for 30 frames), not --asap: setpoints go out only once the vehicle's heartbeat has
+    # arrived (~0.1 s here), and 30 frames --asap can end before that on a fast machine (a CI run did)
+    rc = replay.main([str(short), "--mavlink", f"udpout:127.0.0.1:{vehicle.port}", "--loop",
                       "--max-frames", "30", "--backend", "dis", "--set", "perception.dis_preset=ultrafast",
                       "--set", "failsafe.startup_grace_s=1", "--report", str(report)])
     assert rc == 0
