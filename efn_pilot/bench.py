@@ -22,6 +22,7 @@ from .backends import litert_available, resolve_model_path
 from .chunker import ChunkLayout
 from .behaviours import make_behaviour
 from .coarse_fusion import CoarseFusedEstimator, coarse_backend_for
+from .prealign import PreAlignment
 from .warp_refine import WarpRefinedEstimator
 from .estimator import FlowEstimator
 from .flow import FlowField, Intrinsics, grid_shape
@@ -30,7 +31,8 @@ from .types import Backend, Behaviour, ConfigError, EfnError, ModelError, Vehicl
 WORK_HW = (352, 480)
 LAYOUTS = (("full", ChunkLayout(1, 1, 0)), ("2x2", ChunkLayout(2, 2, 0)),
            ("2x2+coarse", ChunkLayout(2, 2, 0)),  # + the whole frame at a chunk's size, fused (coarse_fusion.py)
-           ("2x2+refine", ChunkLayout(2, 2, 0)))  # + a second pass on frame 2 warped by the first flow (warp_refine.py)
+           ("2x2+refine", ChunkLayout(2, 2, 0)),  # + a second pass on frame 2 warped by the first flow (warp_refine.py)
+           ("2x2+align", ChunkLayout(2, 2, 0)))  # each chunk's dominant translation removed first (prealign.py)
 STAGES = ("chunk", "infer", "stitch", "total", "behave", "non_infer")
 DEFAULT_GRID_WIDTH_PX = 120  # the daemon's perception.flow_grid_width_px: flow is decoded onto the behaviours' grid
 DEFAULT_VIDEO = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "video" / "bikes.mp4"
@@ -182,7 +184,8 @@ def run_bench(engines: list[Engine], frames: int, warmup: int, threads: int, vid
             if engine.layouts is not None and layout_name not in engine.layouts:
                 continue
             try:
-                fine = FlowEstimator(backend, layout, WORK_HW)
+                fine = FlowEstimator(backend, layout, WORK_HW,
+                                     prealign=PreAlignment() if layout_name.endswith("+align") else None)
                 est = (CoarseFusedEstimator(fine, coarse_backend=coarse_backend_for(backend))
                        if layout_name.endswith("+coarse") else fine)
                 if layout_name.endswith("+refine"):

@@ -186,6 +186,51 @@ class Chunker:
             src = pair[ys, xs]
             np.copyto(out[i], src.transpose(2, 0, 1) if channels_first else src, casting="unsafe")
 
+    @property
+    def max_shift_px(self) -> int:
+        """Longest frame-2 window shift split_shifted_into takes per axis (px): half the longer chunk side, the
+        most a phase correlation of one chunk can measure."""
+        return max(self.chunk_hw) // 2
+
+    def split_shifted_into(self, img1: np.ndarray, img2: np.ndarray, shifts: np.ndarray, out: np.ndarray,
+                           channels_first: bool = False) -> None:
+        """split_into with chunk i's frame-2 window moved by shifts[i] = (dx, dy) int px (prealign.py): frame 1's
+        windows as always, frame 2's read at window + shift from the whole frame, edge-replicated beyond it.
+
+        One edge-replicated copy of frame 2 with a max_shift_px margin per call (~0.2 ms at 480x352)."""
+        want = (self.layout.n_chunks, 6, *self.chunk_hw) if channels_first else self.batch_shape
+        if out.shape != want:
+            raise BackendError(f"chunker output buffer {out.shape}, expected {want}")
+        shifts = np.asarray(shifts)
+        m = self.max_shift_px
+        if shifts.shape != (self.layout.n_chunks, 2) or np.abs(shifts).max(initial=0) > m:
+            raise BackendError(f"chunk shifts {shifts.shape} (max {np.abs(shifts).max(initial=0)} px): expected "
+                               f"({self.layout.n_chunks}, 2) with |shift| <= {m} px")
+        self._check(img1, img2)
+        (ph, pw), (h, w) = self.padded_hw, (self.height, self.width)
+        frame1 = img1 if self.windows_inside else self.pair(img1, img2)[..., :3]
+        frame2 = cv2.copyMakeBorder(img2, m, m + ph - h, m, m + pw - w, cv2.BORDER_REPLICATE)
+        for i, (ys, xs) in enumerate(self.windows):
+            dx, dy = int(shifts[i, 0]), int(shifts[i, 1])
+            src1 = frame1[ys, xs]
+            src2 = frame2[ys.start + m + dy:ys.stop + m + dy, xs.start + m + dx:xs.stop + m + dx]
+            if channels_first:
+                np.copyto(out[i, :3], src1.transpose(2, 0, 1), casting="unsafe")
+                np.copyto(out[i, 3:], src2.transpose(2, 0, 1), casting="unsafe")
+            elif out.dtype == np.uint8 and out.flags.c_contiguous and out.flags.writeable:
+                cv2.merge((np.ascontiguousarray(src1), src2), dst=out[i])
+            else:
+                np.copyto(out[i, ..., :3], src1, casting="unsafe")
+                np.copyto(out[i, ..., 3:], src2, casting="unsafe")
+
+    def shift_field(self, shifts: np.ndarray) -> np.ndarray:
+        """(H,W,2) float32 px: every chunk's core filled with its (dx, dy) shift, the flow split_shifted_into took
+        out of that chunk and the stitched flow gets back."""
+        field = np.zeros((self.height, self.width, 2), np.float32)
+        for i, ys, xs, _, _ in self.cores:
+            field[ys, xs] = shifts[i]
+        return field
+
     def split(self, img1: np.ndarray, img2: np.ndarray) -> np.ndarray:
         """(H,W,3) u8 x2 -> (rows*cols, ch, cw, 6) u8 [frame1 BGR, frame2 BGR], row-major chunk order (new array)."""
         out = np.empty(self.batch_shape, np.uint8)

@@ -19,6 +19,7 @@ from .backends.dis_backend import DIS_PRESETS
 from .chunker import NETWORK_MULTIPLE_PX, Chunker, ChunkLayout
 from .flow import FlowField, Intrinsics, grid_shape, is_working_grid
 from .params_schema import param
+from .prealign import PreAlignment, ShiftEstimator
 from .types import Backend, ConfigError, Frame, ModelError, SourceError
 
 log = logging.getLogger(__name__)
@@ -92,6 +93,19 @@ class PerceptionParams:
     refine_gate_hi_px: float = param(8.0, "refine_pass: from this first-pass speed on the residual is added in full "
                                      "(linear in between; must be > refine_gate_lo_px)",
                                      unit="px of the work frame", lo=0, hi=1000)
+    prealign: bool = param(False, "move each chunk's frame-2 window by the chunk's dominant translation (phase "
+                           "correlation of the grey chunks) before the network, and add the shift back to its flow "
+                           "(prealign.py; host work only, the network runs once)")
+    prealign_min_shift_px: float = param(4.0, "prealign: a measured shift shorter than this is not applied",
+                                         unit="px of the work frame", lo=0, hi=1000)
+    prealign_min_response: float = param(0.05, "prealign: a shift whose phase-correlation peak response is below "
+                                         "this is not applied (no clear dominant translation)", lo=0, hi=1)
+    prealign_max_sad_ratio: float = param(0.85, "prealign: a shift is applied only where the chunks' mean absolute "
+                                          "grey difference at it is under this times the one at zero shift (most of "
+                                          "the chunk moves by it; prealign.py)", lo=0, hi=10)
+    prealign_downsample: int = param(2, "prealign: the grey chunks are box-averaged by this factor before the "
+                                     "phase correlation (the shift is still applied in whole work px)",
+                                     choices=(1, 2, 4))
 
     def work_hw(self) -> tuple[int, int] | None:
         """(H, W) px to run at, or None for the input resolution."""
@@ -121,13 +135,18 @@ class FlowEstimator:
     """Chunker + Backend: (H,W,3) u8 pair -> (flow (H,W,2) px, unc (H,W,2) px) at the input resolution."""
 
     def __init__(self, backend: Backend, layout: ChunkLayout, work_hw: tuple[int, int] | None = None,
-                 timer: Timer = time.perf_counter, history_frames: int = 1, interpolation: str = "auto") -> None:
+                 timer: Timer = time.perf_counter, history_frames: int = 1, interpolation: str = "auto",
+                 prealign: PreAlignment | None = None) -> None:
         """history_frames: how many of the latest img2 frames keep their work-size copy for a later call that
         passes the same object as img1 (the daemon's perception.pair_stride: its img1 is the frame that many
-        calls back), so each frame is resized once. interpolation: one of WORK_INTERPOLATIONS (_to_work)."""
+        calls back), so each frame is resized once. interpolation: one of WORK_INTERPOLATIONS (_to_work).
+        prealign: move each chunk's frame-2 window by its measured dominant shift first (prealign.py); None = off."""
         if interpolation not in WORK_INTERPOLATIONS:
             raise ConfigError(f"perception.work_interpolation {interpolation!r}: one of {', '.join(WORK_INTERPOLATIONS)}")
         self.interpolation = interpolation
+        self.prealign = prealign
+        self._shift_estimator = ShiftEstimator(prealign) if prealign is not None else None
+        self.last_shifts: np.ndarray | None = None  # (n_chunks, 2) [dx, dy] work px of the last call; None = none applied
         self.backend = backend
         self.layout = layout
         self.work_hw = (int(work_hw[0]), int(work_hw[1])) if work_hw else None
@@ -250,13 +269,21 @@ class FlowEstimator:
         self.last_work_pair = (a, b) if resized else None
         chunker = self.chunker_for(*a.shape[:2])
         scale_xy = (w / self.work_hw[1], h / self.work_hw[0]) if resized else (1.0, 1.0)  # type: ignore[index]
+        shifts = None
+        if self._shift_estimator is not None:
+            shifts = self._shift_estimator.shifts(a, b, chunker.windows, chunker.max_shift_px)
+            shifts = shifts if shifts.any() else None
+        self.last_shifts = shifts
         if self._fast_path(chunker):
             t_fill = [0.0]
             channels_first = bool(getattr(self.backend, "input_channels_first", False))
 
             def fill(buf: np.ndarray) -> None:
                 tf = self._timer()
-                chunker.split_into(a, b, buf, channels_first=channels_first)
+                if shifts is None:
+                    chunker.split_into(a, b, buf, channels_first=channels_first)
+                else:
+                    chunker.split_shifted_into(a, b, shifts, buf, channels_first=channels_first)
                 t_fill[0] = self._timer() - tf
 
             t1 = self._timer()
@@ -267,6 +294,8 @@ class FlowEstimator:
                 extra["tiles"] = chunker.tiles  # exact tiling: the backend may pool chunk by chunk, unstitched
             flow, unc = self.backend.infer_stitched(chunker.batch_shape, fill, chunker.stitch_into,  # type: ignore[attr-defined]
                                                     work_hw, scale_xy, **extra)
+            if shifts is not None:
+                flow = flow + _shift_field_like(chunker, shifts, flow.shape[:2], scale_xy)
             target = tuple(out_hw) if out_hw is not None else (h, w)
             if flow.shape[:2] != target:
                 flow, unc = _resize_pair(flow, unc, target, area=out_hw is not None)
@@ -276,11 +305,17 @@ class FlowEstimator:
             self.last_timings_ms = {"chunk": chunk_ms, "infer": infer_ms,
                                     "stitch": max((t3 - t0) * 1e3 - chunk_ms - infer_ms, 0.0)}
             return flow, unc
-        batch = chunker.split(a, b)
+        if shifts is None:
+            batch = chunker.split(a, b)
+        else:
+            batch = np.empty(chunker.batch_shape, np.uint8)
+            chunker.split_shifted_into(a, b, shifts, batch)
         t1 = self._timer()
         flow_b, unc_b = self.backend.infer(batch)
         t2 = self._timer()
         flow, unc = chunker.stitch(flow_b, unc_b)
+        if shifts is not None:
+            flow += chunker.shift_field(shifts)
         target = tuple(out_hw) if out_hw is not None else (h, w)
         if flow.shape[:2] != target:
             flow, unc = _resize_pair(flow, unc, target, area=out_hw is not None)
@@ -290,6 +325,18 @@ class FlowEstimator:
         t3 = self._timer()
         self.last_timings_ms = {"chunk": (t1 - t0) * 1e3, "infer": (t2 - t1) * 1e3, "stitch": (t3 - t2) * 1e3}
         return flow, unc
+
+
+def _shift_field_like(chunker: Chunker, shifts: np.ndarray, hw: tuple[int, int],
+                      scale_xy: tuple[float, float]) -> np.ndarray:
+    """The chunks' pre-alignment shifts as flow (px of the input) on an hw grid: the work-size shift field, box
+    averaged onto hw as the backend pools the flow, x/y times scale_xy."""
+    field = chunker.shift_field(shifts)
+    if field.shape[:2] != tuple(hw):
+        field = cv2.resize(field, (int(hw[1]), int(hw[0])), interpolation=cv2.INTER_AREA)
+    if scale_xy != (1.0, 1.0):
+        field = cv2.multiply(field, (float(scale_xy[0]), float(scale_xy[1]), 0.0, 0.0))
+    return field
 
 
 def _resize_pair(flow: np.ndarray, unc: np.ndarray, hw: tuple[int, int], area: bool) -> tuple[np.ndarray, np.ndarray]:
@@ -353,8 +400,12 @@ def make_perception(params: PerceptionParams, intrinsics: Intrinsics | None = No
         if params.backend == "auto" and params.dis_preset != backend.preset:
             backend = DisBackend(params.dis_preset)
         layout = ChunkLayout(1, 1, 0)
+    prealign = None
+    if params.prealign and not isinstance(backend, DisBackend):
+        prealign = PreAlignment(params.prealign_min_shift_px, params.prealign_min_response,
+                                params.prealign_downsample, params.prealign_max_sad_ratio)
     estimator = FlowEstimator(backend, layout, work_hw, timer, history_frames=params.pair_stride,
-                              interpolation=params.work_interpolation)
+                              interpolation=params.work_interpolation, prealign=prealign)
     if params.coarse_pass and not isinstance(backend, DisBackend):
         from .coarse_fusion import CoarseFusedEstimator, CoarseFusion, coarse_backend_for, coarse_tflite_path
 

@@ -4,7 +4,8 @@ One run covers the paper's tables IV-V: full frame and 2x2 chunks with overlap 0
 int8 models, plus DIS fast/medium on grey images. "+coarse" configs add a fifth pass, the whole frame at a chunk's
 size, fused with the chunks by the coarse flow's speed (coarse_fusion.py; not the paper's layout). "+refine" configs
 add a second chunked pass on frame 1 and frame 2 warped back by the first flow, whose residual is added where the
-first flow is fast (warp_refine.py; 2x the network time). Inputs stay at their native resolution (the chunker pads to
+first flow is fast (warp_refine.py; 2x the network time). "+align" configs move each chunk's frame-2 window by the
+chunk's dominant translation (phase correlation) first and add it back (prealign.py; host work, one network pass). Inputs stay at their native resolution (the chunker pads to
 the chunk grid, flow comes back at the input size). Output: a table on stdout and a JSON report with per-pair
 and per-dataset numbers, the int8-vs-fp32 relative EPE difference, the ratio to DIS medium, and the EPE in
 MPI-Sintel's ground-truth speed bands (s0-10, s10-40, s40+ px), which show where the error comes from.
@@ -29,6 +30,7 @@ from .estimator import FlowEstimator
 from .flow import SPEED_BANDS_PX, endpoint_error, endpoint_error_sums_by_speed, speed_band_masks
 from .model.datasets import FlowDataset, detect_datasets
 from .outputs import check_writable, write_text
+from .prealign import PreAlignment
 from .types import ConfigError
 from .warp_refine import WarpRefinedEstimator
 
@@ -39,8 +41,8 @@ TFLITE_FILE = "edgeflownet-int8.tflite"
 WORK_HW = (352, 480)  # the daemon's operating point: frames resized to 480x352, 2x2 chunks of 240x176
 DIS_PRESETS = ("fast", "medium")
 REFERENCE = "dis-medium"
-SPEED_TABLE_CONFIGS = ("fp32-full", "int8-full", "int8-2x2+0", "int8-2x2+0+coarse", "int8-2x2+0+refine",
-                       "int8-2x2+0+coarse+refine", "int8-2x2@480x352", "tflite-2x2@480x352", "tflite-2x2+coarse@480x352",
+SPEED_TABLE_CONFIGS = ("fp32-full", "int8-full", "int8-2x2+0", "int8-2x2+0+align", "int8-2x2+0+coarse", "int8-2x2+0+refine",
+                       "int8-2x2+0+coarse+refine", "int8-2x2@480x352", "int8-2x2+align@480x352", "tflite-2x2@480x352", "tflite-2x2+align@480x352", "tflite-2x2+coarse@480x352",
                        "tflite-2x2+refine@480x352", "tflite-2x2+coarse+refine@480x352", "dis-fast", "dis-medium")  # rows of the printed speed-band table, where present
 
 Timer = Callable[[], float]  # monotonic seconds, for the FPS numbers only
@@ -61,6 +63,7 @@ class EvalConfig:
     work_hw: Optional[tuple[int, int]] = None
     coarse: bool = False  # fuse the chunks with a whole-frame pass at a chunk's size (coarse_fusion.py)
     refine: bool = False  # a second chunked pass on frame 2 warped by the first flow (warp_refine.py)
+    prealign: bool = False  # each chunk's dominant translation removed before the network (prealign.py)
 
 
 def default_configs(models_dir: Path, quick: bool = False) -> tuple[list[EvalConfig], dict[str, str]]:
@@ -71,8 +74,8 @@ def default_configs(models_dir: Path, quick: bool = False) -> tuple[list[EvalCon
     for prec, fname in MODEL_FILES.items():
         path = models_dir / fname
         names = [f"{prec}-full"] + [f"{prec}-2x2+{d}" for d in overlaps]
-        extra = [f"{prec}-2x2+0+coarse", f"{prec}-2x2+0+refine"] + ([f"{prec}-2x2+0+coarse+refine"] if prec == "int8"
-                                                                       else [])
+        extra = [f"{prec}-2x2+0+coarse", f"{prec}-2x2+0+refine", f"{prec}-2x2+0+align"] + (
+            [f"{prec}-2x2+0+coarse+refine"] if prec == "int8" else [])
         if not path.is_file():
             skipped.update({n: f"{path} not found" for n in [*names, *extra]})
             continue
@@ -80,19 +83,22 @@ def default_configs(models_dir: Path, quick: bool = False) -> tuple[list[EvalCon
         configs += [EvalConfig(n, "onnx", str(path), "2x2", d) for n, d in zip(names[1:], overlaps)]
         configs.append(EvalConfig(f"{prec}-2x2+0+coarse", "onnx", str(path), "2x2", 0, coarse=True))
         configs.append(EvalConfig(f"{prec}-2x2+0+refine", "onnx", str(path), "2x2", 0, refine=True))
+        configs.append(EvalConfig(f"{prec}-2x2+0+align", "onnx", str(path), "2x2", 0, prealign=True))
         if prec == "int8":
             configs.append(EvalConfig(f"{prec}-2x2+0+coarse+refine", "onnx", str(path), "2x2", 0, coarse=True,
                                       refine=True))
     at = f"@{WORK_HW[1]}x{WORK_HW[0]}"
-    variants = {"": (False, False), "+coarse": (True, False), "+refine": (False, True), "+coarse+refine": (True, True)}
+    variants = {"": (False, False, False), "+coarse": (True, False, False), "+refine": (False, True, False),
+                "+coarse+refine": (True, True, False), "+align": (False, False, True)}
     if (models_dir / MODEL_FILES["int8"]).is_file():
-        for v, (c, r) in variants.items():
+        for v, (c, r, al) in variants.items():
             configs.append(EvalConfig(f"int8-2x2{v}{at}", "onnx", str(models_dir / MODEL_FILES["int8"]), "2x2", 0,
-                                      WORK_HW, coarse=c, refine=r))
+                                      WORK_HW, coarse=c, refine=r, prealign=al))
     tfl = models_dir / TFLITE_FILE
     if tfl.is_file() and litert_available():
-        for v, (c, r) in variants.items():
-            configs.append(EvalConfig(f"tflite-2x2{v}{at}", "tflite", str(tfl), "2x2", 0, WORK_HW, coarse=c, refine=r))
+        for v, (c, r, al) in variants.items():
+            configs.append(EvalConfig(f"tflite-2x2{v}{at}", "tflite", str(tfl), "2x2", 0, WORK_HW, coarse=c, refine=r,
+                                      prealign=al))
     else:
         why = f"{tfl} not found" if not tfl.is_file() else "ai-edge-litert not installed"
         skipped.update({f"tflite-2x2{v}{at}": why for v in variants})
@@ -113,7 +119,8 @@ class _Runner:
                 backends[cfg.model] = make_backend(cfg.kind, cfg.model, threads)
             self.backend = backends[cfg.model]
             layout = ChunkLayout.parse(cfg.chunks, cfg.overlap_px)
-            self.estimator = FlowEstimator(self.backend, layout, cfg.work_hw)
+            self.estimator = FlowEstimator(self.backend, layout, cfg.work_hw,
+                                           prealign=PreAlignment() if cfg.prealign else None)
             if cfg.coarse:
                 self.estimator = CoarseFusedEstimator(self.estimator, coarse_backend=coarse_backend_for(self.backend))
             if cfg.refine:

@@ -46,6 +46,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--refine", action="store_true",
                    help="a second chunked pass on frame 2 warped back by the first flow, its residual added where "
                         "the first flow is fast (perception.refine_pass; 2x the network time)")
+    p.add_argument("--prealign", action="store_true",
+                   help="move each chunk's frame-2 window by the chunk's dominant translation first and add it back "
+                        "(perception.prealign; host work, one network pass)")
     return p
 
 
@@ -69,6 +72,12 @@ def _parse_work(text: str | None, default_hw: tuple[int, int]) -> tuple[int, int
     return int(m.group(2)), int(m.group(1))
 
 
+def _chunked_pass(est: object) -> object:
+    """The FlowEstimator inside a refine / coarse wrapper (the pass whose chunks were pre-aligned)."""
+    est = getattr(est, "first", est)
+    return getattr(est, "fine", est)
+
+
 def main(argv: list[str]) -> int:
     args = build_parser().parse_args(argv)
     img1, img2 = read_image(args.frame1), read_image(args.frame2)
@@ -82,7 +91,7 @@ def main(argv: list[str]) -> int:
     params = PerceptionParams(backend=args.backend, model_path=args.model or PerceptionParams().model_path,
                               chunks=args.chunks, overlap_px=args.overlap, threads=args.threads,
                               work_width=work_w, work_height=work_h, dis_preset=args.dis_preset,
-                              coarse_pass=args.coarse, refine_pass=args.refine)
+                              coarse_pass=args.coarse, refine_pass=args.refine, prealign=args.prealign)
     perception = make_perception(params)
     flow, _ = perception.estimator.estimate(img1, img2)
     try:
@@ -102,6 +111,11 @@ def main(argv: list[str]) -> int:
     refined = hasattr(est, "refinement")
     coarse = " + coarse pass" if hasattr(getattr(est, "first", est), "fusion") else ""
     coarse += " + refine pass" if refined else ""
+    if args.prealign and getattr(_chunked_pass(est), "prealign", None) is None:
+        coarse += " (--prealign ignored: DIS runs coarse-to-fine on the full frame itself)"
+    elif args.prealign:
+        shifts = _chunked_pass(est).last_shifts
+        coarse += f" + pre-aligned ({0 if shifts is None else int(np.abs(shifts).sum(1).astype(bool).sum())} chunks shifted)"
     print(f"{args.out}: {w}x{h} flow by {perception.name}{coarse} at {work_w}x{work_h}, max |flow| {mag:.2f} px, "
           f"infer {t['infer']:.1f} ms")
     return 0

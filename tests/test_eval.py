@@ -55,13 +55,15 @@ def test_eval_on_a_kitti_tree_scores_dis_and_network_configs(tmp_path: Path, mod
     _kitti_shift_tree(tmp_path / "kitti")
     configs, skipped = evaluate.default_configs(models_dir)
     assert list(skipped) == ["tflite-2x2@480x352", "tflite-2x2+coarse@480x352", "tflite-2x2+refine@480x352",
-                             "tflite-2x2+coarse+refine@480x352"]  # no .tflite in the tiny folder
+                             "tflite-2x2+coarse+refine@480x352", "tflite-2x2+align@480x352"]  # no .tflite here
     names = [c.name for c in configs]
     assert names == ["fp32-full", "fp32-2x2+0", "fp32-2x2+16", "fp32-2x2+32", "fp32-2x2+64", "fp32-2x2+0+coarse",
-                     "fp32-2x2+0+refine", "int8-full", "int8-2x2+0", "int8-2x2+16", "int8-2x2+32", "int8-2x2+64",
-                     "int8-2x2+0+coarse", "int8-2x2+0+refine", "int8-2x2+0+coarse+refine", "int8-2x2@480x352",
-                     "int8-2x2+coarse@480x352", "int8-2x2+refine@480x352", "int8-2x2+coarse+refine@480x352",
+                     "fp32-2x2+0+refine", "fp32-2x2+0+align", "int8-full", "int8-2x2+0", "int8-2x2+16", "int8-2x2+32",
+                     "int8-2x2+64", "int8-2x2+0+coarse", "int8-2x2+0+refine", "int8-2x2+0+align",
+                     "int8-2x2+0+coarse+refine", "int8-2x2@480x352", "int8-2x2+coarse@480x352",
+                     "int8-2x2+refine@480x352", "int8-2x2+coarse+refine@480x352", "int8-2x2+align@480x352",
                      "dis-fast", "dis-medium"]
+    assert [c.prealign for c in configs if c.name.endswith("align") or "align@" in c.name] == [True] * 3
     rep = evaluate.evaluate(detect_datasets(tmp_path / "kitti"), configs, log=lambda s: None)
     d = rep["datasets"]["KITTI-2015"]
     assert d["pairs"] == 1 and len(rep["pairs"]) == 1
@@ -73,6 +75,7 @@ def test_eval_on_a_kitti_tree_scores_dis_and_network_configs(tmp_path: Path, mod
     assert all(v > 0 for v in d["fps"].values())
     assert d["epe"]["int8-2x2@480x352"] != d["epe"]["int8-2x2+0"]  # resized to the work size, flow scaled back
     assert "2x2+0+coarse" in d["int8_vs_fp32_rel"] and np.isfinite(d["epe"]["int8-2x2+coarse@480x352"])
+    assert "2x2+0+align" in d["int8_vs_fp32_rel"] and np.isfinite(d["epe"]["int8-2x2+align@480x352"])
     assert "2x2+0+refine" in d["int8_vs_fp32_rel"] and np.isfinite(d["epe"]["int8-2x2+coarse+refine@480x352"])
     assert d["epe"]["int8-2x2+0+refine"] != d["epe"]["int8-2x2+0"]  # the second pass changed the flow
     table = evaluate.format_table(rep)

@@ -93,6 +93,28 @@ def test_refine_flag_adds_the_warped_second_pass(tmp_path, capsys):
     assert not np.allclose(first, want)
 
 
+def test_prealign_flag_shifts_the_chunks_and_adds_the_shift_back(tmp_path, capsys):
+    """--prealign on a 24 px translation: every chunk is shifted, and with a pointwise model (whose flow depends only
+    on the two pixels it is given) the written flow is the model's on the shifted chunks plus the shift."""
+    from efn_pilot.estimator import PerceptionParams, make_perception
+
+    a, b = synthetic_pair(128, 192, shift_px=(24.0, 0.0), seed=2)
+    f1, f2 = _write_pair(tmp_path, a, b)
+    model = pointwise_model(tmp_path / "m.onnx", seed=3)
+    args = ["flow", f1, f2, "--backend", "onnx", "--model", str(model), "--threads", "1"]
+    assert main([*args, "--out", str(tmp_path / "aligned.flo"), "--prealign"]) == 0
+    assert "+ pre-aligned (4 chunks shifted)" in capsys.readouterr().out
+    perc = make_perception(PerceptionParams(backend="onnx", model_path=str(model), threads=1, work_width=192,
+                                            work_height=128, prealign=True))
+    want, _ = perc.estimator.estimate(a, b)
+    assert np.abs(perc.estimator.last_shifts - (24, 0)).max() <= 1
+    np.testing.assert_allclose(read_flo(tmp_path / "aligned.flo"), want, atol=1e-5)
+    assert main([*args, "--out", str(tmp_path / "plain.flo")]) == 0
+    assert np.abs(read_flo(tmp_path / "aligned.flo")[..., 0] - read_flo(tmp_path / "plain.flo")[..., 0]).mean() > 10
+    assert main(["flow", f1, f2, "--backend", "dis", "--out", str(tmp_path / "dis.flo"), "--prealign"]) == 0
+    assert "--prealign ignored" in capsys.readouterr().out
+
+
 def test_work_size_and_dis_recover_a_translation(tmp_path):
     a, b = synthetic_pair(200, 300, shift_px=(4.0, -3.0), seed=1)
     f1, f2 = _write_pair(tmp_path, a, b)
@@ -169,9 +191,11 @@ def test_bench_reports_every_engine_layout_and_dis(tmp_path, capsys):
     expected = {("onnx-fp32", "full"), ("onnx-fp32", "2x2"), ("onnx-int8", "full"), ("onnx-int8", "2x2"),
                 ("onnx-fp32", "2x2+coarse"), ("onnx-int8", "2x2+coarse"),
                 ("onnx-fp32", "2x2+refine"), ("onnx-int8", "2x2+refine"),
+                ("onnx-fp32", "2x2+align"), ("onnx-int8", "2x2+align"),
                 ("dis-ultrafast", "full"), ("dis-fast", "full"), ("dis-medium", "full")}
     if litert_available():
-        expected |= {("tflite-int8", "2x2"), ("tflite-int8", "2x2+coarse"), ("tflite-int8", "2x2+refine")}  # fixed (4,176,240,6): no full frame
+        expected |= {("tflite-int8", "2x2"), ("tflite-int8", "2x2+coarse"), ("tflite-int8", "2x2+refine"),
+                     ("tflite-int8", "2x2+align")}  # fixed (4,176,240,6): no full frame
         assert any(s["engine"] == "tflite-int8" and s.get("layout") == "full" for s in data["skipped"])
     else:
         assert any(s["engine"] == "tflite-int8" for s in data["skipped"])

@@ -11,6 +11,7 @@ import numpy as np
 import torch
 from torch.utils.data import IterableDataset
 
+from ..prealign import PreAlignment, ShiftEstimator
 from .generator import GeneratorParams, generate_pair
 from .parallax_cache import (PARALLAX_PREFIX, WIDE_PREFIX, GlobalMotion, ParallaxCache, add_global_motion,
                              cache_sizes, load_cache, sample_parallax)
@@ -55,6 +56,21 @@ def random_flip(rng: np.random.Generator, img1: np.ndarray, img2: np.ndarray,
     return img1, img2, flow
 
 
+def prealign_pair(aligner: ShiftEstimator, img1: np.ndarray, img2: np.ndarray,
+                  flow: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(img1, img2, flow px) -> the pair as a pre-aligned chunk: frame 2 moved by the pair's measured integer shift
+    s (edge-replicated: a training crop has no content beyond it) and the label's flow minus s; unchanged where
+    the gates reject the shift (prealign.ShiftEstimator, the daemon's defaults)."""
+    h, w = img1.shape[:2]
+    m = min(h, w) // 2
+    dx, dy = (int(v) for v in aligner.shifts(img1, img2, ((slice(0, h), slice(0, w)),), m)[0])
+    if dx == 0 and dy == 0:
+        return img1, img2, flow
+    big = cv2.copyMakeBorder(img2, m, m, m, m, cv2.BORDER_REPLICATE)
+    moved = np.ascontiguousarray(big[m + dy:m + dy + h, m + dx:m + dx + w])
+    return img1, moved, (flow - np.array([dx, dy], flow.dtype)).astype(flow.dtype, copy=False)
+
+
 class GeneratedBatches(IterableDataset):
     """Endless (x, gt, valid) batches: x (B,6,H,W) float 0-255, gt (B,2,H,W) px, valid (B,1,H,W) float32 0/1.
 
@@ -73,7 +89,11 @@ class GeneratedBatches(IterableDataset):
     source, get both frames through the same random unsharp mask (sharpen.py; label unchanged). With
     wide_fraction > 0 that share of the samples are rendered wide-baseline pairs (a camera step of 5-100 px of
     parallax, sim.training_pairs.generate_wide_baseline_pair) from the cache in wide_cache_dir, picked by the
-    same random number after parallax and video, so streams without that cache are unchanged too.
+    same random number after parallax and video, so streams without that cache are unchanged too. With
+    prealign_fraction > 0 that share of all pairs is pre-aligned as the daemon's perception.prealign does it to a
+    chunk (prealign_pair; the same gates), so the network learns the residual motion it is given then; the random
+    number is drawn only for a share strictly between 0 and 1, so at 0 and at 1 the samples are those of the same
+    stream without it.
     """
 
     def __init__(self, stages: list[Stage], batch_size: int, seed: int, start_samples: int = 0,
@@ -83,7 +103,9 @@ class GeneratedBatches(IterableDataset):
                  flat_fraction: float = 0.0, video_cache_dir: str = "", video_fraction: float = 0.0,
                  video_motion_fraction: float = 0.0, video_motion: GlobalMotion = GlobalMotion(),
                  sharpen_fraction: float = 0.0, sharpen: SharpenParams = SharpenParams(),
-                 wide_cache_dir: str = "", wide_fraction: float = 0.0) -> None:
+                 wide_cache_dir: str = "", wide_fraction: float = 0.0, prealign_fraction: float = 0.0) -> None:
+        if not 0.0 <= prealign_fraction <= 1.0:
+            raise ValueError(f"prealign_fraction must be in [0, 1], got {prealign_fraction}")
         if not 0.0 <= sharpen_fraction <= 1.0:
             raise ValueError(f"sharpen_fraction must be in [0, 1], got {sharpen_fraction}")
         if not 0.0 <= video_motion_fraction <= 1.0:
@@ -120,6 +142,7 @@ class GeneratedBatches(IterableDataset):
         self.sharpen = sharpen
         self.wide_cache_dir = wide_cache_dir
         self.wide_fraction = wide_fraction
+        self.prealign_fraction = prealign_fraction
 
     def _load_parallax(self, announce: bool) -> ParallaxCache | None:
         """The rendered parallax cache, loaded once per worker; None (after one warning line) when there is none."""
@@ -205,6 +228,10 @@ class GeneratedBatches(IterableDataset):
         wide = self._load_wide(announce=wid == 0)
         wide_lo = self.parallax_fraction + self.video_fraction  # the wide pairs' slice of the one random number
         told: set[tuple[int, int]] = set()
+        aligner = ShiftEstimator(PreAlignment())
+        if self.prealign_fraction and wid == 0:
+            print(f"pre-aligned pairs: fraction {self.prealign_fraction} of all pairs (frame 2 moved by the pair's "
+                  f"phase-correlation shift, as perception.prealign does per chunk)", file=sys.stderr, flush=True)
         seen = self.start_samples
         while True:
             st = stage_for(self.stages, seen)
@@ -236,6 +263,9 @@ class GeneratedBatches(IterableDataset):
                 # every source; drawn only when the share is on, so streams without it are unchanged
                 if self.sharpen_fraction > 0 and rng.random() < self.sharpen_fraction:
                     a, b = sharpen_pair(rng, a, b, self.sharpen)
+                if self.prealign_fraction >= 1.0 or (self.prealign_fraction > 0
+                                                     and rng.random() < self.prealign_fraction):
+                    a, b, f = prealign_pair(aligner, a, b, f)
                 ims.append(np.concatenate([a, b], axis=2).transpose(2, 0, 1))
                 flows.append(f.transpose(2, 0, 1))
                 valids.append(v[None])

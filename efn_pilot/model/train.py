@@ -76,6 +76,7 @@ class TrainConfig:
     small_object_fraction: float = 0.0
     object_flat_fraction: float = 0.0
     sharpen_fraction: float = 0.0
+    prealign_fraction: float = 0.0
     ema_decay: float = 0.0
     label_clip_px: float = 50.0
     uncertainty_stop_grad: bool = False
@@ -120,6 +121,7 @@ class TrainConfig:
         self.object_flat_fraction = _share("object_flat_fraction", self.object_flat_fraction,
                                            "0 = objects textured like the rest")
         self.sharpen_fraction = _share("sharpen_fraction", self.sharpen_fraction, "0 = frames as sourced")
+        self.prealign_fraction = _share("prealign_fraction", self.prealign_fraction, "0 = pairs as sourced")
         f = self.ema_decay
         if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 <= float(f) < 1.0:
             raise ValueError(f"ema_decay: {f!r} is not in [0, 1) (0 = no weight averaging)")
@@ -586,6 +588,7 @@ def training_stream(cfg: TrainConfig, stages: list, seed: int, start_samples: in
                             video_motion=GlobalMotion(max_shift_px=cfg.video_motion_max_px),
                             sharpen_fraction=cfg.sharpen_fraction,
                             wide_cache_dir=cfg.wide_cache, wide_fraction=cfg.wide_fraction,
+                            prealign_fraction=cfg.prealign_fraction,
                             base=replace(GeneratorParams(), clean_fraction=cfg.clean_fraction,
                                          thin_fraction=cfg.thin_fraction,
                                          small_object_fraction=cfg.small_object_fraction,

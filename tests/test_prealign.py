@@ -1,0 +1,175 @@
+"""Per-chunk pre-alignment (prealign.py): the shift estimate, its gates, the shifted chunks, and the flow it gives."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from efn_pilot.chunker import Chunker, ChunkLayout
+from efn_pilot.estimator import FlowEstimator, PerceptionParams, make_perception
+from efn_pilot.prealign import PreAlignment, ShiftEstimator
+from efn_pilot.types import BackendError, ConfigError, Frame
+
+REPO = Path(__file__).resolve().parents[1]
+SHIPPED_ONNX = REPO / "models" / "edgeflownet-int8.onnx"
+
+
+def _texture(h: int, w: int, seed: int = 0, sigma: float = 1.5) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    base = cv2.GaussianBlur(rng.uniform(0, 255, (h, w, 3)).astype(np.float32), (0, 0), sigma)
+    return cv2.normalize(base, None, 0, 255, cv2.NORM_MINMAX).astype(np.uint8)
+
+
+def _moved_pair(dx: int, dy: int, h: int = 352, w: int = 480, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """frame1 and frame2 with frame2(x + (dx, dy)) = frame1(x): the content moves by (dx, dy) px, integers."""
+    pad = 64
+    big = _texture(h + 2 * pad, w + 2 * pad, seed)
+    a = big[pad:pad + h, pad:pad + w]
+    b = big[pad - dy:pad - dy + h, pad - dx:pad - dx + w]
+    return np.ascontiguousarray(a), np.ascontiguousarray(b)
+
+
+class _Spy:
+    """A backend stand-in that records its batches and returns zero flow (so the output is the shift alone)."""
+
+    def __init__(self) -> None:
+        self.name, self.input_shape, self.size_multiple_px = "spy", (-1, -1, -1, 6), 16
+        self.batches: list[np.ndarray] = []
+
+    def infer(self, batch: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        self.batches.append(batch.copy())
+        z = np.zeros((*batch.shape[:3], 2), np.float32)
+        return z, z + 1.0
+
+
+def test_phase_correlation_finds_each_chunks_translation() -> None:
+    a, b = _moved_pair(13, -9)
+    chunker = Chunker(ChunkLayout(2, 2), 352, 480)
+    est = ShiftEstimator(PreAlignment(downsample=1))
+    shifts = est.shifts(a, b, chunker.windows, chunker.max_shift_px)
+    assert shifts.tolist() == [[13, -9]] * 4
+    assert all(m.applied and m.response > 0.3 and m.sad_shift < 0.2 * m.sad_zero for m in est.last)
+    # at half resolution the estimate is still within a px, as the network takes the rest
+    half = ShiftEstimator(PreAlignment(downsample=2)).shifts(a, b, chunker.windows, chunker.max_shift_px)
+    assert np.abs(half - (13, -9)).max() <= 1
+
+
+def test_gates_leave_small_and_unclear_shifts_unapplied() -> None:
+    chunker = Chunker(ChunkLayout(2, 2), 352, 480)
+    a, b = _moved_pair(2, 1)
+    est = ShiftEstimator(PreAlignment(min_shift_px=4.0))
+    assert not est.shifts(a, b, chunker.windows, chunker.max_shift_px).any()
+    assert [round(m.dx_px) for m in est.last] == [2] * 4 and not any(m.applied for m in est.last)
+    # two unrelated textures: the phase correlation still finds peaks (responses of 0.1-0.3 are common), but no
+    # shift makes the chunks match, so the difference check rejects every one of them
+    est = ShiftEstimator(PreAlignment(min_response=0.0))
+    for seed in range(1, 6):
+        a, b = _texture(352, 480, seed), _texture(352, 480, seed + 10)
+        assert not est.shifts(a, b, chunker.windows, chunker.max_shift_px).any()
+        assert all(m.sad_shift >= 0.9 * m.sad_zero for m in est.last)  # (both 0 where the peak was under 4 px)
+    assert ShiftEstimator(PreAlignment(min_response=0.0, max_sad_ratio=10.0)).shifts(
+        a, b, chunker.windows, chunker.max_shift_px).any()  # without the check some would have been applied
+    # a flat grey frame pair: nothing to correlate, nothing applied
+    flat = np.full((352, 480, 3), 128, np.uint8)
+    assert not est.shifts(flat, flat, chunker.windows, chunker.max_shift_px).any()
+
+
+def test_a_fast_object_over_a_still_background_is_not_aligned_to() -> None:
+    """The phase-correlation peak can be a strongly textured object's: aligning the chunk to it would leave the
+    background, most of the chunk, a large residual; the difference check keeps the chunk as it is."""
+    bg = cv2.GaussianBlur(_texture(176, 240, 7), (0, 0), 3.0)  # a soft background that stays put
+    obj = _texture(100, 140, 8, sigma=0.8)  # a sharp object that moves 30 px
+    a, b = bg.copy(), bg.copy()
+    a[30:130, 20:160] = obj
+    b[30:130, 50:190] = obj
+    est = ShiftEstimator(PreAlignment(min_response=0.0))
+    shifts = est.shifts(a, b, ((slice(0, 176), slice(0, 240)),), 120)
+    assert not shifts.any() and round(est.last[0].dx_px) == 30 and est.last[0].sad_shift > 0.85 * est.last[0].sad_zero
+
+
+def test_shifted_chunks_read_frame_two_from_the_whole_frame_with_replicated_edges() -> None:
+    a, b = _texture(96, 128, 3), _texture(96, 128, 4)
+    chunker = Chunker(ChunkLayout(2, 2), 96, 128)
+    shifts = np.array([[5, 3], [0, 0], [-7, 0], [10, -20]], np.int32)
+    out = np.empty(chunker.batch_shape, np.uint8)
+    chunker.split_shifted_into(a, b, shifts, out)
+    padded = cv2.copyMakeBorder(b, 64, 64, 64, 64, cv2.BORDER_REPLICATE)
+    for i, (ys, xs) in enumerate(chunker.windows):
+        dx, dy = shifts[i]
+        assert np.array_equal(out[i, ..., :3], a[ys, xs])  # frame 1 is never moved
+        want = padded[ys.start + 64 + dy:ys.stop + 64 + dy, xs.start + 64 + dx:xs.stop + 64 + dx]
+        assert np.array_equal(out[i, ..., 3:], want)
+    # chunk 0 (top left) moved right/down reads real frame-2 content from the chunk beside it
+    assert np.array_equal(out[0, 0, -5:, 3:], b[3, 64:69])
+    cf = np.empty((4, 6, 48, 64), np.float32)
+    chunker.split_shifted_into(a, b, shifts, cf, channels_first=True)
+    assert np.array_equal(cf, out.transpose(0, 3, 1, 2).astype(np.float32))
+    with pytest.raises(BackendError, match=r"\|shift\| <= 32 px"):
+        chunker.split_shifted_into(a, b, np.array([[33, 0]] * 4), out)
+    with pytest.raises(BackendError, match=r"expected \(4, 2\)"):
+        chunker.split_shifted_into(a, b, np.zeros((3, 2), np.int32), out)
+
+
+def test_the_shift_goes_back_into_each_chunks_flow_on_full_and_pooled_grids() -> None:
+    a, b = _moved_pair(20, 6, 192, 256)
+    spy = _Spy()
+    est = FlowEstimator(spy, ChunkLayout(2, 2), None, prealign=PreAlignment(downsample=1))  # type: ignore[arg-type]
+    flow, unc = est.estimate(a, b)
+    assert est.last_shifts.tolist() == [[20, 6]] * 4
+    assert np.allclose(flow, (20.0, 6.0)) and np.allclose(unc, 1.0)  # zero residual: the flow is the shift
+    assert np.array_equal(spy.batches[-1][0, ..., 3:], b[6:102, 20:148])  # chunk 0's frame 2, moved
+    # at a work size the shift (work px) comes back in px of the input frame
+    est = FlowEstimator(spy, ChunkLayout(2, 2), (96, 128), prealign=PreAlignment(downsample=1))  # type: ignore[arg-type]
+    flow, _ = est.estimate(a, b)
+    assert est.last_shifts.tolist() == [[10, 3]] * 4 and np.allclose(flow, (20.0, 6.0))
+    # off: the same backend sees the unmoved frames and the flow is its own
+    plain = FlowEstimator(spy, ChunkLayout(2, 2), None)  # type: ignore[arg-type]
+    assert np.allclose(plain.estimate(a, b)[0], 0.0) and plain.last_shifts is None
+
+
+@pytest.mark.skipif(not SHIPPED_ONNX.is_file(), reason="shipped int8 ONNX model not present")
+def test_prealignment_lowers_the_shipped_models_error_on_a_large_translation() -> None:
+    """Why it exists: one network pass is imprecise on a 30 px translation and precise on what is left after the
+    phase correlation took it out. Real onnxruntime session, 2x2 chunks at 480x352, the fast (in-place) path, and
+    the pooled-grid path the daemon uses."""
+    pytest.importorskip("onnxruntime")
+    from efn_pilot.backends import make_backend
+
+    backend = make_backend("onnx", str(SHIPPED_ONNX), 2)
+    a, b = _moved_pair(30, -8)
+    inner = np.s_[40:-40, 40:-40]
+    plain = FlowEstimator(backend, ChunkLayout(2, 2), (352, 480))
+    aligned = FlowEstimator(backend, ChunkLayout(2, 2), (352, 480), prealign=PreAlignment())
+    e0 = np.linalg.norm(plain.estimate(a, b)[0][inner] - (30.0, -8.0), axis=-1).mean()
+    flow, _ = aligned.estimate(a, b)
+    e1 = np.linalg.norm(flow[inner] - (30.0, -8.0), axis=-1).mean()
+    assert aligned.last_shifts is not None and e1 < 1.0 and e1 < 0.5 * e0, (e0, e1)
+    pooled, _ = aligned.estimate(a, b, out_hw=(88, 120))
+    assert pooled.shape == (88, 120, 2)
+    assert np.abs(pooled - cv2.resize(flow, (120, 88), interpolation=cv2.INTER_AREA)).max() < 0.05
+
+
+def test_perception_config_turns_it_on_and_rejects_bad_values(tmp_path: Path) -> None:
+    pytest.importorskip("onnxruntime")
+    from model_fixtures import pointwise_model
+
+    path = pointwise_model(tmp_path / "m.onnx")
+    base = dict(backend="onnx", model_path=str(path), chunks="2x2", threads=1, work_width=160, work_height=96)
+    p = make_perception(PerceptionParams(**base, prealign=True, prealign_min_shift_px=3.0, prealign_min_response=0.1,
+                                         prealign_downsample=1, prealign_max_sad_ratio=0.7))
+    assert p.estimator.prealign == PreAlignment(3.0, 0.1, 1, 0.7)
+    assert make_perception(PerceptionParams(**base)).estimator.prealign is None
+    a, b = _moved_pair(24, 0, 192, 320)
+    ff = p.perceive(Frame(a, 0.0, 1), Frame(b, 0.05, 2))
+    assert p.estimator.last_shifts is not None and np.abs(p.estimator.last_shifts - (12, 0)).max() <= 1
+    assert np.isfinite(ff.flow).all()
+    for kw, msg in ((dict(prealign_downsample=3), "downsample 3: must be 1, 2 or 4"),
+                    (dict(prealign_min_response=1.5), r"min_response 1.5: must be in \[0, 1\]"),
+                    (dict(prealign_min_shift_px=-1.0), r"min_shift_px -1.0: must be in \[0, 1000\]"),
+                    (dict(prealign_max_sad_ratio=11.0), r"max_sad_ratio 11.0: must be in \[0, 10\]")):
+        with pytest.raises(ConfigError, match=msg):
+            make_perception(PerceptionParams(**base, prealign=True, **kw))
+    dis = make_perception(PerceptionParams(backend="dis", prealign=True))  # DIS is coarse-to-fine already
+    assert dis.estimator.prealign is None
