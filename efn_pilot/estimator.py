@@ -100,7 +100,7 @@ class PerceptionParams:
                                          unit="px of the work frame", lo=0, hi=1000)
     prealign_min_response: float = param(0.05, "prealign: a shift whose phase-correlation peak response is below "
                                          "this is not applied (no clear dominant translation)", lo=0, hi=1)
-    prealign_max_sad_ratio: float = param(0.85, "prealign: a shift is applied only where the chunks' mean absolute "
+    prealign_max_sad_ratio: float = param(0.7, "prealign: a shift is applied only where the chunks' mean absolute "
                                           "grey difference at it is under this times the one at zero shift (most of "
                                           "the chunk moves by it; prealign.py)", lo=0, hi=10)
     prealign_downsample: int = param(2, "prealign: the grey chunks are box-averaged by this factor before the "

@@ -22,9 +22,10 @@ alone does not tell a shift from noise (two unrelated random textures gave respo
 on flow-dev and the held-out stereo pairs gave 0.12-1.0), and a peak can belong to a fast, strongly textured object
 over a background that barely moves, where aligning to the object leaves the background a large residual. The
 difference is dominated by what most pixels do. Tuned on 400 training-stream pairs, not on dev (results/eval/
-prealign.md): of the 188 with a shift of 4 px or more, the fp32 network's EPE summed over the pairs fell by 17.9 px
-with every shift applied (78 px of it lost on pairs made worse), by 69.0 px with the difference gate at 0.85 (8.2
-lost), 57.7 at 0.7 (0.5 lost); applying exactly the shifts that helped would gain 95.9.
+prealign.md): of the 212 whose measured shift is 4 px or more, applying every shift raised the fp32 network's EPE
+summed over the pairs by 151 px (248 px lost on pairs made worse, one wrong shift of (96, -21) px alone 143); with the
+difference gate at 0.8 it fell by 63.3 px (7.5 lost), at 0.7 by 57.7 (0.5 lost), and applying exactly the shifts that
+helped would gain 96.2. The response gate adds nothing there (min_response 0.05 is a floor for flat chunks).
 """
 from __future__ import annotations
 
@@ -38,7 +39,7 @@ from .types import ConfigError
 DEFAULT_MIN_SHIFT_PX = 4.0  # shifts shorter than this (work px) are not applied
 DEFAULT_MIN_RESPONSE = 0.05  # phase-correlation peak response (0-1) below which the shift is not trusted
 DEFAULT_DOWNSAMPLE = 2  # the grey chunks are box-averaged by this factor before the phase correlation
-DEFAULT_MAX_SAD_RATIO = 0.85  # the shifted chunks' mean abs difference must be under this x the unshifted one's
+DEFAULT_MAX_SAD_RATIO = 0.7  # the shifted chunks' mean abs difference must be under this x the unshifted one's
 SAD_BLUR_SIGMA_PX = 1.0  # Gaussian on the grey chunks before the difference check, px of the downsampled chunk
 
 
@@ -65,7 +66,7 @@ class PreAlignment:
 @dataclass(frozen=True)
 class ChunkShift:
     """One chunk's measured translation (frame 1 -> frame 2, work px), its peak response, the mean absolute grey
-    difference at that shift and at zero (0-255 levels), and whether it is used."""
+    difference at that shift and at zero (0-255 levels, mean_abs_diff_at), and whether it is used."""
 
     dx_px: float
     dy_px: float
@@ -76,7 +77,12 @@ class ChunkShift:
 
 
 def mean_abs_diff_at(a: np.ndarray, b: np.ndarray, dx: int, dy: int) -> float:
-    """Mean |a(x) - b(x + (dx, dy))| over the overlap of the two (h, w) arrays; inf when it is under 8x8 px."""
+    """Mean |a(x) - b(x + (dx, dy))| over the overlap of the two (h, w) float32 arrays; inf when it is under 8x8 px.
+
+    Not normalised for brightness on purpose: a brightness change between the frames raises the difference at every
+    shift alike, so the ratio the gate reads moves towards 1 and the shift is left out, the safe way to fail. A
+    variant normalised to zero mean and unit deviation let more wrong shifts through on the tuning pairs (see the
+    module docstring)."""
     h, w = a.shape[:2]
     hh, ww = h - abs(dy), w - abs(dx)
     if hh < 8 or ww < 8:

@@ -34,7 +34,7 @@ perception:
   prealign: false  # -, true/false: move each chunk's frame-2 window by the chunk's dominant translation (phase correlation of the grey chunks) before the network, and add the shift back to its flow (prealign.py; host work only, the network runs once)
   prealign_min_shift_px: 4.0  # px of the work frame, 0-1000: prealign: a measured shift shorter than this is not applied
   prealign_min_response: 0.05  # -, 0-1: prealign: a shift whose phase-correlation peak response is below this is not applied (no clear dominant translation)
-  prealign_max_sad_ratio: 0.85  # -, 0-10: prealign: a shift is applied only where the chunks' mean absolute grey difference at it is under this times the one at zero shift (most of the chunk moves by it; prealign.py)
+  prealign_max_sad_ratio: 0.7  # -, 0-10: prealign: a shift is applied only where the chunks' mean absolute grey difference at it is under this times the one at zero shift (most of the chunk moves by it; prealign.py)
   prealign_downsample: 2  # -, one of 1|2|4: prealign: the grey chunks are box-averaged by this factor before the phase correlation (the shift is still applied in whole work px)
 mavlink:
   url: udpout:127.0.0.1:14550  # -, string: udpin:HOST:PORT | udpout:HOST:PORT | tcp:HOST:PORT | /dev/DEVICE,BAUD (udpin binds and answers peers it heard; udpout sends)

@@ -173,3 +173,45 @@ def test_perception_config_turns_it_on_and_rejects_bad_values(tmp_path: Path) ->
             make_perception(PerceptionParams(**base, prealign=True, **kw))
     dis = make_perception(PerceptionParams(backend="dis", prealign=True))  # DIS is coarse-to-fine already
     assert dis.estimator.prealign is None
+
+
+def test_a_training_pair_is_prealigned_like_a_chunk() -> None:
+    """prealign_pair (the training stream's prealign_fraction): frame 1 as is, frame 2 moved by the measured shift,
+    the label minus that shift; a pair under the gates unchanged."""
+    from efn_pilot.model.stream import prealign_pair
+
+    a, b = _moved_pair(30, -5, 192, 256)
+    flow = np.broadcast_to(np.float32([30.0, -5.0]), (192, 256, 2)).copy()
+    a2, b2, f2 = prealign_pair(ShiftEstimator(PreAlignment()), a, b, flow)
+    s = np.round(flow[0, 0] - f2[0, 0]).astype(int)
+    assert np.abs(s - (30, -5)).max() <= 1 and np.allclose(f2, flow - s)
+    assert a2 is a and np.array_equal(b2[10:-10, 10:-40], b[10 + s[1]:-10 + s[1], 10 + s[0]:-40 + s[0]])
+    small_a, small_b = _moved_pair(2, 1, 192, 256)
+    small = np.broadcast_to(np.float32([2.0, 1.0]), (192, 256, 2))
+    out = prealign_pair(ShiftEstimator(PreAlignment()), small_a, small_b, small)
+    assert out[1] is small_b and out[2] is small
+
+
+def test_stream_and_config_take_prealign_fraction() -> None:
+    torch = pytest.importorskip("torch")
+    from efn_pilot.model.stream import GeneratedBatches, Stage
+    from efn_pilot.model.train import TrainConfig
+
+    from efn_pilot.model.generator import GeneratorParams
+
+    stages = [Stage(10**9, 128, 160, 4.0, 24.0)]  # backgrounds moving up to 24 px, slow objects, no photometric change
+    base = GeneratorParams(clean_fraction=1.0)
+    plain = next(iter(GeneratedBatches(stages, 8, seed=3, texture_count=4, base=base)))
+    aligned = next(iter(GeneratedBatches(stages, 8, seed=3, texture_count=4, base=base, prealign_fraction=1.0)))
+    assert torch.equal(plain[0][:, :3], aligned[0][:, :3])  # the same samples (no extra random draw at 1.0)
+    moved = 0
+    for i in range(8):
+        d = plain[1][i] - aligned[1][i]  # per pair the label moved by one whole-px vector, or not at all
+        assert torch.allclose(d, d[:, :1, :1].expand_as(d), atol=1e-3) and torch.allclose(d, d.round(), atol=1e-3)
+        moved += int(d.abs().max() > 0)
+    assert moved >= 1  # (seed 3: one of the eight; the gates leave the others, whose backgrounds barely move)
+    assert TrainConfig(prealign_fraction=0.5).prealign_fraction == 0.5
+    with pytest.raises(ValueError, match=r"prealign_fraction.*\[0, 1\]"):
+        TrainConfig(prealign_fraction=1.5)
+    with pytest.raises(ValueError, match="prealign_fraction"):
+        GeneratedBatches(stages, 2, seed=0, prealign_fraction=-0.1)
