@@ -223,13 +223,27 @@ class Chunker:
                 np.copyto(out[i, ..., :3], src1, casting="unsafe")
                 np.copyto(out[i, ..., 3:], src2, casting="unsafe")
 
-    def shift_field(self, shifts: np.ndarray) -> np.ndarray:
+    def shift_field(self, shifts: np.ndarray, grid_hw: tuple[int, int] | None = None) -> np.ndarray:
         """(H,W,2) float32 px: every chunk's core filled with its (dx, dy) shift, the flow split_shifted_into took
-        out of that chunk and the stitched flow gets back."""
-        field = np.zeros((self.height, self.width, 2), np.float32)
+        out of that chunk and the stitched flow gets back; with grid_hw (h, w) its box average on that grid.
+
+        A grid whose cells never straddle two cores (the pooled tiles of the daemon's layout) is filled per core at
+        its own size, exactly what the box average gives, without the full-size field (0.5 ms at 480x352)."""
+        h, w = self.height, self.width
+        gh, gw = (h, w) if grid_hw is None else (int(grid_hw[0]), int(grid_hw[1]))
+        cells = []
+        for i, ys, xs, _, _ in self.cores:
+            y0, y1, x0, x1 = ys.start * gh / h, ys.stop * gh / h, xs.start * gw / w, xs.stop * gw / w
+            cells.append((i, y0, y1, x0, x1))
+        if all(float(v).is_integer() for c in cells for v in c[1:]):
+            field = np.zeros((gh, gw, 2), np.float32)
+            for i, y0, y1, x0, x1 in cells:
+                field[int(y0):int(y1), int(x0):int(x1)] = shifts[i]
+            return field
+        field = np.zeros((h, w, 2), np.float32)
         for i, ys, xs, _, _ in self.cores:
             field[ys, xs] = shifts[i]
-        return field
+        return cv2.resize(field, (gw, gh), interpolation=cv2.INTER_AREA)
 
     def split(self, img1: np.ndarray, img2: np.ndarray) -> np.ndarray:
         """(H,W,3) u8 x2 -> (rows*cols, ch, cw, 6) u8 [frame1 BGR, frame2 BGR], row-major chunk order (new array)."""

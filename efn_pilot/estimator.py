@@ -331,9 +331,7 @@ def _shift_field_like(chunker: Chunker, shifts: np.ndarray, hw: tuple[int, int],
                       scale_xy: tuple[float, float]) -> np.ndarray:
     """The chunks' pre-alignment shifts as flow (px of the input) on an hw grid: the work-size shift field, box
     averaged onto hw as the backend pools the flow, x/y times scale_xy."""
-    field = chunker.shift_field(shifts)
-    if field.shape[:2] != tuple(hw):
-        field = cv2.resize(field, (int(hw[1]), int(hw[0])), interpolation=cv2.INTER_AREA)
+    field = chunker.shift_field(shifts, tuple(hw))
     if scale_xy != (1.0, 1.0):
         field = cv2.multiply(field, (float(scale_xy[0]), float(scale_xy[1]), 0.0, 0.0))
     return field

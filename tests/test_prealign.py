@@ -215,3 +215,13 @@ def test_stream_and_config_take_prealign_fraction() -> None:
         TrainConfig(prealign_fraction=1.5)
     with pytest.raises(ValueError, match="prealign_fraction"):
         GeneratedBatches(stages, 2, seed=0, prealign_fraction=-0.1)
+
+
+def test_the_shift_field_on_a_grid_is_the_box_average_of_the_full_one() -> None:
+    chunker = Chunker(ChunkLayout(2, 2), 352, 480)
+    shifts = np.array([[12, 3], [-5, 0], [0, 7], [30, -9]], np.int32)
+    full = chunker.shift_field(shifts)
+    assert full.shape == (352, 480, 2) and full[0, 0].tolist() == [12, 3] and full[-1, -1].tolist() == [30, -9]
+    for grid in ((88, 120), (96, 128), (44, 60), (37, 53)):  # tiles that align with the cores, and ones that do not
+        want = cv2.resize(full, grid[::-1], interpolation=cv2.INTER_AREA)
+        assert np.allclose(chunker.shift_field(shifts, grid), want, atol=1e-4), grid
