@@ -225,3 +225,32 @@ def test_the_shift_field_on_a_grid_is_the_box_average_of_the_full_one() -> None:
     for grid in ((88, 120), (96, 128), (44, 60), (37, 53)):  # tiles that align with the cores, and ones that do not
         want = cv2.resize(full, grid[::-1], interpolation=cv2.INTER_AREA)
         assert np.allclose(chunker.shift_field(shifts, grid), want, atol=1e-4), grid
+
+
+def test_tflite_in_place_path_with_pooling_takes_the_shifted_chunks(tmp_path: Path) -> None:
+    """The daemon's path: LiteRT fills its input tensor in place and pools in the graph onto the behaviours' grid.
+    With a pointwise model the pooled flow must equal the model on the shifted chunks, pooled, plus the shift."""
+    from efn_pilot.backends import litert_available
+
+    if not litert_available():
+        pytest.skip("ai-edge-litert not installed")
+    from efn_pilot.backends import make_backend
+    from model_fixtures import tflite_pointwise_model
+
+    path, w, b = tflite_pointwise_model(tmp_path / "m.tflite", shape=(4, 176, 240), pool_factor=4)
+    backend = make_backend("tflite", str(path), 1)
+    est = FlowEstimator(backend, ChunkLayout(2, 2), (352, 480), prealign=PreAlignment())
+    a, b2 = _moved_pair(16, 9)
+    flow, _ = est.estimate(a, b2, out_hw=(88, 120))
+    shifts = est.last_shifts
+    assert shifts is not None and np.abs(shifts - (16, 9)).max() <= 1
+    chunker = est.chunker_for(352, 480)
+    batch = np.empty(chunker.batch_shape, np.uint8)
+    chunker.split_shifted_into(a, b2, shifts, batch)
+    ref = (batch.reshape(-1, 6).astype(np.float32) @ w.T + b)[:, :2].reshape(*batch.shape[:3], 2)
+    full, _ = chunker.stitch(ref.astype(np.float32), None)
+    want = cv2.resize(full + chunker.shift_field(shifts), (120, 88), interpolation=cv2.INTER_AREA)
+    err = np.abs(flow - want)
+    assert err.max() < 1.0 and err.mean() < 0.4, (err.max(), err.mean())  # the tiny model's output step is 1 px
+    plain = FlowEstimator(backend, ChunkLayout(2, 2), (352, 480)).estimate(a, b2, out_hw=(88, 120))[0]
+    assert np.abs(flow - plain).mean() > 5  # the chunks really were moved
