@@ -23,9 +23,9 @@ from efn_pilot.prealign import PreAlignment, ShiftEstimator, mean_abs_diff_at
 STREAM_SEED = 12345  # not the training seed: pairs the network was not trained on
 
 
-def _grey2(img: np.ndarray, blur: float) -> np.ndarray:
+def _grey(img: np.ndarray, k: int, blur: float) -> np.ndarray:
     g = cv2.cvtColor(img, cv2.COLOR_BGR2GRAY).astype(np.float32)
-    g = cv2.resize(g, (g.shape[1] // 2, g.shape[0] // 2), interpolation=cv2.INTER_AREA)
+    g = cv2.resize(g, (g.shape[1] // k, g.shape[0] // k), interpolation=cv2.INTER_AREA) if k > 1 else g
     return cv2.GaussianBlur(g, (0, 0), blur)
 
 
@@ -43,13 +43,15 @@ def main() -> int:
     ap.add_argument("checkpoint")
     ap.add_argument("--batches", type=int, default=50)
     ap.add_argument("--report", type=Path, required=True)
+    ap.add_argument("--downsample", type=int, default=2, choices=(1, 2, 4), help="perception.prealign_downsample")
     a = ap.parse_args()
     torch.set_num_threads(1)
     net, _ = load_network(a.checkpoint)
     net.eval()
     cfg = load_train_config("params/train.yaml")
     it = iter(training_stream(cfg, cfg.stage_list(), STREAM_SEED, 0))
-    ungated = PreAlignment(min_response=0.0, max_sad_ratio=10.0)  # every shift of 4 px or more
+    ungated = PreAlignment(min_response=0.0, max_sad_ratio=10.0, downsample=a.downsample)  # every shift >= 4 px
+    k = a.downsample
     est = ShiftEstimator(ungated)
     rows = []
     for _ in range(a.batches):
@@ -65,8 +67,8 @@ def main() -> int:
             e0 = float(np.linalg.norm(predict_torch(net, img1, img2) - gt, axis=-1)[valid].mean())
             _, moved, _ = prealign_pair(ShiftEstimator(ungated), img1, img2, gt)
             e1 = float(np.linalg.norm(predict_torch(net, img1, moved) + s - gt, axis=-1)[valid].mean())
-            g1, g2 = _grey2(img1, 1.0), _grey2(img2, 1.0)
-            sx, sy = int(round(s[0] / 2)), int(round(s[1] / 2))
+            g1, g2 = _grey(img1, k, 1.0), _grey(img2, k, 1.0)
+            sx, sy = int(round(s[0] / k)), int(round(s[1] / k))
             rows.append({"dx": int(s[0]), "dy": int(s[1]), "response": est.last[0].response, "epe_px": e0,
                          "epe_aligned_px": e1, "diff_shift": mean_abs_diff_at(g1, g2, sx, sy),
                          "diff_zero": mean_abs_diff_at(g1, g2, 0, 0),
@@ -88,7 +90,7 @@ def main() -> int:
         print(f"{name:<36} applied {len(sel):3d}  EPE sum gain {table[name]['epe_sum_gain_px']:8.1f} px  "
               f"lost on pairs made worse {table[name]['epe_sum_lost_px']:6.1f} px")
     a.report.parent.mkdir(parents=True, exist_ok=True)
-    a.report.write_text(json.dumps({"checkpoint": a.checkpoint, "pairs": a.batches * cfg.batch_size,
+    a.report.write_text(json.dumps({"checkpoint": a.checkpoint, "downsample": k, "pairs": a.batches * cfg.batch_size,
                                     "pairs_with_shift": len(rows), "rules": table, "rows": rows}, indent=1) + "\n")
     return 0
 
