@@ -93,9 +93,16 @@ class PerceptionParams:
     refine_gate_hi_px: float = param(8.0, "refine_pass: from this first-pass speed on the residual is added in full "
                                      "(linear in between; must be > refine_gate_lo_px)",
                                      unit="px of the work frame", lo=0, hi=1000)
-    prealign: bool = param(False, "move each chunk's frame-2 window by the chunk's dominant translation (phase "
+    prealign: bool = param(True, "move each chunk's frame-2 window by the chunk's dominant translation (phase "
                            "correlation of the grey chunks) before the network, and add the shift back to its flow "
-                           "(prealign.py; host work only, the network runs once)")
+                           "(prealign.py; host work only, the network runs once). On by default from session 39. Measured (session "
+                           "38, efn-pilot eval, shipped int8 files, 2x2 chunks, no overlap): flow-dev FlyingChairs "
+                           "3.476 -> 3.021 px (DIS medium 3.699), Middlebury 1.184 -> 1.054, Yosemite 0.619 -> 0.619; "
+                           "held-out real stereo pairs 3.998 -> 2.806 (DIS medium 3.425); TFLite at 480x352 "
+                           "FlyingChairs 3.584 -> 3.138, held-out 3.688 -> 2.788; closed loop (TFLite 240x176, "
+                           "session 38) static 50/50, dodge 45/50, gap 142/150 with and without it; results/sim/s39-prealign-*.json. Cost: "
+                           "about +0.5 ms p50 host work per frame at 480x352 (results/eval/prealign.md); false = the "
+                           "network sees the chunks as they are")
     prealign_min_shift_px: float = param(4.0, "prealign: a measured shift shorter than this is not applied",
                                          unit="px of the work frame", lo=0, hi=1000)
     prealign_min_response: float = param(0.05, "prealign: a shift whose phase-correlation peak response is below "

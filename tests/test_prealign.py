@@ -160,7 +160,8 @@ def test_perception_config_turns_it_on_and_rejects_bad_values(tmp_path: Path) ->
     p = make_perception(PerceptionParams(**base, prealign=True, prealign_min_shift_px=3.0, prealign_min_response=0.1,
                                          prealign_downsample=1, prealign_max_sad_ratio=0.7))
     assert p.estimator.prealign == PreAlignment(3.0, 0.1, 1, 0.7)
-    assert make_perception(PerceptionParams(**base)).estimator.prealign is None
+    assert make_perception(PerceptionParams(**base)).estimator.prealign == PreAlignment()  # on by default
+    assert make_perception(PerceptionParams(**base, prealign=False)).estimator.prealign is None
     a, b = _moved_pair(24, 0, 192, 320)
     ff = p.perceive(Frame(a, 0.0, 1), Frame(b, 0.05, 2))
     assert p.estimator.last_shifts is not None and np.abs(p.estimator.last_shifts - (12, 0)).max() <= 1
