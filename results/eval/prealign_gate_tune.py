@@ -9,6 +9,7 @@ trained on, seeded, and as many pairs as asked for. Usage, from the repository r
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 from pathlib import Path
 
@@ -48,7 +49,8 @@ def main() -> int:
     torch.set_num_threads(1)
     net, _ = load_network(a.checkpoint)
     net.eval()
-    cfg = load_train_config("params/train.yaml")
+    # the pairs as sourced: the main run pre-aligns its pairs (prealign_fraction), this probe applies the shifts itself
+    cfg = dataclasses.replace(load_train_config("params/train.yaml"), prealign_fraction=0.0)
     it = iter(training_stream(cfg, cfg.stage_list(), STREAM_SEED, 0))
     ungated = PreAlignment(min_response=0.0, max_sad_ratio=10.0, downsample=a.downsample)  # every shift >= 4 px
     k = a.downsample
