@@ -102,6 +102,9 @@ TRAINING_HISTORY: tuple[tuple[int, str], ...] = (
     (2_314_000, "decoder skips (network decoder_skips: res3's output into the decoder at 1/8 and res2's into trunk T4, "
                 "each through a zero-initialised 1x1 conv, at the context blocks' lr): on pure translations the 1/2 "
                 "and full-resolution heads added nothing to the 1/4 scale's flow (results/train/decoder-skips.md)"),
+    (3_296_000, "every training pair pre-aligned as the daemon's perception.prealign does a chunk (prealign_fraction "
+                "1.0: frame 2 moved by the pair's gated phase-correlation shift, the label minus it), when that "
+                "became the daemon's default (results/eval/prealign.md)"),
 )
 
 
