@@ -14,7 +14,7 @@ import math
 import threading
 import time
 from dataclasses import dataclass, field
-from typing import Any, Optional
+from typing import TYPE_CHECKING, Any, Optional
 
 import numpy as np
 
@@ -22,6 +22,9 @@ from .config import Config
 from .flightlog import FlightLog, command_record, debug_scalars, run_paths
 from .health import Health, HealthMonitor, HealthReport, Thresholds
 from .types import Behaviour, Clock, Command, EfnError, Frame, FrameSource, Perception, SourceEnded, SourceError
+
+if TYPE_CHECKING:
+    from .estimator import PerceptionParams
 
 log = logging.getLogger("efn_pilot.pilot")
 
@@ -393,6 +396,26 @@ class Pilot:
                                "debug": debug_scalars(debug)})
 
 
+def describe_perception(p: PerceptionParams, perception: object) -> str:
+    """One line of what the hot path runs (backend as resolved, chunks, work size, the optional passes), for the
+    start-up log: a flight log then says which perception a run had without the params file beside it."""
+    est = getattr(perception, "estimator", None)
+    for _ in range(3):  # the refine pass wraps the coarse fusion, which wraps the chunked estimator
+        inner = getattr(est, "first", None) or getattr(est, "fine", None)
+        if inner is None:
+            break
+        est = inner
+    backend = getattr(getattr(est, "backend", None), "name", p.backend)
+    if p.backend == "dis" or str(backend).startswith("dis"):
+        return f"{backend}: OpenCV DIS {p.dis_preset}, full frame (chunks and passes do not apply)"
+    hw = p.work_hw()
+    at = f" at {hw[1]}x{hw[0]} px" if hw else " at the camera's size"
+    on = lambda b: "on" if b else "off"  # noqa: E731
+    aligned = getattr(est, "prealign", None) is not None if est is not None else p.prealign
+    return (f"{backend}, {p.chunks} chunks, overlap {p.overlap_px} px{at}; prealign {on(aligned)}, "
+            f"coarse pass {on(p.coarse_pass)}, refine pass {on(p.refine_pass)}")
+
+
 def build_pilot(cfg: Config, clock: Clock | None = None, source: FrameSource | None = None,
                 perception: Perception | None = None, notifier: Any = None) -> Pilot:
     """Every part from config, each overridable (the simulator passes its own source, clock and perception).
@@ -410,6 +433,7 @@ def build_pilot(cfg: Config, clock: Clock | None = None, source: FrameSource | N
 
         cam = cfg.camera
         perception = make_perception(cfg.perception, Intrinsics.from_hfov(cam.width, cam.height, cam.hfov_deg))
+        log.info("perception: %s", describe_perception(cfg.perception, perception))
     behaviour = make_behaviour(cfg.mode, cfg.behaviour_sections())
     if source is None:
         source = open_source(cfg.source, cfg.camera, clock or time.monotonic, cfg.sim_vehicle)

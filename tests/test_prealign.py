@@ -255,3 +255,24 @@ def test_tflite_in_place_path_with_pooling_takes_the_shifted_chunks(tmp_path: Pa
     assert err.max() < 1.0 and err.mean() < 0.4, (err.max(), err.mean())  # the tiny model's output step is 1 px
     plain = FlowEstimator(backend, ChunkLayout(2, 2), (352, 480)).estimate(a, b2, out_hw=(88, 120))[0]
     assert np.abs(flow - plain).mean() > 5  # the chunks really were moved
+
+
+def test_startup_log_line_says_what_perception_runs(tmp_path: Path) -> None:
+    """The daemon logs the perception it built: the resolved backend, the chunks and work size, and whether
+    pre-alignment is really on (read from the chunked estimator, also inside the coarse/refine wrappers)."""
+    pytest.importorskip("onnxruntime")
+    from model_fixtures import pointwise_model
+
+    from efn_pilot.pilot import describe_perception
+
+    path = pointwise_model(tmp_path / "m.onnx")
+    base = dict(backend="onnx", model_path=str(path), chunks="2x2", threads=1, work_width=160, work_height=96)
+    for kw, want in ((dict(), "prealign on, coarse pass off, refine pass off"),
+                     (dict(prealign=False), "prealign off, coarse pass off, refine pass off"),
+                     (dict(coarse_pass=True, refine_pass=True), "prealign on, coarse pass on, refine pass on")):
+        params = PerceptionParams(**base, **kw)
+        line = describe_perception(params, make_perception(params))
+        assert line.startswith("onnx:") and "2x2 chunks, overlap 0 px at 160x96 px" in line, line
+        assert line.endswith(want), line
+    dis = PerceptionParams(backend="dis", chunks="2x2")
+    assert "OpenCV DIS medium" in describe_perception(dis, make_perception(dis))
