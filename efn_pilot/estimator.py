@@ -99,8 +99,10 @@ class PerceptionParams:
                            "38, efn-pilot eval, shipped int8 files, 2x2 chunks, no overlap): flow-dev FlyingChairs "
                            "3.476 -> 3.021 px (DIS medium 3.699), Middlebury 1.184 -> 1.054, Yosemite 0.619 -> 0.619; "
                            "held-out real stereo pairs 3.998 -> 2.806 (DIS medium 3.425); TFLite at 480x352 "
-                           "FlyingChairs 3.584 -> 3.138, held-out 3.688 -> 2.788; closed loop (TFLite 240x176, "
-                           "session 38) static 50/50, dodge 45/50, gap 142/150 with and without it; results/sim/s39-prealign-*.json. Cost: "
+                           "FlyingChairs 3.584 -> 3.138, held-out 3.688 -> 2.788; closed loop (session 39, TFLite "
+                           "240x176, results/sim/s39-*.json): static 50/50 and dodge 45/50 as without it, gap 44/50 "
+                           "against 48/50 without (the gap's small flow becomes a large residual behind the wall's "
+                           "shift), so params/gap.yaml turns it off. Cost: "
                            "about +0.5 ms p50 host work per frame at 480x352 (results/eval/prealign.md); false = the "
                            "network sees the chunks as they are")
     prealign_min_shift_px: float = param(4.0, "prealign: a measured shift shorter than this is not applied",

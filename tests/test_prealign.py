@@ -276,3 +276,12 @@ def test_startup_log_line_says_what_perception_runs(tmp_path: Path) -> None:
         assert line.endswith(want), line
     dis = PerceptionParams(backend="dis", chunks="2x2")
     assert "OpenCV DIS medium" in describe_perception(dis, make_perception(dis))
+
+
+def test_prealign_is_on_by_default_and_off_in_gap_mode() -> None:
+    """The shipped params: pre-alignment on for free_space and dodge, off for gap (params/gap.yaml: behind the
+    wall's shift the gap's small flow becomes a residual the network under-estimates, and the gap disappears)."""
+    from efn_pilot.config import load_config, standard_param_files
+
+    on = {m: load_config(standard_param_files(m)).perception.prealign for m in ("free_space", "gap", "dodge")}
+    assert on == {"free_space": True, "gap": False, "dodge": True}
