@@ -19,7 +19,8 @@ from .backends.dis_backend import DIS_PRESETS
 from .chunker import NETWORK_MULTIPLE_PX, Chunker, ChunkLayout
 from .flow import FlowField, Intrinsics, grid_shape, is_working_grid
 from .params_schema import param
-from .prealign import PreAlignment, ShiftEstimator
+from .prealign import (DEFAULT_DOWNSAMPLE, DEFAULT_MAX_SAD_RATIO, DEFAULT_MIN_RESPONSE, DEFAULT_MIN_SHIFT_PX,
+                       PreAlignment, ShiftEstimator)
 from .types import Backend, ConfigError, Frame, ModelError, SourceError
 
 log = logging.getLogger(__name__)
@@ -105,14 +106,14 @@ class PerceptionParams:
                            "shift), so params/gap.yaml turns it off. Cost: "
                            "about +0.5 ms p50 host work per frame at 480x352 (results/eval/prealign.md); false = the "
                            "network sees the chunks as they are")
-    prealign_min_shift_px: float = param(4.0, "prealign: a measured shift shorter than this is not applied",
+    prealign_min_shift_px: float = param(DEFAULT_MIN_SHIFT_PX, "prealign: a measured shift shorter than this is not applied",
                                          unit="px of the work frame", lo=0, hi=1000)
-    prealign_min_response: float = param(0.05, "prealign: a shift whose phase-correlation peak response is below "
+    prealign_min_response: float = param(DEFAULT_MIN_RESPONSE, "prealign: a shift whose phase-correlation peak response is below "
                                          "this is not applied (no clear dominant translation)", lo=0, hi=1)
-    prealign_max_sad_ratio: float = param(0.7, "prealign: a shift is applied only where the chunks' mean absolute "
+    prealign_max_sad_ratio: float = param(DEFAULT_MAX_SAD_RATIO, "prealign: a shift is applied only where the chunks' mean absolute "
                                           "grey difference at it is under this times the one at zero shift (most of "
                                           "the chunk moves by it; prealign.py)", lo=0, hi=10)
-    prealign_downsample: int = param(2, "prealign: the grey chunks are box-averaged by this factor before the "
+    prealign_downsample: int = param(DEFAULT_DOWNSAMPLE, "prealign: the grey chunks are box-averaged by this factor before the "
                                      "phase correlation (the shift is still applied in whole work px)",
                                      choices=(1, 2, 4))
 
@@ -334,6 +335,13 @@ class FlowEstimator:
         t3 = self._timer()
         self.last_timings_ms = {"chunk": (t1 - t0) * 1e3, "infer": (t2 - t1) * 1e3, "stitch": (t3 - t2) * 1e3}
         return flow, unc
+
+
+def chunked_pass(est: object) -> object:
+    """The FlowEstimator inside a refine / coarse wrapper (the pass whose chunks are pre-aligned); est itself when
+    it is not wrapped."""
+    est = getattr(est, "first", est)
+    return getattr(est, "fine", est)
 
 
 def _shift_field_like(chunker: Chunker, shifts: np.ndarray, hw: tuple[int, int],

@@ -15,7 +15,7 @@ import numpy as np
 
 from .backends import BACKEND_KINDS
 from .backends.dis_backend import DIS_PRESETS
-from .estimator import PerceptionParams, make_perception
+from .estimator import PerceptionParams, chunked_pass, make_perception
 from .flow import flow_to_colour, write_flo
 from .types import ConfigError, EfnError, SourceError
 
@@ -72,12 +72,6 @@ def _parse_work(text: str | None, default_hw: tuple[int, int]) -> tuple[int, int
     return int(m.group(2)), int(m.group(1))
 
 
-def _chunked_pass(est: object) -> object:
-    """The FlowEstimator inside a refine / coarse wrapper (the pass whose chunks were pre-aligned)."""
-    est = getattr(est, "first", est)
-    return getattr(est, "fine", est)
-
-
 def main(argv: list[str]) -> int:
     args = build_parser().parse_args(argv)
     img1, img2 = read_image(args.frame1), read_image(args.frame2)
@@ -111,10 +105,10 @@ def main(argv: list[str]) -> int:
     refined = hasattr(est, "refinement")
     coarse = " + coarse pass" if hasattr(getattr(est, "first", est), "fusion") else ""
     coarse += " + refine pass" if refined else ""
-    if args.prealign and getattr(_chunked_pass(est), "prealign", None) is None:
+    if args.prealign and getattr(chunked_pass(est), "prealign", None) is None:
         coarse += " (--prealign ignored: DIS runs coarse-to-fine on the full frame itself)"
     elif args.prealign:
-        shifts = _chunked_pass(est).last_shifts
+        shifts = chunked_pass(est).last_shifts
         coarse += f" + pre-aligned ({0 if shifts is None else int(np.abs(shifts).sum(1).astype(bool).sum())} chunks shifted)"
     print(f"{args.out}: {w}x{h} flow by {perception.name}{coarse} at {work_w}x{work_h}, max |flow| {mag:.2f} px, "
           f"infer {t['infer']:.1f} ms")

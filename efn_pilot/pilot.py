@@ -399,12 +399,10 @@ class Pilot:
 def describe_perception(p: PerceptionParams, perception: object) -> str:
     """One line of what the hot path runs (backend as resolved, chunks, work size, the optional passes), for the
     start-up log: a flight log then says which perception a run had without the params file beside it."""
+    from .estimator import chunked_pass
+
     est = getattr(perception, "estimator", None)
-    for _ in range(3):  # the refine pass wraps the coarse fusion, which wraps the chunked estimator
-        inner = getattr(est, "first", None) or getattr(est, "fine", None)
-        if inner is None:
-            break
-        est = inner
+    est = chunked_pass(est) if est is not None else None
     backend = getattr(getattr(est, "backend", None), "name", p.backend)
     if p.backend == "dis" or str(backend).startswith("dis"):
         return f"{backend}: OpenCV DIS {p.dis_preset}, full frame (chunks and passes do not apply)"

@@ -124,7 +124,7 @@ class ShiftEstimator:
         edge into its padding: those are cut to the frame here, the estimate only needs the pixels there are)."""
         k = self.params.downsample
         g1, g2 = self._grey(img1), self._grey(img2)
-        s1, s2 = (cv2.GaussianBlur(g, (0, 0), SAD_BLUR_SIGMA_PX) for g in (g1, g2))
+        blurred: list[np.ndarray] = []  # the gate's blurred frames, made when a chunk first needs them
         h, w = g1.shape[:2]
         out = np.zeros((len(windows), 2), np.int32)
         measured = []
@@ -141,7 +141,9 @@ class ShiftEstimator:
                        and np.isfinite(dx) and np.isfinite(dy))
             d_s = d_0 = 0.0
             if use:
-                p, q = s1[y0:y1, x0:x1], s2[y0:y1, x0:x1]
+                if not blurred:
+                    blurred.extend(cv2.GaussianBlur(g, (0, 0), SAD_BLUR_SIGMA_PX) for g in (g1, g2))
+                p, q = blurred[0][y0:y1, x0:x1], blurred[1][y0:y1, x0:x1]
                 d_s, d_0 = mean_abs_diff_at(p, q, int(round(dx / k)), int(round(dy / k))), mean_abs_diff_at(p, q, 0, 0)
                 use = d_s < self.params.max_sad_ratio * d_0
             if use:
