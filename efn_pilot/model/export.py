@@ -169,6 +169,10 @@ def load_for_export(checkpoint: Path, calib_frames: int, seed: int, equalise: bo
     if not checkpoint.exists():
         raise ModelError(f"{checkpoint}: checkpoint not found")
     net, blob = load_network(checkpoint)
+    if net.spec.frame2_shifts_px:  # an experimental training branch: neither graph builder has the layer yet
+        raise ModelError(f"{checkpoint}: trained with frame2_shifts_px {net.spec.frame2_shifts_px} (network."
+                         "Frame2Shifts, an experimental training branch); the ONNX and TFLite exporters do not "
+                         "support that layer yet")
     net = net.float().eval()
     if not equalise:
         return net, blob, {"layers": "none (--no-equalise)"}

@@ -48,6 +48,16 @@ Deviations from the released TensorFlow layout (all recorded in models/edgeflown
   photos the 1/2 and full-resolution heads add nothing to the 1/4 scale's flow (EPE 1.83 / 1.81 / 1.81 px at
   25 px, step 288000; results/train/decoder-skips.md): the decoder sees the image only through the 1/16
   bottleneck, so the finer scales have nothing to refine against. +20.7k parameters, two adds.
+- with NetworkSpec.frame2_shifts_px = s > 0 (not in the paper; 0 = off, an experimental training branch from
+  session 44 that the exporters refuse) frame 2 also enters the first layer as 8 copies displaced by s px
+  ((+-s, 0), (0, +-s), (+-s, +-s); edge-replicated), through a zero-initialised 3x3 stride-2 conv whose output is
+  added to enc1's before its ReLU (Frame2Shifts), so adding it to trained weights leaves the function unchanged.
+  Why: the network stacks both frames as input channels (early fusion, no correlation of separate features), so a
+  far match is resolved only at its coarse scales: on pure translations of real frames it misses 20-30 px by
+  0.8-1.6 px (median, 192x256 crops; DIS medium 0.07; results/eval/s44-shift-probe.txt), which is the gap between
+  plain and pre-aligned 2x2 chunks on dev FlyingChairs (pairs 4-5, whole backgrounds moving 24-27 px). A displaced
+  copy brings a 25 px match within ~9 px of one copy, where the first layers match well. +6.9k parameters, +4.0 %
+  MACs (7.34 -> 7.63 GMAC per 480x352 frame as 2x2 chunks of 176x240, counted over the conv layers).
 """
 from __future__ import annotations
 
@@ -57,6 +67,9 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 from torch import nn
+
+
+MAX_FRAME2_SHIFT_PX = 64  # NetworkSpec.frame2_shifts_px: at most a third of the smallest chunk side in use (176 px)
 
 
 @dataclass(frozen=True)
@@ -72,12 +85,16 @@ class NetworkSpec:
     trunk_int8_activations: bool = False  # enc2's output and res2's conv2 output rounded per tensor, straight-through
     context_dilations: tuple[int, ...] = ()  # one ContextBlock after res4 per entry, its dilation (cells at 1/16)
     decoder_skips: bool = False  # res3 -> before dres3 and res2 -> T4 through zero-initialised 1x1 convs
+    frame2_shifts_px: int = 0  # > 0: 8 copies of frame 2 displaced by this many px join enc1 (Frame2Shifts); 0 = off
 
     def __post_init__(self) -> None:
         # a checkpoint's spec comes back from torch.save as a list; frozen dataclass: set through object
         object.__setattr__(self, "context_dilations", tuple(int(d) for d in self.context_dilations))
         if any(d < 1 or d > 8 for d in self.context_dilations):
             raise ValueError(f"context_dilations {self.context_dilations}: each dilation must be 1-8")
+        object.__setattr__(self, "frame2_shifts_px", int(self.frame2_shifts_px))
+        if not 0 <= self.frame2_shifts_px <= MAX_FRAME2_SHIFT_PX:
+            raise ValueError(f"frame2_shifts_px {self.frame2_shifts_px}: must be 0-{MAX_FRAME2_SHIFT_PX} px")
 
 
 def _conv(cin: int, cout: int, k: int, stride: int = 1) -> nn.Conv2d:
@@ -122,6 +139,49 @@ class DecoderSkip(nn.Conv2d):
 
     def forward(self, x: torch.Tensor, feature: torch.Tensor) -> torch.Tensor:  # type: ignore[override]
         return F.relu(x + super().forward(feature))
+
+
+def shift_replicate(x: torch.Tensor, dx: int, dy: int) -> torch.Tensor:
+    """out[..., y, x] = x[..., clamp(y + dy), clamp(x + dx)]: the image moved by (-dx, -dy) px with edge-replicated
+    borders, written as slices and concatenations (plain graph ops, like Prefilter's padding)."""
+    if dx > 0:
+        x = torch.cat([x[..., dx:]] + [x[..., -1:]] * dx, dim=3)
+    elif dx < 0:
+        x = torch.cat([x[..., :1]] * -dx + [x[..., :dx]], dim=3)
+    if dy > 0:
+        x = torch.cat([x[..., dy:, :]] + [x[..., -1:, :]] * dy, dim=2)
+    elif dy < 0:
+        x = torch.cat([x[..., :1, :]] * -dy + [x[..., :dy, :]], dim=2)
+    return x
+
+
+def frame2_offsets(shift_px: int) -> tuple[tuple[int, int], ...]:
+    """The 8 (dx, dy) displacements of Frame2Shifts: the axes and the diagonals of a square of half-side shift_px."""
+    s = int(shift_px)
+    return ((s, 0), (-s, 0), (0, s), (0, -s), (s, s), (-s, s), (s, -s), (-s, -s))
+
+
+class Frame2Shifts(nn.Module):
+    """enc1's pre-activation plus a 3x3 stride-2 conv over 8 displaced copies of frame 2 (see the module doc).
+
+    Copy k holds frame 2 sampled at x + d_k, so a pixel of frame 1 that moves by about d_k lines up with its match
+    in copy k; the conv's weights start at zero (identity when added to trained weights). A 3x3 stride-2 conv with
+    padding 1 samples the same output grid as enc1's 7x7 stride-2 conv with padding 3. A module of its own so that
+    its ops are named /net/shift2/... and the net-level node names the quantiser looks for stay as they are."""
+
+    def __init__(self, width: int, shift_px: int) -> None:
+        super().__init__()
+        self.offsets = frame2_offsets(shift_px)
+        self.conv = nn.Conv2d(3 * len(self.offsets), width, 3, stride=2, padding=1)
+
+    def copies(self, enc1_input: torch.Tensor) -> torch.Tensor:
+        """(B,6,H,W) enc1 input -> (B,24,H,W): frame 2 (channels 3-5) displaced by each offset."""
+        f2 = enc1_input[:, 3:6]
+        return torch.cat([shift_replicate(f2, dx, dy) for dx, dy in self.offsets], dim=1)
+
+    def forward(self, pre: torch.Tensor, enc1_input: torch.Tensor, int8_weights: bool = False) -> torch.Tensor:
+        w = int8_weights_straight_through(self.conv.weight) if int8_weights else self.conv.weight
+        return pre + F.conv2d(self.copies(enc1_input), w, self.conv.bias, stride=2, padding=1)
 
 
 class UpConv(nn.Module):
@@ -249,6 +309,8 @@ class EdgeFlowNet(nn.Module):
         self.head3 = _conv(c, 16, 3)  # /2 -> 4 ch at /1 through DepthToSpace: the scale-3 increment
         self.head3_up = _bilinear_subpixel_conv(4)  # fixed: bilinear x2 of scale 2 as 16 phase channels at /2
         self.prefilter = Prefilter(spec.prefilter_sigma_px) if spec.prefilter_sigma_px > 0 else None
+        if spec.frame2_shifts_px:  # zero-initialised in _init_weights
+            self.shift2 = Frame2Shifts(c, spec.frame2_shifts_px)
         if spec.enc1_int8_activations:  # saved with the weights: evaluation and resumes use the trained range
             self.register_buffer("enc1_act_range", torch.zeros(c))
         if spec.trunk_int8_activations:
@@ -277,6 +339,9 @@ class EdgeFlowNet(nn.Module):
             for skip in (self.skip3, self.skip2):
                 nn.init.zeros_(skip.weight)  # no contribution at start: trained weights keep their function
                 nn.init.zeros_(skip.bias)
+        if self.spec.frame2_shifts_px:
+            nn.init.zeros_(self.shift2.conv.weight)  # no contribution at start: trained weights keep their function
+            nn.init.zeros_(self.shift2.conv.bias)
 
     def enc1_input(self, x: torch.Tensor) -> torch.Tensor:
         """What enc1 sees of raw (B,6,H,W) frames: the input scale, then the prefilter when there is one."""
@@ -285,10 +350,15 @@ class EdgeFlowNet(nn.Module):
         return self.prefilter(x) if self.prefilter is not None else x
 
     def _enc1(self, x: torch.Tensor) -> torch.Tensor:
+        """enc1's pre-activation of its input x (enc1_input), with Frame2Shifts' term when the spec has one."""
         if not self.spec.enc1_int8_weights:
-            return self.enc1(x)
-        return F.conv2d(x, int8_weights_straight_through(self.enc1.weight), self.enc1.bias,
-                        stride=self.enc1.stride, padding=self.enc1.padding)
+            y = self.enc1(x)
+        else:
+            y = F.conv2d(x, int8_weights_straight_through(self.enc1.weight), self.enc1.bias,
+                         stride=self.enc1.stride, padding=self.enc1.padding)
+        if self.spec.frame2_shifts_px:
+            y = self.shift2(y, x, int8_weights=self.spec.enc1_int8_weights)
+        return y
 
     def _enc1_activations(self, y: torch.Tensor) -> torch.Tensor:
         """relu(enc1) as the int8 graph sees it: with enc1_int8_activations, rounded per channel over the running

@@ -22,7 +22,7 @@ from ..types import ModelError
 from .datasets import DatasetError, read_csv
 from .generator import GeneratorParams
 from .loss import epe, multiscale_loss
-from .network import EdgeFlowNet, NetworkSpec, count_parameters
+from .network import MAX_FRAME2_SHIFT_PX, EdgeFlowNet, NetworkSpec, count_parameters
 from .parallax_cache import WIDE_PREFIX, GlobalMotion, build_cache
 from .video_pairs import build_video_cache
 from .stream import GeneratedBatches, Stage
@@ -59,6 +59,7 @@ class TrainConfig:
     context_dilations: list[int] = field(default_factory=list)
     context_lr_scale: float = 1.0
     decoder_skips: bool = False
+    frame2_shifts_px: int = 0
     parallax_cache: str = "runs/parallax-cache"
     parallax_fraction: float = 0.0
     video_dirs: list[str] = field(default_factory=list)
@@ -142,6 +143,9 @@ class TrainConfig:
         self.context_lr_scale = _in_range("context_lr_scale", self.context_lr_scale, 0.1, 100.0, "x lr")
         if not isinstance(self.decoder_skips, bool):
             raise ValueError(f"decoder_skips: {self.decoder_skips!r} is not true or false")
+        f2 = self.frame2_shifts_px
+        if isinstance(f2, bool) or not isinstance(f2, int) or not 0 <= f2 <= MAX_FRAME2_SHIFT_PX:
+            raise ValueError(f"frame2_shifts_px: {f2!r} is not an integer 0-{MAX_FRAME2_SHIFT_PX} px (0 = off)")
         if not isinstance(self.uncertainty_stop_grad, bool):
             raise ValueError(f"uncertainty_stop_grad: {self.uncertainty_stop_grad!r} is not true or false")
         if self.bf16 not in (True, False, "auto"):
@@ -614,7 +618,7 @@ def evaluate_step(run: Path, judged: EdgeFlowNet, cfg: TrainConfig, step: int, s
     return dev
 
 
-LATE_LAYERS = ("context.", "skip3.", "skip2.")  # layers added to trained weights: they train at context_lr_scale
+LATE_LAYERS = ("context.", "skip3.", "skip2.", "shift2.")  # added to trained weights: they train at context_lr_scale
 
 
 def param_groups(net: EdgeFlowNet, context_lr_scale: float) -> list[dict]:
@@ -631,6 +635,35 @@ def param_groups(net: EdgeFlowNet, context_lr_scale: float) -> list[dict]:
     return groups
 
 
+def optimizer_order(net: EdgeFlowNet, context_lr_scale: float) -> list[str]:
+    """Parameter names in the order an optimiser built from param_groups(net) numbers them in its state_dict."""
+    by_id = {id(p): n for n, p in net.named_parameters()}
+    return [by_id[id(p)] for g in param_groups(net, context_lr_scale) for p in g["params"]]
+
+
+def carry_optimizer_state(opt: torch.optim.Optimizer, saved: dict, saved_spec: dict, net: EdgeFlowNet,
+                          context_lr_scale: float) -> int:
+    """Load a saved optimiser state into opt for every parameter that kept its name and shape after a layout change
+    (a layer added to trained weights); the new parameters start with fresh moments. Returns how many were kept.
+
+    Why: without it a grown network restarts Adam for every weight, and a fresh Adam moves each weight by about lr
+    per step for its first hundreds of steps (against a fraction of that once its moments are built up): a jolt to
+    the trained weights that has nothing to do with the new layer."""
+    old_net = EdgeFlowNet(NetworkSpec(**saved_spec))
+    old_names = optimizer_order(old_net, context_lr_scale)
+    old_shapes = {n: p.shape for n, p in old_net.named_parameters()}
+    if [len(g["params"]) for g in saved["param_groups"]] != [len(g["params"])
+                                                              for g in param_groups(old_net, context_lr_scale)]:
+        return 0  # not grouped as it was saved (another version's late layers): keep the fresh state
+    old_state = {old_names[i]: st for i, st in saved["state"].items()}
+    shapes = dict(net.named_parameters())
+    sd = opt.state_dict()
+    sd["state"] = {i: old_state[n] for i, n in enumerate(optimizer_order(net, context_lr_scale))
+                   if n in old_state and old_shapes[n] == shapes[n].shape}
+    opt.load_state_dict(sd)
+    return len(sd["state"])
+
+
 def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = None) -> dict:
     """Train until total_samples (or max_minutes); returns the last metrics."""
     torch.manual_seed(cfg.seed)
@@ -644,7 +677,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
                                   enc1_int8_activations=cfg.enc1_int8_activations,
                                   trunk_int8_activations=cfg.trunk_int8_activations,
                                   context_dilations=tuple(cfg.context_dilations),
-                                  decoder_skips=cfg.decoder_skips)).to(device)
+                                  decoder_skips=cfg.decoder_skips,
+                                  frame2_shifts_px=cfg.frame2_shifts_px)).to(device)
     net = net.to(memory_format=torch.channels_last)  # 1.45x faster bf16 training on AMX CPUs (measured)
     opt = torch.optim.AdamW(param_groups(net, cfg.context_lr_scale), lr=cfg.lr, weight_decay=cfg.weight_decay)
     step = samples = 0
@@ -659,6 +693,10 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
             opt.load_state_dict(blob["optimizer"])
             for group, fresh in zip(opt.param_groups, param_groups(net, cfg.context_lr_scale)):
                 group["lr_scale"] = fresh["lr_scale"]  # the saved groups' scale would override the config's
+        elif "optimizer" in blob:
+            kept = carry_optimizer_state(opt, blob["optimizer"], blob.get("spec", {}), net, cfg.context_lr_scale)
+            print(f"optimiser state kept for {kept} of {len(params)} parameter tensors (the new ones start fresh)",
+                  flush=True)
         step, samples = int(blob["step"]), int(blob["samples"])
         print(f"resumed from {src} at step {step}, {samples} samples"
               + (f"; layout changed, re-initialised: {', '.join(reinit)}" if reinit else ""), flush=True)
