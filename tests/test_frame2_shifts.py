@@ -89,11 +89,14 @@ def test_trained_shift_weights_change_the_flow_and_get_gradients(int8_weights: b
     assert float((out.detach() - off).abs().mean()) > 1e-3
 
 
-def test_shift_weights_train_at_the_late_layers_rate() -> None:
+def test_shift_weights_train_in_their_own_group_at_their_own_rate() -> None:
     net = EdgeFlowNet(SPEC)
-    groups = param_groups(net, 30.0)
-    assert [g["lr_scale"] for g in groups] == [1.0, 30.0]
-    assert {id(net.shift2.conv.weight), id(net.shift2.conv.bias)} <= {id(p) for p in groups[1]["params"]}
+    groups = param_groups(net, 30.0, 100.0)
+    assert [g["lr_scale"] for g in groups] == [1.0, 30.0, 100.0]
+    assert {id(p) for p in groups[2]["params"]} == {id(net.shift2.conv.weight), id(net.shift2.conv.bias)}
+    assert [g["lr_scale"] for g in param_groups(net, 30.0)] == [1.0, 30.0, 30.0]  # default: the late layers' rate
+    with pytest.raises(ValueError, match=r"frame2_lr_scale"):
+        TrainConfig(frame2_lr_scale=0.0)
 
 
 def test_the_spec_survives_a_checkpoint_round_trip_and_the_exporters_refuse_it(tmp_path: Path) -> None:
@@ -130,10 +133,29 @@ def test_growing_the_layer_keeps_the_optimiser_state_of_the_trained_weights() ->
     grown = EdgeFlowNet(SPEC)
     load_matching(grown, old.state_dict())
     new_opt = torch.optim.AdamW(param_groups(grown, 30.0), lr=1e-4)
-    kept = carry_optimizer_state(new_opt, saved, {**vars(old.spec)}, grown, 30.0)
+    kept = carry_optimizer_state(new_opt, saved, {**vars(old.spec)}, grown)
     assert kept == len(opt.state) == sum(p.requires_grad for p in old.parameters())
     for name in ("enc1.weight", "res4.conv2.weight", "context.0.mix.weight", "skip2.bias"):
         mine = new_opt.state[dict(grown.named_parameters())[name]]
         theirs = opt.state[dict(old.named_parameters())[name]]
         assert torch.equal(mine["exp_avg_sq"], theirs["exp_avg_sq"]) and float(mine["exp_avg_sq"].abs().sum()) > 0
     assert grown.shift2.conv.weight not in new_opt.state
+
+
+def test_a_checkpoint_saved_with_the_layer_among_the_late_layers_keeps_every_moment() -> None:
+    """Checkpoints of session 44's first branch run grouped the layer with the late layers (two groups): a resume into
+    its own group maps every tensor by name, the layer's moments included."""
+    from efn_pilot.model.train import carry_optimizer_state
+
+    net = _trained_like(SPEC).train()
+    named = list(net.named_parameters())
+    late = [p for n, p in named if n.startswith(("context.", "skip3.", "skip2.", "shift2."))]
+    rest = [p for n, p in named if not n.startswith(("context.", "skip3.", "skip2.", "shift2."))]
+    opt = torch.optim.AdamW([{"params": rest}, {"params": late}], lr=1e-4)
+    net(_frames(7))[-1].abs().mean().backward()
+    opt.step()
+    new_opt = torch.optim.AdamW(param_groups(net, 30.0, 100.0), lr=1e-4)
+    kept = carry_optimizer_state(new_opt, opt.state_dict(), {**vars(net.spec)}, net)
+    assert kept == len(opt.state)
+    for p in (net.shift2.conv.weight, net.enc1.weight, net.skip3.weight):
+        assert torch.equal(new_opt.state[p]["exp_avg"], opt.state[p]["exp_avg"])

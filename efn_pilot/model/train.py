@@ -60,6 +60,7 @@ class TrainConfig:
     context_lr_scale: float = 1.0
     decoder_skips: bool = False
     frame2_shifts_px: int = 0
+    frame2_lr_scale: float = 30.0
     parallax_cache: str = "runs/parallax-cache"
     parallax_fraction: float = 0.0
     video_dirs: list[str] = field(default_factory=list)
@@ -146,6 +147,7 @@ class TrainConfig:
         f2 = self.frame2_shifts_px
         if isinstance(f2, bool) or not isinstance(f2, int) or not 0 <= f2 <= MAX_FRAME2_SHIFT_PX:
             raise ValueError(f"frame2_shifts_px: {f2!r} is not an integer 0-{MAX_FRAME2_SHIFT_PX} px (0 = off)")
+        self.frame2_lr_scale = _in_range("frame2_lr_scale", self.frame2_lr_scale, 0.1, 1000.0, "x lr")
         if not isinstance(self.uncertainty_stop_grad, bool):
             raise ValueError(f"uncertainty_stop_grad: {self.uncertainty_stop_grad!r} is not true or false")
         if self.bf16 not in (True, False, "auto"):
@@ -618,48 +620,55 @@ def evaluate_step(run: Path, judged: EdgeFlowNet, cfg: TrainConfig, step: int, s
     return dev
 
 
-LATE_LAYERS = ("context.", "skip3.", "skip2.", "shift2.")  # added to trained weights: they train at context_lr_scale
+LATE_LAYERS = ("context.", "skip3.", "skip2.")  # added to trained weights: they train at context_lr_scale
+FRAME2_LAYER = "shift2."  # network.Frame2Shifts: added to trained weights, trains at frame2_lr_scale
 
 
-def param_groups(net: EdgeFlowNet, context_lr_scale: float) -> list[dict]:
-    """AdamW groups: the context blocks' and decoder skips' weights at context_lr_scale x lr, the rest at lr
-    ("lr_scale" per group).
+def param_groups(net: EdgeFlowNet, context_lr_scale: float, frame2_lr_scale: float | None = None) -> list[dict]:
+    """AdamW groups: the context blocks' and decoder skips' weights at context_lr_scale x lr, Frame2Shifts' at
+    frame2_lr_scale x lr (None: context_lr_scale), the rest at lr ("lr_scale" per group).
 
     Why: they join trained weights late in training (lr 1e-5): Adam moves a weight by ~lr per step, so a layer
-    starting from its identity init would need ~10^4 steps to move its weights by 0.1 at the trunk's rate."""
-    ctx = [p for n, p in net.named_parameters() if n.startswith(LATE_LAYERS)]
-    rest = [p for n, p in net.named_parameters() if not n.startswith(LATE_LAYERS)]
+    starting from its identity init would need ~10^4 steps to move its weights by 0.1 at the trunk's rate.
+    The groups number the parameters in registration order (rest, late layers, Frame2Shifts last), so a checkpoint
+    saved with fewer groups numbers the same tensors alike (carry_optimizer_state relies on it)."""
+    named = list(net.named_parameters())
+    rest = [p for n, p in named if not n.startswith((*LATE_LAYERS, FRAME2_LAYER))]
+    ctx = [p for n, p in named if n.startswith(LATE_LAYERS)]
+    frame2 = [p for n, p in named if n.startswith(FRAME2_LAYER)]
     groups = [{"params": rest, "lr_scale": 1.0}]
     if ctx:
         groups.append({"params": ctx, "lr_scale": float(context_lr_scale)})
+    if frame2:
+        scale = context_lr_scale if frame2_lr_scale is None else frame2_lr_scale
+        groups.append({"params": frame2, "lr_scale": float(scale)})
     return groups
 
 
-def optimizer_order(net: EdgeFlowNet, context_lr_scale: float) -> list[str]:
+def optimizer_order(net: EdgeFlowNet) -> list[str]:
     """Parameter names in the order an optimiser built from param_groups(net) numbers them in its state_dict."""
     by_id = {id(p): n for n, p in net.named_parameters()}
-    return [by_id[id(p)] for g in param_groups(net, context_lr_scale) for p in g["params"]]
+    return [by_id[id(p)] for g in param_groups(net, 1.0) for p in g["params"]]
 
 
-def carry_optimizer_state(opt: torch.optim.Optimizer, saved: dict, saved_spec: dict, net: EdgeFlowNet,
-                          context_lr_scale: float) -> int:
+def carry_optimizer_state(opt: torch.optim.Optimizer, saved: dict, saved_spec: dict, net: EdgeFlowNet) -> int:
     """Load a saved optimiser state into opt for every parameter that kept its name and shape after a layout change
-    (a layer added to trained weights); the new parameters start with fresh moments. Returns how many were kept.
+    (a layer added to trained weights, or its own lr group); new parameters start with fresh moments. Returns how
+    many were kept.
 
     Why: without it a grown network restarts Adam for every weight, and a fresh Adam moves each weight by about lr
     per step for its first hundreds of steps (against a fraction of that once its moments are built up): a jolt to
     the trained weights that has nothing to do with the new layer."""
     old_net = EdgeFlowNet(NetworkSpec(**saved_spec))
-    old_names = optimizer_order(old_net, context_lr_scale)
+    old_names = optimizer_order(old_net)
+    if len(old_names) != sum(len(g["params"]) for g in saved["param_groups"]):
+        return 0  # not the network it was saved with: keep the fresh state
     old_shapes = {n: p.shape for n, p in old_net.named_parameters()}
-    if [len(g["params"]) for g in saved["param_groups"]] != [len(g["params"])
-                                                              for g in param_groups(old_net, context_lr_scale)]:
-        return 0  # not grouped as it was saved (another version's late layers): keep the fresh state
-    old_state = {old_names[i]: st for i, st in saved["state"].items()}
-    shapes = dict(net.named_parameters())
+    old_state = {old_names[int(i)]: st for i, st in saved["state"].items()}
+    shapes = {n: p.shape for n, p in net.named_parameters()}
     sd = opt.state_dict()
-    sd["state"] = {i: old_state[n] for i, n in enumerate(optimizer_order(net, context_lr_scale))
-                   if n in old_state and old_shapes[n] == shapes[n].shape}
+    sd["state"] = {i: old_state[n] for i, n in enumerate(optimizer_order(net))
+                   if n in old_state and old_shapes[n] == shapes[n]}
     opt.load_state_dict(sd)
     return len(sd["state"])
 
@@ -680,7 +689,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
                                   decoder_skips=cfg.decoder_skips,
                                   frame2_shifts_px=cfg.frame2_shifts_px)).to(device)
     net = net.to(memory_format=torch.channels_last)  # 1.45x faster bf16 training on AMX CPUs (measured)
-    opt = torch.optim.AdamW(param_groups(net, cfg.context_lr_scale), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    groups = param_groups(net, cfg.context_lr_scale, cfg.frame2_lr_scale)
+    opt = torch.optim.AdamW(groups, lr=cfg.lr, weight_decay=cfg.weight_decay)
     step = samples = 0
     local, shipped = run / "ckpt.pt", Path(cfg.shipped_checkpoint)
     src = local if (resume and local.exists()) else (shipped if resume and shipped.exists() else None)
@@ -689,12 +699,14 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
         blob = read_checkpoint(src, device)
         reinit = load_matching(net, blob["model"])
         params = {n for n, _ in net.named_parameters()}
-        if "optimizer" in blob and not params.intersection(reinit):  # a new buffer leaves the optimiser's state valid
+        same_groups = "optimizer" in blob and [len(g["params"]) for g in blob["optimizer"]["param_groups"]] == [
+            len(g["params"]) for g in groups]
+        if same_groups and not params.intersection(reinit):  # a new buffer leaves the optimiser's state valid
             opt.load_state_dict(blob["optimizer"])
-            for group, fresh in zip(opt.param_groups, param_groups(net, cfg.context_lr_scale)):
+            for group, fresh in zip(opt.param_groups, groups):
                 group["lr_scale"] = fresh["lr_scale"]  # the saved groups' scale would override the config's
         elif "optimizer" in blob:
-            kept = carry_optimizer_state(opt, blob["optimizer"], blob.get("spec", {}), net, cfg.context_lr_scale)
+            kept = carry_optimizer_state(opt, blob["optimizer"], blob.get("spec", {}), net)
             print(f"optimiser state kept for {kept} of {len(params)} parameter tensors (the new ones start fresh)",
                   flush=True)
         step, samples = int(blob["step"]), int(blob["samples"])
