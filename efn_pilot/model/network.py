@@ -57,7 +57,8 @@ Deviations from the released TensorFlow layout (all recorded in models/edgeflown
   0.8-1.6 px (median, 192x256 crops; DIS medium 0.07; results/eval/s44-shift-probe.txt), which is the gap between
   plain and pre-aligned 2x2 chunks on dev FlyingChairs (pairs 4-5, whole backgrounds moving 24-27 px). A displaced
   copy brings a 25 px match within ~9 px of one copy, where the first layers match well. +6.9k parameters, +4.0 %
-  MACs (7.34 -> 7.63 GMAC per 480x352 frame as 2x2 chunks of 176x240, counted over the conv layers).
+  MACs (7.34 -> 7.63 GMAC per 480x352 frame as 2x2 chunks of 176x240, counted over the conv layers). Tried at 16 px
+  for 4500 steps and dropped: the far-shift error did not move (results/train/frame2-shifts.md).
 """
 from __future__ import annotations
 
@@ -69,7 +70,7 @@ import torch.nn.functional as F
 from torch import nn
 
 
-MAX_FRAME2_SHIFT_PX = 64  # NetworkSpec.frame2_shifts_px: at most a third of the smallest chunk side in use (176 px)
+MAX_FRAME2_SHIFT_PX = 64  # NetworkSpec.frame2_shifts_px, px: well inside the smallest chunk side in use (176 px)
 
 
 @dataclass(frozen=True)
