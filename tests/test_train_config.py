@@ -46,6 +46,9 @@ def no_training(monkeypatch) -> list:
     ("lr", "0.5", "[1e-06, 0.001]"),
     ("lr", "fast", "[1e-06, 0.001]"),
     ("lr_warmup_steps", "-5", "[0, 10000] steps"),
+    ("lr_anneal_from_samples", "-1", "[0, 1000000000000] samples"),
+    ("lr_final", "0.01", "[0, 0.001]"),
+    ("lr_final", "2e-5", "is above lr 1e-05"),
     ("weight_decay", "0.5", "[0, 0.1]"),
     ("grad_clip", "0", "[0.1, 1000]"),
     ("total_samples", "0", "[1, 1000000000000] samples"),
@@ -112,7 +115,26 @@ def test_bad_set_yaml_and_max_minutes_are_one_line(argv, message, capsys, no_tra
     assert not no_training
 
 
-RANGED_KEYS = {"seed": int, "batch_size": int, "lr": float, "lr_warmup_steps": int, "weight_decay": float,
+def test_the_learning_rate_warms_up_holds_then_anneals_on_a_cosine_to_lr_final() -> None:
+    cfg = tr.TrainConfig(lr=1e-4, lr_warmup_steps=10, lr_anneal_from_samples=1000, lr_final=1e-6,
+                         total_samples=2000)
+    assert tr.learning_rate(cfg, 0, 0) == pytest.approx(1e-5)       # first step of the warm-up
+    assert tr.learning_rate(cfg, 50, 400) == pytest.approx(1e-4)    # warmed up, before the anneal
+    assert tr.learning_rate(cfg, 200, 1000) == pytest.approx(1e-4)  # the anneal starts at lr
+    assert tr.learning_rate(cfg, 250, 1500) == pytest.approx(0.5 * (1e-4 + 1e-6))  # half-way: the mean
+    assert tr.learning_rate(cfg, 300, 2000) == pytest.approx(1e-6)  # ends at lr_final
+    assert tr.learning_rate(cfg, 301, 2100) == pytest.approx(1e-6)  # and stays there past total_samples
+    rates = [tr.learning_rate(cfg, 100, s) for s in range(1000, 2001, 50)]
+    assert all(a > b for a, b in zip(rates, rates[1:]))
+
+
+def test_without_an_anneal_the_learning_rate_stays_constant_after_the_warm_up() -> None:
+    cfg = tr.TrainConfig(lr=1e-4, lr_warmup_steps=0, total_samples=2000)
+    assert {tr.learning_rate(cfg, s // 8, s) for s in (0, 999, 1999, 5000)} == {1e-4}
+
+
+RANGED_KEYS = {"seed": int, "batch_size": int, "lr": float, "lr_warmup_steps": int,
+               "lr_anneal_from_samples": int, "lr_final": float, "weight_decay": float,
                "grad_clip": float, "total_samples": int, "threads": int, "workers": int, "log_every": int,
                "eval_every": int, "checkpoint_every": int, "width": int, "flow_scale": float,
                "wide_fraction": float}

@@ -36,6 +36,8 @@ class TrainConfig:
     batch_size: int = 8
     lr: float = 2e-4
     lr_warmup_steps: int = 300
+    lr_anneal_from_samples: int = 0
+    lr_final: float = 1e-6
     weight_decay: float = 0.0
     grad_clip: float = 10.0
     total_samples: int = 2_000_000
@@ -167,6 +169,11 @@ class TrainConfig:
         self.batch_size = _int_in("batch_size", self.batch_size, 1, 64, "samples per step")
         self.lr = _in_range("lr", self.lr, 1e-6, 1e-3, "(AdamW learning rate)")
         self.lr_warmup_steps = _int_in("lr_warmup_steps", self.lr_warmup_steps, 0, 10_000, "steps")
+        self.lr_anneal_from_samples = _int_in("lr_anneal_from_samples", self.lr_anneal_from_samples, 0, MAX_SAMPLES,
+                                              "samples (0 = constant lr)")
+        self.lr_final = _in_range("lr_final", self.lr_final, 0.0, 1e-3, "(AdamW learning rate at total_samples)")
+        if self.lr_anneal_from_samples and self.lr_final > self.lr:
+            raise ValueError(f"lr_final: {self.lr_final:g} is above lr {self.lr:g} (the anneal only lowers the rate)")
         self.weight_decay = _in_range("weight_decay", self.weight_decay, 0.0, 0.1, "(AdamW decoupled decay)")
         self.grad_clip = _in_range("grad_clip", self.grad_clip, 0.1, 1000.0, "(gradient L2 norm)")
         self.total_samples = _int_in("total_samples", self.total_samples, 1, MAX_SAMPLES, "samples")
@@ -620,6 +627,23 @@ def evaluate_step(run: Path, judged: EdgeFlowNet, cfg: TrainConfig, step: int, s
     return dev
 
 
+def learning_rate(cfg: TrainConfig, step: int, samples: int) -> float:
+    """The base learning rate of the next step (step = steps done so far in the run, across resumes): linear warm-up
+    over the run's first lr_warmup_steps steps, then cfg.lr, and, when
+    lr_anneal_from_samples > 0, a cosine from cfg.lr at that many samples down to lr_final at total_samples.
+
+    The anneal is keyed to samples, not steps, so that it lands on the same curve across resumes and batch sizes: a
+    constant rate leaves the weights moving around the minimum at the rate's noise level, and the final descent of
+    the rate is what settles them (the EMA averages that noise, the anneal shrinks it).
+    """
+    warm = min(1.0, (step + 1) / max(cfg.lr_warmup_steps, 1))
+    start, end = cfg.lr_anneal_from_samples, cfg.total_samples
+    if start <= 0 or samples <= start or end <= start:
+        return cfg.lr * warm
+    t = min(1.0, (samples - start) / (end - start))
+    return warm * (cfg.lr_final + 0.5 * (cfg.lr - cfg.lr_final) * (1.0 + math.cos(math.pi * t)))
+
+
 LATE_LAYERS = ("context.", "skip3.", "skip2.")  # added to trained weights: they train at context_lr_scale
 FRAME2_LAYER = "shift2."  # network.Frame2Shifts: added to trained weights, trains at frame2_lr_scale
 
@@ -749,7 +773,7 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
         x = x.to(device, non_blocking=True).contiguous(memory_format=torch.channels_last)
         gt = gt.to(device, non_blocking=True)
         valid = valid.to(device, non_blocking=True)
-        lr = cfg.lr * min(1.0, (step + 1) / max(cfg.lr_warmup_steps, 1))
+        lr = learning_rate(cfg, step, samples)
         for g in opt.param_groups:
             g["lr"] = lr * g.get("lr_scale", 1.0)
         with torch.autocast(device_type=device, dtype=torch.bfloat16, enabled=use_bf16):
