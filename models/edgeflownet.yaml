@@ -48,18 +48,15 @@ quantisation:
     layers: enc1 -> enc2
     alpha: 1.0
     scale_min: 1.0
-    scale_max: 7.151935577392578
+    scale_max: 7.095046520233154
     channels: 32
-    fp32_max_abs_change_px: 10.923171997070312
+    fp32_max_abs_change_px: 9.769845008850098
     why: 'before both int8 exports, enc1''s output channels are scaled to a common range on the calibration frames
       and enc2''s input channels inversely (the same fp32 function, ReLU is positively homogeneous): int8 then keeps
       the small channels'' resolution (efn_pilot/model/equalize.py)'
   tflite: 'TFLiteConverter full-integer (TFLITE_BUILTINS_INT8) from a Keras NHWC rebuild of the same weights, representative
-    dataset from the same calibration frames; activation ranges: percentile-99.9999: the trunk and decoder tensors''
-    ranges cut to that percentile of their values on the calibration frames, the flow tensors and the input at min/max;
-    chosen over minmax by held-out EPE as the ONNX method is (scores under measured.tflite.calibration_scores).
-    Why: min/max left the decoder''s ranges 2-2.5x wider than their 99.9999th percentiles, and low-contrast real
-    frames with small motion (dev Middlebury) lost most in int8 there'
+    dataset from the same calibration frames; activation ranges: minmax (the converter''s min/max over the representative
+    data)'
 edgetpu:
   command: edgetpu_compiler -s -o models models/edgeflownet-int8.tflite
   note: 'Coral''s edgetpu_compiler is not on PyPI/Debian and cannot run on the build machines; run it on a host
@@ -117,11 +114,22 @@ network_deviations:
   1/2 and full-resolution heads add nothing to the 1/4 scale''s flow (EPE 1.83 / 1.81 / 1.81 px at 25 px, step 288000;
   results/train/decoder-skips.md): the decoder sees the image only through the 1/16 bottleneck, so the finer scales
   have nothing to refine against. +20.7k parameters, two adds.'
+- 'with NetworkSpec.frame2_shifts_px = s > 0 (not in the paper; 0 = off, an experimental training branch from session
+  44 that the exporters refuse) frame 2 also enters the first layer as 8 copies displaced by s px ((+-s, 0), (0,
+  +-s), (+-s, +-s); edge-replicated), through a zero-initialised 3x3 stride-2 conv whose output is added to enc1''s
+  before its ReLU (Frame2Shifts), so adding it to trained weights leaves the function unchanged. Why: the network
+  stacks both frames as input channels (early fusion, no correlation of separate features), so a far match is resolved
+  only at its coarse scales: on pure translations of real frames it misses 20-30 px by 0.8-1.6 px (median, 192x256
+  crops; DIS medium 0.07; results/eval/s44-shift-probe.txt), which is the gap between plain and pre-aligned 2x2
+  chunks on dev FlyingChairs (pairs 4-5, whole backgrounds moving 24-27 px). A displaced copy brings a 25 px match
+  within ~9 px of one copy, where the first layers match well. +6.9k parameters, +4.0 % MACs (7.34 -> 7.63 GMAC
+  per 480x352 frame as 2x2 chunks of 176x240, counted over the conv layers). Tried at 16 px for 4500 steps and dropped:
+  the far-shift error did not move (results/train/frame2-shifts.md).'
 training:
   command: efn-pilot train --config params/train.yaml
-  checkpoint: models/shipped-fp16.pt
-  step: 449000
-  samples: 3592000
+  checkpoint: results/candidates/average-479000-481000/checkpoint-fp16.pt
+  step: 481000
+  samples: 3848000
   params: 5098232
   width: 32
   data:
@@ -207,23 +215,23 @@ training:
     1.0: frame 2 moved by the pair''s gated phase-correlation shift, the label minus it), when that became the daemon''s
     default (results/eval/prealign.md)'
   weight_average_of:
-  - step: 447000
-    samples: 3576000
-  - step: 447500
-    samples: 3580000
-  - step: 448000
-    samples: 3584000
-  - step: 448500
-    samples: 3588000
-  - step: 449000
-    samples: 3592000
+  - step: 479000
+    samples: 3832000
+  - step: 479500
+    samples: 3836000
+  - step: 480000
+    samples: 3840000
+  - step: 480500
+    samples: 3844000
+  - step: 481000
+    samples: 3848000
 export:
   command: efn-pilot export --checkpoint models/shipped-fp16.pt --out-dir models
 measured:
-  export_command: efn-pilot export --checkpoint models/shipped-fp16.pt --out-dir models --calib-frames 64 --report
-    results/eval/export.json --eval-report results/candidates/average-447000-449000/flow-dev.json --eval-report
-    results/candidates/average-447000-449000/heldout-stereo.json
-  fp32_onnx_vs_torch_max_abs_px: 1.6640510559082031
+  export_command: efn-pilot export --checkpoint results/candidates/average-479000-481000/checkpoint-fp16.pt --out-dir
+    models --calib-frames 64 --report results/eval/export.json --eval-report results/candidates/average-479000-481000/flow-dev.json
+    --eval-report results/candidates/average-479000-481000/heldout-stereo.json
+  fp32_onnx_vs_torch_max_abs_px: 1.898612380027771
   int8:
     method: percentile
     activations: uint8
@@ -238,37 +246,37 @@ measured:
     tie_break: video_int8_vs_fp32_px
     scores:
       minmax:
-        epe_fp32: 2.6319640688598156
-        epe_int8: 2.6415028646588326
-        int8_vs_fp32_px: 0.13311970885843039
-        video_int8_vs_fp32_px: 0.14303097856993024
-        parallax_epe_fp32: 0.6500342252353827
-        parallax_epe_int8: 0.6568045765161514
-        worst_ratio: 1.0104153766339259
+        epe_fp32: 2.589891906827688
+        epe_int8: 2.5972337387502193
+        int8_vs_fp32_px: 0.13390006963163614
+        video_int8_vs_fp32_px: 0.1308677401393652
+        parallax_epe_fp32: 0.6421807051325837
+        parallax_epe_int8: 0.6477498194823662
+        worst_ratio: 1.0086721919629034
       percentile:
-        epe_fp32: 2.6319640688598156
-        epe_int8: 2.639766901731491
-        int8_vs_fp32_px: 0.11661664163693786
-        video_int8_vs_fp32_px: 0.12184507814659314
-        parallax_epe_fp32: 0.6500342252353827
-        parallax_epe_int8: 0.6529432193686565
-        worst_ratio: 1.0044751399547007
+        epe_fp32: 2.589891906827688
+        epe_int8: 2.5889309123158455
+        int8_vs_fp32_px: 0.1155539178289473
+        video_int8_vs_fp32_px: 0.11391733358190818
+        parallax_epe_fp32: 0.6421807051325837
+        parallax_epe_int8: 0.6444272960846623
+        worst_ratio: 1.0034983781576166
       percentile-99.99:
-        epe_fp32: 2.6319640688598156
-        epe_int8: 2.6474564373493195
-        int8_vs_fp32_px: 0.16516106529161334
-        video_int8_vs_fp32_px: 0.09552212194962935
-        parallax_epe_fp32: 0.6500342252353827
-        parallax_epe_int8: 0.6893385462462902
-        worst_ratio: 1.0604650024337952
+        epe_fp32: 2.589891906827688
+        epe_int8: 2.59059090167284
+        int8_vs_fp32_px: 0.15954875946044922
+        video_int8_vs_fp32_px: 0.10183862469751727
+        parallax_epe_fp32: 0.6421807051325837
+        parallax_epe_int8: 0.6802105596289039
+        worst_ratio: 1.0592198647395807
       entropy:
-        epe_fp32: 2.6319640688598156
-        epe_int8: 2.6415028646588326
-        int8_vs_fp32_px: 0.13311970885843039
-        video_int8_vs_fp32_px: 0.14303097856993024
-        parallax_epe_fp32: 0.6500342252353827
-        parallax_epe_int8: 0.6568045765161514
-        worst_ratio: 1.0104153766339259
+        epe_fp32: 2.589891906827688
+        epe_int8: 2.5972337387502193
+        int8_vs_fp32_px: 0.13390006963163614
+        video_int8_vs_fp32_px: 0.1308677401393652
+        parallax_epe_fp32: 0.6421807051325837
+        parallax_epe_int8: 0.6477498194823662
+        worst_ratio: 1.0086721919629034
     size_bytes: 5220118
   prefilter_sigma_px: 1.0
   enc1_int8_weights: true
@@ -276,448 +284,448 @@ measured:
     layers: enc1 -> enc2
     alpha: 1.0
     scale_min: 1.0
-    scale_max: 7.151935577392578
+    scale_max: 7.095046520233154
     channels: 32
-    fp32_max_abs_change_px: 10.923171997070312
+    fp32_max_abs_change_px: 9.769845008850098
   tflite:
     shape_in:
     - 4
     - 176
     - 240
     - 6
-    keras_vs_onnx_max_abs_px: 7.05718994140625e-05
-    calibration: percentile-99.9999
+    keras_vs_onnx_max_abs_px: 6.866455078125e-05
+    calibration: minmax
     calibration_scores:
       percentile-99.9999:
-        epe_fp32: 2.6319640688598156
-        epe_int8: 2.6774735376238823
-        int8_vs_fp32_px: 0.24484476447105408
-        parallax_epe_fp32: 0.6500342252353827
-        parallax_epe_int8: 0.6994412404795488
-        video_int8_vs_fp32_px: 0.18907715380191803
-        worst_ratio: 1.0760067906059492
+        epe_fp32: 2.589891906827688
+        epe_int8: 2.633956268429756
+        int8_vs_fp32_px: 0.2407529205083847
+        parallax_epe_fp32: 0.6421807051325837
+        parallax_epe_int8: 0.6953873708844185
+        video_int8_vs_fp32_px: 0.20427249372005463
+        worst_ratio: 1.0828531055613853
       minmax:
-        epe_fp32: 2.6319640688598156
-        epe_int8: 2.679574154317379
-        int8_vs_fp32_px: 0.24746069312095642
-        parallax_epe_fp32: 0.6500342252353827
-        parallax_epe_int8: 0.7035942506045103
-        video_int8_vs_fp32_px: 0.2196262776851654
-        worst_ratio: 1.082395700549049
+        epe_fp32: 2.589891906827688
+        epe_int8: 2.641882173717022
+        int8_vs_fp32_px: 0.2560037672519684
+        parallax_epe_fp32: 0.6421807051325837
+        parallax_epe_int8: 0.6991518077751001
+        video_int8_vs_fp32_px: 0.20090247690677643
+        worst_ratio: 1.0887150644470924
     selection: smallest worst_ratio (int8/fp32 EPE, generator and parallax pairs), ties within 0.01 by video_int8_vs_fp32_px
-    epe_int8: 2.911223888397217
+    epe_int8: 2.861820936203003
     pool_factor: 4
-    pooled_vs_host_pool_max_abs_px: 0.16747283935546875
-    epe_fp32: 2.8648769855499268
-    int8_vs_fp32_px: 0.26427125930786133
-    flow_clip_px: 38.51726219058037
-    size_bytes: 5224760
+    pooled_vs_host_pool_max_abs_px: 0.1650390625
+    epe_fp32: 2.8185110092163086
+    int8_vs_fp32_px: 0.27016380429267883
+    flow_clip_px: 38.94861739873886
+    size_bytes: 5224720
   eval:
     command:
-    - efn-pilot eval --data ../shared/data/flow-dev --models-dir runs/s42/cand/out --report runs/s42/cand/out/flow-dev.json
-    - efn-pilot eval --data runs/heldout --models-dir runs/s42/cand/out --report runs/s42/cand/out/heldout-stereo.json
+    - efn-pilot eval --data ../shared/data/flow-dev --models-dir runs/s44/cand/out --report runs/s44/cand/out/flow-dev.json
+    - efn-pilot eval --data runs/heldout --models-dir runs/s44/cand/out --report runs/s44/cand/out/heldout-stereo.json
     datasets:
       FlyingChairs:
         pairs: 9
         epe:
-          fp32-full: 2.926810542742411
-          fp32-2x2+0: 3.4147036737865872
-          fp32-2x2+16: 3.2451985279719033
-          fp32-2x2+32: 3.184519052505493
-          fp32-2x2+64: 2.9387567308213978
-          fp32-2x2+0+coarse: 3.0533852577209473
-          fp32-2x2+0+refine: 3.1621429522832236
-          fp32-2x2+0+align: 2.8940307829115124
-          int8-full: 2.9464664591683283
-          int8-2x2+0: 3.4275771511925592
-          int8-2x2+16: 3.2778704166412354
-          int8-2x2+32: 3.2009518808788724
-          int8-2x2+64: 2.958806355794271
-          int8-2x2+0+coarse: 3.0760559108522205
-          int8-2x2+0+refine: 3.1958998839060464
-          int8-2x2+0+align: 2.9377430412504406
-          int8-2x2+0+coarse+refine: 2.683052764998542
-          int8-2x2@480x352: 3.507980465888977
-          int8-2x2+coarse@480x352: 3.1236672931247287
-          int8-2x2+refine@480x352: 3.2655342287487454
-          int8-2x2+coarse+refine@480x352: 2.7599519756105213
-          int8-2x2+align@480x352: 3.0350457429885864
-          tflite-2x2@480x352: 3.5300457345114813
-          tflite-2x2+coarse@480x352: 3.158349633216858
-          tflite-2x2+refine@480x352: 3.2515107923083835
-          tflite-2x2+coarse+refine@480x352: 2.797293742497762
-          tflite-2x2+align@480x352: 3.059121953116523
+          fp32-full: 2.978060351477729
+          fp32-2x2+0: 3.4549064901140003
+          fp32-2x2+16: 3.2224222156736584
+          fp32-2x2+32: 3.1712907950083413
+          fp32-2x2+64: 3.023350967301263
+          fp32-2x2+0+coarse: 3.0409278207355075
+          fp32-2x2+0+refine: 3.2274934318330555
+          fp32-2x2+0+align: 2.868350929684109
+          int8-full: 2.9926946428087025
+          int8-2x2+0: 3.452423175175985
+          int8-2x2+16: 3.235009643766615
+          int8-2x2+32: 3.1908284293280706
+          int8-2x2+64: 3.032251477241516
+          int8-2x2+0+coarse: 3.051095618142022
+          int8-2x2+0+refine: 3.2162063784069486
+          int8-2x2+0+align: 2.886605554156833
+          int8-2x2+0+coarse+refine: 2.8004072507222495
+          int8-2x2@480x352: 3.501427994834052
+          int8-2x2+coarse@480x352: 3.0257004366980658
+          int8-2x2+refine@480x352: 3.2412732707129583
+          int8-2x2+coarse+refine@480x352: 2.7423444853888617
+          int8-2x2+align@480x352: 2.974975479973687
+          tflite-2x2@480x352: 3.563800745540195
+          tflite-2x2+coarse@480x352: 3.0686285495758057
+          tflite-2x2+refine@480x352: 3.2828033102883234
+          tflite-2x2+coarse+refine@480x352: 2.8021429909600153
+          tflite-2x2+align@480x352: 3.0185466872321234
           dis-fast: 4.069361527760823
           dis-medium: 3.6987739933861628
         fps:
-          fp32-full: 15.019015776112898
-          fp32-2x2+0: 16.857183968878648
-          fp32-2x2+16: 15.194580480785387
-          fp32-2x2+32: 12.81146460500644
-          fp32-2x2+64: 9.807093554444398
-          fp32-2x2+0+coarse: 12.948777489296091
-          fp32-2x2+0+refine: 8.263013368114846
-          fp32-2x2+0+align: 17.229908383327878
-          int8-full: 16.345144269796755
-          int8-2x2+0: 21.471777552789874
-          int8-2x2+16: 19.224646139910035
-          int8-2x2+32: 16.16988617094229
-          int8-2x2+64: 12.216010352308565
-          int8-2x2+0+coarse: 16.46446465535672
-          int8-2x2+0+refine: 10.524684684905745
-          int8-2x2+0+align: 21.02033946966077
-          int8-2x2+0+coarse+refine: 8.901140524193663
-          int8-2x2@480x352: 24.350862288951326
-          int8-2x2+coarse@480x352: 17.62449073225656
-          int8-2x2+refine@480x352: 11.908715235924419
-          int8-2x2+coarse+refine@480x352: 10.055552446971882
-          int8-2x2+align@480x352: 23.134455739697774
-          tflite-2x2@480x352: 38.84974537220797
-          tflite-2x2+coarse@480x352: 40.775515509852106
-          tflite-2x2+refine@480x352: 30.452280209413154
-          tflite-2x2+coarse+refine@480x352: 24.644759213653717
-          tflite-2x2+align@480x352: 60.92149075253363
-          dis-fast: 157.32523604925646
-          dis-medium: 73.79253278599802
+          fp32-full: 14.305819571046248
+          fp32-2x2+0: 14.59942094228909
+          fp32-2x2+16: 12.177119976849449
+          fp32-2x2+32: 10.594403617700314
+          fp32-2x2+64: 8.325656453693822
+          fp32-2x2+0+coarse: 11.006147278092635
+          fp32-2x2+0+refine: 7.697613657430718
+          fp32-2x2+0+align: 15.624529799048101
+          int8-full: 14.820150922938963
+          int8-2x2+0: 20.03324026511038
+          int8-2x2+16: 17.24549910160837
+          int8-2x2+32: 15.029370345586893
+          int8-2x2+64: 11.708591759972848
+          int8-2x2+0+coarse: 14.774204624037543
+          int8-2x2+0+refine: 9.504559592309395
+          int8-2x2+0+align: 19.42207534467581
+          int8-2x2+0+coarse+refine: 8.063494745761286
+          int8-2x2@480x352: 22.16721610882824
+          int8-2x2+coarse@480x352: 16.504305046067874
+          int8-2x2+refine@480x352: 10.890257653779317
+          int8-2x2+coarse+refine@480x352: 9.30808947745295
+          int8-2x2+align@480x352: 22.387618019845913
+          tflite-2x2@480x352: 37.666966520087634
+          tflite-2x2+coarse@480x352: 36.02980962367178
+          tflite-2x2+refine@480x352: 26.485762629536676
+          tflite-2x2+coarse+refine@480x352: 21.631296903881704
+          tflite-2x2+align@480x352: 49.69649577025585
+          dis-fast: 139.7737668465624
+          dis-medium: 63.63965451430898
         int8_vs_fp32_rel:
-          full: 0.006715814412606156
-          2x2+0: 0.0037700130482175975
-          2x2+16: 0.010067762692395406
-          2x2+32: 0.005160222973214848
-          2x2+64: 0.0068224854281386
-          2x2+0+coarse: 0.007424760132691109
-          2x2+0+refine: 0.010675333826526915
-          2x2+0+align: 0.01510428244130559
+          full: 0.004914034506960879
+          2x2+0: -0.000718779204334852
+          2x2+16: 0.0039062007553610097
+          2x2+32: 0.006160782969030103
+          2x2+64: 0.002943922169974906
+          2x2+0+coarse: 0.003343649703614259
+          2x2+0+refine: -0.003497157674987563
+          2x2+0+align: 0.006364153104074454
         ratio_to_dis_medium:
-          fp32-full: 0.7912920735291986
-          fp32-2x2+0: 0.9231987896239332
-          fp32-2x2+16: 0.8773714030039941
-          fp32-2x2+32: 0.8609661088241084
-          fp32-2x2+64: 0.7945218432043255
-          fp32-2x2+0+coarse: 0.8255127950993368
-          fp32-2x2+0+refine: 0.8549165096157544
-          fp32-2x2+0+align: 0.782429742419076
-          int8-full: 0.796606244241187
-          int8-2x2+0: 0.9266792611069141
-          int8-2x2+16: 0.8862045700825323
-          int8-2x2+32: 0.865408885918022
-          int8-2x2+64: 0.7999424569019249
-          int8-2x2+0+coarse: 0.8316420295894168
-          int8-2x2+0+refine: 0.8640430287497117
-          int8-2x2+0+align: 0.7942477822390517
-          int8-2x2+0+coarse+refine: 0.7253897561181493
-          int8-2x2@480x352: 0.9484170895982434
-          int8-2x2+coarse@480x352: 0.8445142359901439
-          int8-2x2+refine@480x352: 0.8828693601144324
-          int8-2x2+coarse+refine@480x352: 0.7461802155378068
-          int8-2x2+align@480x352: 0.8205545265581515
-          tflite-2x2@480x352: 0.9543826524204001
-          tflite-2x2+coarse@480x352: 0.8538909484235462
-          tflite-2x2+refine@480x352: 0.8790779858738226
-          tflite-2x2+coarse+refine@480x352: 0.7562759302135378
-          tflite-2x2+align@480x352: 0.8270637672338423
+          fp32-full: 0.805147964380318
+          fp32-2x2+0: 0.9340680172110473
+          fp32-2x2+16: 0.8712136025168673
+          fp32-2x2+32: 0.8573897190471701
+          fp32-2x2+64: 0.8173927287007439
+          fp32-2x2+0+coarse: 0.8221448042440656
+          fp32-2x2+0+refine: 0.8725846557816693
+          fp32-2x2+0+align: 0.7754869410277713
+          int8-full: 0.8091044892604923
+          int8-2x2+0: 0.9333966285448417
+          int8-2x2+16: 0.8746167377490994
+          int8-2x2+32: 0.8626719110260974
+          int8-2x2+64: 0.8197990692763423
+          int8-2x2+0+coarse: 0.8248937684751042
+          int8-2x2+0+refine: 0.8695330896556261
+          int8-2x2+0+align: 0.7804222586506824
+          int8-2x2+0+coarse+refine: 0.7571176978452057
+          int8-2x2@480x352: 0.9466455644748806
+          int8-2x2+coarse@480x352: 0.818027930905854
+          int8-2x2+refine@480x352: 0.87631017102119
+          int8-2x2+coarse+refine@480x352: 0.7414198570370863
+          int8-2x2+align@480x352: 0.8043139389682334
+          tflite-2x2@480x352: 0.9635086523028129
+          tflite-2x2+coarse@480x352: 0.8296339692727562
+          tflite-2x2+refine@480x352: 0.887538226492983
+          tflite-2x2+coarse+refine@480x352: 0.7575869723239571
+          tflite-2x2+align@480x352: 0.8160938442385599
           dis-fast: 1.1001919920052736
           dis-medium: 1.0
       Middlebury:
         pairs: 4
         epe:
-          fp32-full: 1.0917723029851913
-          fp32-2x2+0: 1.1258565336465836
-          fp32-2x2+16: 1.0910063907504082
-          fp32-2x2+32: 1.0897753983736038
-          fp32-2x2+64: 1.0910686254501343
-          fp32-2x2+0+coarse: 1.0650465041399002
-          fp32-2x2+0+refine: 1.0312220752239227
-          fp32-2x2+0+align: 1.011548474431038
-          int8-full: 1.1171499714255333
-          int8-2x2+0: 1.1334022134542465
-          int8-2x2+16: 1.1118117570877075
-          int8-2x2+32: 1.1148320436477661
-          int8-2x2+64: 1.1136199086904526
-          int8-2x2+0+coarse: 1.0727966874837875
-          int8-2x2+0+refine: 1.0350838974118233
-          int8-2x2+0+align: 1.0144636183977127
-          int8-2x2+0+coarse+refine: 0.9902661815285683
-          int8-2x2@480x352: 1.2269320040941238
-          int8-2x2+coarse@480x352: 1.2069318741559982
-          int8-2x2+refine@480x352: 1.1592663377523422
-          int8-2x2+coarse+refine@480x352: 1.1553741842508316
-          int8-2x2+align@480x352: 1.1517934650182724
-          tflite-2x2@480x352: 1.2491545677185059
-          tflite-2x2+coarse@480x352: 1.2296276986598969
-          tflite-2x2+refine@480x352: 1.188287764787674
-          tflite-2x2+coarse+refine@480x352: 1.1820735037326813
-          tflite-2x2+align@480x352: 1.1833467781543732
+          fp32-full: 1.0984249413013458
+          fp32-2x2+0: 1.120800405740738
+          fp32-2x2+16: 1.0918894857168198
+          fp32-2x2+32: 1.0909344404935837
+          fp32-2x2+64: 1.0966175943613052
+          fp32-2x2+0+coarse: 1.0534430742263794
+          fp32-2x2+0+refine: 1.0214954763650894
+          fp32-2x2+0+align: 1.0096973180770874
+          int8-full: 1.1212682574987411
+          int8-2x2+0: 1.1407225131988525
+          int8-2x2+16: 1.1132215932011604
+          int8-2x2+32: 1.113721989095211
+          int8-2x2+64: 1.1184841021895409
+          int8-2x2+0+coarse: 1.0778132379055023
+          int8-2x2+0+refine: 1.0368492901325226
+          int8-2x2+0+align: 1.0238549709320068
+          int8-2x2+0+coarse+refine: 0.9985837936401367
+          int8-2x2@480x352: 1.2238164395093918
+          int8-2x2+coarse@480x352: 1.19915272295475
+          int8-2x2+refine@480x352: 1.1491040736436844
+          int8-2x2+coarse+refine@480x352: 1.1453363746404648
+          int8-2x2+align@480x352: 1.1391815096139908
+          tflite-2x2@480x352: 1.2673438787460327
+          tflite-2x2+coarse@480x352: 1.2459794878959656
+          tflite-2x2+refine@480x352: 1.1896533817052841
+          tflite-2x2+coarse+refine@480x352: 1.1889876872301102
+          tflite-2x2+align@480x352: 1.1896091103553772
           dis-fast: 1.0679696425795555
           dis-medium: 0.9537476524710655
         fps:
-          fp32-full: 11.526526950276093
-          fp32-2x2+0: 11.155497907678336
-          fp32-2x2+16: 9.4381241207326
-          fp32-2x2+32: 8.876088051128317
-          fp32-2x2+64: 7.03950183191837
-          fp32-2x2+0+coarse: 8.766289082792433
-          fp32-2x2+0+refine: 5.19935313651701
-          fp32-2x2+0+align: 10.811894454846305
-          int8-full: 12.43351303244206
-          int8-2x2+0: 14.389674493389535
-          int8-2x2+16: 11.95839523623706
-          int8-2x2+32: 10.474681919962139
-          int8-2x2+64: 8.357016334146216
-          int8-2x2+0+coarse: 10.631714465917
-          int8-2x2+0+refine: 6.791782875911493
-          int8-2x2+0+align: 13.737304506966911
-          int8-2x2+0+coarse+refine: 5.843087223182722
-          int8-2x2@480x352: 24.255925384522325
-          int8-2x2+coarse@480x352: 17.40549951649602
-          int8-2x2+refine@480x352: 12.10826299438099
-          int8-2x2+coarse+refine@480x352: 10.048516599538168
-          int8-2x2+align@480x352: 22.207920198246576
-          tflite-2x2@480x352: 51.70277332010984
-          tflite-2x2+coarse@480x352: 35.49089052214008
-          tflite-2x2+refine@480x352: 28.35055647360274
-          tflite-2x2+coarse+refine@480x352: 21.491955426643745
-          tflite-2x2+align@480x352: 53.31055124720653
-          dis-fast: 91.76470712438763
-          dis-medium: 44.584229378702425
+          fp32-full: 7.860393917473701
+          fp32-2x2+0: 7.365629949938683
+          fp32-2x2+16: 6.635929835984784
+          fp32-2x2+32: 5.817523959879577
+          fp32-2x2+64: 4.450725080176877
+          fp32-2x2+0+coarse: 5.6755850269659724
+          fp32-2x2+0+refine: 3.603449327284359
+          fp32-2x2+0+align: 7.216760130064382
+          int8-full: 8.507560859644844
+          int8-2x2+0: 9.949983324430082
+          int8-2x2+16: 8.658465738779984
+          int8-2x2+32: 7.292794390957801
+          int8-2x2+64: 6.083801660594347
+          int8-2x2+0+coarse: 7.351126637436423
+          int8-2x2+0+refine: 4.742255047443718
+          int8-2x2+0+align: 9.659727361568988
+          int8-2x2+0+coarse+refine: 4.089706221385832
+          int8-2x2@480x352: 17.42309422252296
+          int8-2x2+coarse@480x352: 11.940771540046425
+          int8-2x2+refine@480x352: 8.619869522954115
+          int8-2x2+coarse+refine@480x352: 7.164751844016702
+          int8-2x2+align@480x352: 16.554019255396483
+          tflite-2x2@480x352: 41.721597496487895
+          tflite-2x2+coarse@480x352: 29.020325749448684
+          tflite-2x2+refine@480x352: 22.455192094781697
+          tflite-2x2+coarse+refine@480x352: 17.584836405487493
+          tflite-2x2+align@480x352: 38.05162549625032
+          dis-fast: 76.06227865890914
+          dis-medium: 33.23572471911323
         int8_vs_fp32_rel:
-          full: 0.023244469905448928
-          2x2+0: 0.006702168155673395
-          2x2+16: 0.01906988493714427
-          2x2+32: 0.022992485709951962
-          2x2+64: 0.020668987004382498
-          2x2+0+coarse: 0.007276849709155326
-          2x2+0+refine: 0.0037448986796194943
-          2x2+0+align: 0.0028818628472693565
+          full: 0.020796428903309478
+          2x2+0: 0.017774893153208744
+          2x2+16: 0.01953687416482104
+          2x2+32: 0.020888100838871056
+          2x2+64: 0.01993995713790382
+          2x2+0+coarse: 0.02313382115784446
+          2x2+0+refine: 0.015030721253968244
+          2x2+0+align: 0.014021680162409364
         ratio_to_dis_medium:
-          fp32-full: 1.1447182073334783
-          fp32-2x2+0: 1.1804553654518584
-          fp32-2x2+16: 1.1439151518996864
-          fp32-2x2+32: 1.142624462089216
-          fp32-2x2+64: 1.1439804046943485
-          fp32-2x2+0+coarse: 1.1166963309219902
-          fp32-2x2+0+refine: 1.0812315737314044
-          fp32-2x2+0+align: 1.0606038943427187
-          int8-full: 1.1713265752540607
-          int8-2x2+0: 1.1883669758113835
-          int8-2x2+16: 1.1657294822242692
-          int8-2x2+32: 1.1688962387056439
-          int8-2x2+64: 1.167625320812244
-          int8-2x2+0+coarse: 1.1248223622928746
-          int8-2x2+0+refine: 1.085280676424234
-          int8-2x2+0+align: 1.063660409301494
-          int8-2x2+0+coarse+refine: 1.0382895087216066
-          int8-2x2@480x352: 1.2864325284736111
-          int8-2x2+coarse@480x352: 1.265462484787205
-          int8-2x2+refine@480x352: 1.2154853904476706
-          int8-2x2+coarse+refine@480x352: 1.2114044855128836
-          int8-2x2+align@480x352: 1.2076501179678816
-          tflite-2x2@480x352: 1.309732783595399
-          tflite-2x2+coarse@480x352: 1.2892589517510775
-          tflite-2x2+refine@480x352: 1.2459142223930388
-          tflite-2x2+coarse+refine@480x352: 1.2393985984343407
-          tflite-2x2+align@480x352: 1.240733620773209
+          fp32-full: 1.1516934678218456
+          fp32-2x2+0: 1.175154038740599
+          fp32-2x2+16: 1.1448410728853093
+          fp32-2x2+32: 1.1438397123883668
+          fp32-2x2+64: 1.1497984729189927
+          fp32-2x2+0+coarse: 1.104530188354344
+          fp32-2x2+0+refine: 1.0710332798392699
+          fp32-2x2+0+align: 1.058662965472116
+          int8-full: 1.1756445791438086
+          int8-2x2+0: 1.196042276217775
+          int8-2x2+16: 1.1672076888649883
+          int8-2x2+32: 1.1677323516442404
+          int8-2x2+64: 1.1727254051862246
+          int8-2x2+0+coarse: 1.1300821921951736
+          int8-2x2+0+refine: 1.0871316825222572
+          int8-2x2+0+align: 1.073507198973754
+          int8-2x2+0+coarse+refine: 1.0470104865295398
+          int8-2x2@480x352: 1.2831658734242803
+          int8-2x2+coarse@480x352: 1.257306080751931
+          int8-2x2+refine@480x352: 1.2048303035572039
+          int8-2x2+coarse+refine@480x352: 1.2008798885879424
+          int8-2x2+align@480x352: 1.1944265410902817
+          tflite-2x2@480x352: 1.328804192033889
+          tflite-2x2+coarse@480x352: 1.3064037270946423
+          tflite-2x2+refine@480x352: 1.247346065411548
+          tflite-2x2+coarse+refine@480x352: 1.246648087834933
+          tflite-2x2+align@480x352: 1.2472996471060434
           dis-fast: 1.11976122804869
           dis-medium: 1.0
       Yosemite:
         pairs: 1
         epe:
-          fp32-full: 0.5643673539161682
-          fp32-2x2+0: 0.5605222582817078
-          fp32-2x2+16: 0.5649714469909668
-          fp32-2x2+32: 0.5714012980461121
-          fp32-2x2+64: 0.5687540173530579
-          fp32-2x2+0+coarse: 0.5605222582817078
-          fp32-2x2+0+refine: 0.5611931681632996
-          fp32-2x2+0+align: 0.5605222582817078
-          int8-full: 0.6077622771263123
-          int8-2x2+0: 0.582810640335083
-          int8-2x2+16: 0.5661646127700806
-          int8-2x2+32: 0.5983418226242065
-          int8-2x2+64: 0.6027001738548279
-          int8-2x2+0+coarse: 0.582810640335083
-          int8-2x2+0+refine: 0.5830695033073425
-          int8-2x2+0+align: 0.582810640335083
-          int8-2x2+0+coarse+refine: 0.5830695033073425
-          int8-2x2@480x352: 0.5164240598678589
-          int8-2x2+coarse@480x352: 0.5164240598678589
-          int8-2x2+refine@480x352: 0.5110976099967957
-          int8-2x2+coarse+refine@480x352: 0.5110976099967957
-          int8-2x2+align@480x352: 0.5164240598678589
-          tflite-2x2@480x352: 0.4940617084503174
-          tflite-2x2+coarse@480x352: 0.4940617084503174
-          tflite-2x2+refine@480x352: 0.48154228925704956
-          tflite-2x2+coarse+refine@480x352: 0.48154228925704956
-          tflite-2x2+align@480x352: 0.4940617084503174
+          fp32-full: 0.5043447613716125
+          fp32-2x2+0: 0.4706264138221741
+          fp32-2x2+16: 0.5107858180999756
+          fp32-2x2+32: 0.5228093862533569
+          fp32-2x2+64: 0.5078367590904236
+          fp32-2x2+0+coarse: 0.4706264138221741
+          fp32-2x2+0+refine: 0.471048504114151
+          fp32-2x2+0+align: 0.4706264138221741
+          int8-full: 0.5678988695144653
+          int8-2x2+0: 0.49555814266204834
+          int8-2x2+16: 0.5514807105064392
+          int8-2x2+32: 0.5742175579071045
+          int8-2x2+64: 0.5581173300743103
+          int8-2x2+0+coarse: 0.49555814266204834
+          int8-2x2+0+refine: 0.4958794414997101
+          int8-2x2+0+align: 0.49555814266204834
+          int8-2x2+0+coarse+refine: 0.4958794414997101
+          int8-2x2@480x352: 0.5177448391914368
+          int8-2x2+coarse@480x352: 0.5177448391914368
+          int8-2x2+refine@480x352: 0.5109575390815735
+          int8-2x2+coarse+refine@480x352: 0.5109575390815735
+          int8-2x2+align@480x352: 0.5177448391914368
+          tflite-2x2@480x352: 0.5029973983764648
+          tflite-2x2+coarse@480x352: 0.5029973983764648
+          tflite-2x2+refine@480x352: 0.4956507384777069
+          tflite-2x2+coarse+refine@480x352: 0.4956507384777069
+          tflite-2x2+align@480x352: 0.5029973983764648
           dis-fast: 0.6123946309089661
           dis-medium: 0.5637086629867554
         fps:
-          fp32-full: 30.40865152879554
-          fp32-2x2+0: 29.66159120224367
-          fp32-2x2+16: 23.881609880321808
-          fp32-2x2+32: 20.386122538506317
-          fp32-2x2+64: 16.83373276697063
-          fp32-2x2+0+coarse: 29.56741715545139
-          fp32-2x2+0+refine: 18.976525032867833
-          fp32-2x2+0+align: 34.755669726799404
-          int8-full: 32.10314097137945
-          int8-2x2+0: 48.75415580456662
-          int8-2x2+16: 40.27463758609936
-          int8-2x2+32: 32.4609380488123
-          int8-2x2+64: 26.042928120979475
-          int8-2x2+0+coarse: 28.717959085962253
-          int8-2x2+0+refine: 19.45822427239101
-          int8-2x2+0+align: 38.749627034876525
-          int8-2x2+0+coarse+refine: 14.982294673298775
-          int8-2x2@480x352: 17.012769052889517
-          int8-2x2+coarse@480x352: 15.298132687003514
-          int8-2x2+refine@480x352: 6.2064978420139205
-          int8-2x2+coarse+refine@480x352: 8.439459679478524
-          int8-2x2+align@480x352: 21.378630946733725
-          tflite-2x2@480x352: 38.03223353530158
-          tflite-2x2+coarse@480x352: 39.22122646487564
-          tflite-2x2+refine@480x352: 25.8346116730895
-          tflite-2x2+coarse+refine@480x352: 19.097253719471986
-          tflite-2x2+align@480x352: 57.542398678474825
-          dis-fast: 185.7551783842788
-          dis-medium: 91.50672130354066
+          fp32-full: 21.210892973204803
+          fp32-2x2+0: 18.192152978201992
+          fp32-2x2+16: 15.171313945497882
+          fp32-2x2+32: 12.711967287528282
+          fp32-2x2+64: 9.54061554539955
+          fp32-2x2+0+coarse: 14.5266086219567
+          fp32-2x2+0+refine: 9.489937226665415
+          fp32-2x2+0+align: 18.804317681533004
+          int8-full: 20.271333009114365
+          int8-2x2+0: 27.19568215251536
+          int8-2x2+16: 22.177998799677997
+          int8-2x2+32: 18.245562870190604
+          int8-2x2+64: 13.431141232182664
+          int8-2x2+0+coarse: 19.77528473888203
+          int8-2x2+0+refine: 12.764317259198032
+          int8-2x2+0+align: 25.82443541835536
+          int8-2x2+0+coarse+refine: 10.812354581180587
+          int8-2x2@480x352: 13.158320824182116
+          int8-2x2+coarse@480x352: 10.059220643782835
+          int8-2x2+refine@480x352: 6.448763673018575
+          int8-2x2+coarse+refine@480x352: 5.4268990939744555
+          int8-2x2+align@480x352: 13.134770110139081
+          tflite-2x2@480x352: 30.681117431659548
+          tflite-2x2+coarse@480x352: 25.72884942003248
+          tflite-2x2+refine@480x352: 16.685678049420794
+          tflite-2x2+coarse+refine@480x352: 13.98325195163117
+          tflite-2x2+align@480x352: 34.076648400437406
+          dis-fast: 318.46190559348986
+          dis-medium: 124.6418726894736
         int8_vs_fp32_rel:
-          full: 0.07689127110033012
-          2x2+0: 0.03976359854415189
-          2x2+16: 0.0021119045669804387
-          2x2+32: 0.04714816831921229
-          2x2+64: 0.05968512830863701
-          2x2+0+coarse: 0.03976359854415189
-          2x2+0+refine: 0.03898182726571834
-          2x2+0+align: 0.03976359854415189
+          full: 0.1260132215312626
+          2x2+0: 0.05297562590546545
+          2x2+16: 0.07967114779701745
+          2x2+32: 0.09833062107426437
+          2x2+64: 0.0990093176278599
+          2x2+0+coarse: 0.05297562590546545
+          2x2+0+refine: 0.05271418371714371
+          2x2+0+align: 0.05297562590546545
         ratio_to_dis_medium:
-          fp32-full: 1.0011684953108984
-          fp32-2x2+0: 0.9943474264025591
-          fp32-2x2+16: 1.002240135884236
-          fp32-2x2+32: 1.0136464730178139
-          fp32-2x2+64: 1.008950287085478
-          fp32-2x2+0+coarse: 0.9943474264025591
-          fp32-2x2+0+refine: 0.9955375977191344
-          fp32-2x2+0+align: 0.9943474264025591
-          int8-full: 1.0781496135009583
-          int8-2x2+0: 1.0338862582794413
-          int8-2x2+16: 1.0043567714044213
-          int8-2x2+32: 1.0614380475438336
-          int8-2x2+64: 1.069169614427211
-          int8-2x2+0+coarse: 1.0338862582794413
-          int8-2x2+0+refine: 1.03434547238995
-          int8-2x2+0+align: 1.0338862582794413
-          int8-2x2+0+coarse+refine: 1.03434547238995
-          int8-2x2@480x352: 0.9161187219150339
-          int8-2x2+coarse@480x352: 0.9161187219150339
-          int8-2x2+refine@480x352: 0.9066697809623766
-          int8-2x2+coarse+refine@480x352: 0.9066697809623766
-          int8-2x2+align@480x352: 0.9161187219150339
-          tflite-2x2@480x352: 0.8764486709013475
-          tflite-2x2+coarse@480x352: 0.8764486709013475
-          tflite-2x2+refine@480x352: 0.8542396469581374
-          tflite-2x2+coarse+refine@480x352: 0.8542396469581374
-          tflite-2x2+align@480x352: 0.8764486709013475
+          fp32-full: 0.8946904571226403
+          fp32-2x2+0: 0.8348752551160131
+          fp32-2x2+16: 0.9061166727394728
+          fp32-2x2+32: 0.9274460737986576
+          fp32-2x2+64: 0.900885142335227
+          fp32-2x2+0+coarse: 0.8348752551160131
+          fp32-2x2+0+refine: 0.8356240289413799
+          fp32-2x2+0+align: 0.8348752551160131
+          int8-full: 1.007433283897942
+          int8-2x2+0: 0.8791032943087691
+          int8-2x2+16: 0.978308028094641
+          int8-2x2+32: 1.0186424222481676
+          int8-2x2+64: 0.9900811655389152
+          int8-2x2+0+coarse: 0.8791032943087691
+          int8-2x2+0+refine: 0.8796732675214556
+          int8-2x2+0+align: 0.8791032943087691
+          int8-2x2+0+coarse+refine: 0.8796732675214556
+          int8-2x2@480x352: 0.918461739523775
+          int8-2x2+coarse@480x352: 0.918461739523775
+          int8-2x2+refine@480x352: 0.9064212999216915
+          int8-2x2+coarse+refine@480x352: 0.9064212999216915
+          int8-2x2+align@480x352: 0.918461739523775
+          tflite-2x2@480x352: 0.8923002809844756
+          tflite-2x2+coarse@480x352: 0.8923002809844756
+          tflite-2x2+refine@480x352: 0.8792675561371539
+          tflite-2x2+coarse+refine@480x352: 0.8792675561371539
+          tflite-2x2+align@480x352: 0.8923002809844756
           dis-fast: 1.086367251594561
           dis-medium: 1.0
       MiddleburyStereo:
         pairs: 3
         epe:
-          fp32-full: 3.608221928278605
-          fp32-2x2+0: 3.9006807804107666
-          fp32-2x2+16: 3.8310228188832602
-          fp32-2x2+32: 3.7846291065216064
-          fp32-2x2+64: 3.6838682492574057
-          fp32-2x2+0+coarse: 3.709461291631063
-          fp32-2x2+0+refine: 2.692741791407267
-          fp32-2x2+0+align: 2.63842781384786
-          int8-full: 3.791032870610555
-          int8-2x2+0: 3.9991872310638428
-          int8-2x2+16: 3.9536654949188232
-          int8-2x2+32: 3.9178621768951416
-          int8-2x2+64: 3.8400046825408936
-          int8-2x2+0+coarse: 3.707098960876465
-          int8-2x2+0+refine: 2.6807703574498496
-          int8-2x2+0+align: 2.678883115450541
-          int8-2x2+0+coarse+refine: 2.6113945643107095
-          int8-2x2@480x352: 3.737881898880005
-          int8-2x2+coarse@480x352: 3.802151838938395
-          int8-2x2+refine@480x352: 2.8046241203943887
-          int8-2x2+coarse+refine@480x352: 2.5759697755177817
-          int8-2x2+align@480x352: 2.7032652695973716
-          tflite-2x2@480x352: 3.7059152921040854
-          tflite-2x2+coarse@480x352: 3.818786064783732
-          tflite-2x2+refine@480x352: 2.7930543422698975
-          tflite-2x2+coarse+refine@480x352: 2.612605094909668
-          tflite-2x2+align@480x352: 2.7211667696634927
+          fp32-full: 3.5856507619222007
+          fp32-2x2+0: 3.7913906574249268
+          fp32-2x2+16: 3.7321435610453286
+          fp32-2x2+32: 3.70468799273173
+          fp32-2x2+64: 3.6498523553212485
+          fp32-2x2+0+coarse: 3.7185355027516684
+          fp32-2x2+0+refine: 2.6737865606943765
+          fp32-2x2+0+align: 2.5928155183792114
+          int8-full: 3.7069733142852783
+          int8-2x2+0: 3.913954416910807
+          int8-2x2+16: 3.8428770701090493
+          int8-2x2+32: 3.8334786891937256
+          int8-2x2+64: 3.734345038731893
+          int8-2x2+0+coarse: 3.7114803791046143
+          int8-2x2+0+refine: 2.684967597325643
+          int8-2x2+0+align: 2.634789228439331
+          int8-2x2+0+coarse+refine: 2.6434914271036782
+          int8-2x2@480x352: 3.6592578887939453
+          int8-2x2+coarse@480x352: 3.711730718612671
+          int8-2x2+refine@480x352: 2.7455546855926514
+          int8-2x2+coarse+refine@480x352: 2.5491575797398887
+          int8-2x2+align@480x352: 2.7071231603622437
+          tflite-2x2@480x352: 3.6691441535949707
+          tflite-2x2+coarse@480x352: 3.7225210666656494
+          tflite-2x2+refine@480x352: 2.807160178820292
+          tflite-2x2+coarse+refine@480x352: 2.5919755697250366
+          tflite-2x2+align@480x352: 2.7744284868240356
           dis-fast: 4.308725516001384
           dis-medium: 3.424821058909098
         fps:
-          fp32-full: 13.985723122113134
-          fp32-2x2+0: 13.842691661224368
-          fp32-2x2+16: 13.324174236718695
-          fp32-2x2+32: 11.517744925038327
-          fp32-2x2+64: 8.887684245566312
-          fp32-2x2+0+coarse: 12.172553393975106
-          fp32-2x2+0+refine: 7.321162146921665
-          fp32-2x2+0+align: 15.340338447771096
-          int8-full: 13.687642834833147
-          int8-2x2+0: 17.66907376183986
-          int8-2x2+16: 17.42971185461512
-          int8-2x2+32: 15.686402215576692
-          int8-2x2+64: 12.040876512072458
-          int8-2x2+0+coarse: 13.610017549991406
-          int8-2x2+0+refine: 9.439874208013288
-          int8-2x2+0+align: 18.17488000398478
-          int8-2x2+0+coarse+refine: 7.926799012727991
-          int8-2x2@480x352: 21.946222945985973
-          int8-2x2+coarse@480x352: 15.346995098771036
-          int8-2x2+refine@480x352: 9.861146283891566
-          int8-2x2+coarse+refine@480x352: 7.576678754491208
-          int8-2x2+align@480x352: 21.410211101990274
-          tflite-2x2@480x352: 40.554545559507
-          tflite-2x2+coarse@480x352: 31.173539101943682
-          tflite-2x2+refine@480x352: 27.314271286098915
-          tflite-2x2+coarse+refine@480x352: 19.741124370808066
-          tflite-2x2+align@480x352: 48.366039604711204
-          dis-fast: 129.03265765181607
-          dis-medium: 61.616714132502196
+          fp32-full: 13.873736777140055
+          fp32-2x2+0: 15.039541662345924
+          fp32-2x2+16: 13.439280919024633
+          fp32-2x2+32: 11.892622981651394
+          fp32-2x2+64: 9.11810555373405
+          fp32-2x2+0+coarse: 11.374079362778598
+          fp32-2x2+0+refine: 7.393700527242478
+          fp32-2x2+0+align: 14.50889887354025
+          int8-full: 14.229238505602464
+          int8-2x2+0: 15.696543865850504
+          int8-2x2+16: 14.28444983973264
+          int8-2x2+32: 13.478004254095378
+          int8-2x2+64: 10.563190181471812
+          int8-2x2+0+coarse: 12.459775018130218
+          int8-2x2+0+refine: 7.94944586997104
+          int8-2x2+0+align: 15.878515888276043
+          int8-2x2+0+coarse+refine: 6.34747661146945
+          int8-2x2@480x352: 18.599861337952273
+          int8-2x2+coarse@480x352: 13.74754358301916
+          int8-2x2+refine@480x352: 9.759662265836203
+          int8-2x2+coarse+refine@480x352: 7.809130096034715
+          int8-2x2+align@480x352: 18.27699535797362
+          tflite-2x2@480x352: 32.20157844641611
+          tflite-2x2+coarse@480x352: 32.002423991581445
+          tflite-2x2+refine@480x352: 25.603254931512318
+          tflite-2x2+coarse+refine@480x352: 19.81859367364486
+          tflite-2x2+align@480x352: 46.31331929734221
+          dis-fast: 106.48398746777227
+          dis-medium: 54.99918179437081
         int8_vs_fp32_rel:
-          full: 0.05066510485378177
-          2x2+0: 0.02525365601506689
-          2x2+16: 0.032013037205378285
-          2x2+32: 0.035203732419631366
-          2x2+64: 0.04238382665149922
-          2x2+0+coarse: -0.000636839306000523
-          2x2+0+refine: -0.004445815783607332
-          2x2+0+align: 0.01533310913050205
+          full: 0.03383557418682875
+          2x2+0: 0.032326861186371236
+          2x2+16: 0.029670216928286
+          2x2+32: 0.034764249166102934
+          2x2+64: 0.023149616802296033
+          2x2+0+coarse: -0.0018972855420725401
+          2x2+0+refine: 0.0041817237006243615
+          2x2+0+align: 0.01618846761853605
         ratio_to_dis_medium:
-          fp32-full: 1.0535504968624332
-          fp32-2x2+0: 1.1389444041941401
-          fp32-2x2+16: 1.1186052506064503
-          fp32-2x2+32: 1.1050589334226757
-          fp32-2x2+64: 1.075638167919588
-          fp32-2x2+0+coarse: 1.0831109794719116
-          fp32-2x2+0+refine: 0.7862430606126269
-          fp32-2x2+0+align: 0.7703841364162464
-          int8-full: 1.1069287432547223
-          int8-2x2+0: 1.1677069143979442
-          int8-2x2+16: 1.154415202112246
-          int8-2x2+32: 1.1439611324228107
-          int8-2x2+64: 1.1212278295684281
-          int8-2x2+0+coarse: 1.0824212118274232
-          int8-2x2+0+refine: 0.7827475688040035
-          int8-2x2+0+align: 0.7821965204523242
-          int8-2x2+0+coarse+refine: 0.7624908044516966
-          int8-2x2@480x352: 1.0914094005456232
-          int8-2x2+coarse@480x352: 1.110175326984671
-          int8-2x2+refine@480x352: 0.8189111408021242
-          int8-2x2+coarse+refine@480x352: 0.7521472600201485
-          int8-2x2+align@480x352: 0.7893157695247406
-          tflite-2x2@480x352: 1.0820755970487181
-          tflite-2x2+coarse@480x352: 1.115032289015451
-          tflite-2x2+refine@480x352: 0.8155329268967891
-          tflite-2x2+coarse+refine@480x352: 0.7628442625092524
-          tflite-2x2+align@480x352: 0.7945427579595241
+          fp32-full: 1.0469600309758464
+          fp32-2x2+0: 1.1070332120162187
+          fp32-2x2+16: 1.089733885902384
+          fp32-2x2+32: 1.0817172427431223
+          fp32-2x2+64: 1.0657060011432624
+          fp32-2x2+0+coarse: 1.0857605226055596
+          fp32-2x2+0+refine: 0.7807083975202058
+          fp32-2x2+0+align: 0.7570659820706359
+          int8-full: 1.0823845247745743
+          int8-2x2+0: 1.14282012098977
+          int8-2x2+16: 1.1220665266912115
+          int8-2x2+32: 1.119322330497114
+          int8-2x2+64: 1.0903766866936362
+          int8-2x2+0+coarse: 1.083700524863867
+          int8-2x2+0+refine: 0.7839731043293925
+          int8-2x2+0+align: 0.7693217202064816
+          int8-2x2+0+coarse+refine: 0.7718626408895374
+          int8-2x2@480x352: 1.0684522857843912
+          int8-2x2+coarse@480x352: 1.0837736205099608
+          int8-2x2+refine@480x352: 0.8016636893920489
+          int8-2x2+coarse+refine@480x352: 0.744318472671348
+          int8-2x2+align@480x352: 0.7904422198409801
+          tflite-2x2@480x352: 1.0713389372709874
+          tflite-2x2+coarse@480x352: 1.086924251701307
+          tflite-2x2+refine@480x352: 0.8196516345045051
+          tflite-2x2+coarse+refine@480x352: 0.7568207287742659
+          tflite-2x2+align@480x352: 0.8100944367901572
           dis-fast: 1.2580877779856428
           dis-medium: 1.0
