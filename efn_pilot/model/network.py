@@ -59,6 +59,16 @@ Deviations from the released TensorFlow layout (all recorded in models/edgeflown
   copy brings a 25 px match within ~9 px of one copy, where the first layers match well. +6.9k parameters, +4.0 %
   MACs (7.34 -> 7.63 GMAC per 480x352 frame as 2x2 chunks of 176x240, counted over the conv layers). Tried at 16 px
   for 4500 steps and dropped: the far-shift error did not move (results/train/frame2-shifts.md).
+- with NetworkSpec.cost_radius = r > 0 (not in the paper; 0 = off, an experimental training branch from session 46
+  that the exporters refuse) a small siamese feature stack (CostVolume: four 3x3 convs, 3 -> 32 -> 48 -> 64 -> 64
+  channels, three of stride 2) maps each frame, after the prefilter, to unit-length 64-channel features at 1/8
+  resolution, and their correlation over every displacement of up to +-r cells ((2r+1)^2 channels; r = 4: +-32 px)
+  enters the trunk twice through zero-initialised 1x1 convs: added to enc3's pre-activation (so res3, res4 and the
+  context blocks see it) and to the decoder at 1/8 before dres3 (a short path to the 1/4 head). Adding it to trained
+  weights leaves the function unchanged. Why: Frame2Shifts handed the first layer displaced copies and its
+  weights still found no far matches in 4500 steps; a cost volume is the explicit matching that PWC-Net and RAFT
+  are built on, and with an auxiliary loss on its soft-argmax (train.yaml cost_aux_weight; CostVolume.soft_argmax)
+  its features learn to match from the first step instead of waiting for the zero-initialised path to open.
 """
 from __future__ import annotations
 
@@ -71,6 +81,8 @@ from torch import nn
 
 
 MAX_FRAME2_SHIFT_PX = 64  # NetworkSpec.frame2_shifts_px, px: well inside the smallest chunk side in use (176 px)
+MAX_COST_RADIUS = 6  # NetworkSpec.cost_radius, cells at 1/8: +-48 px, (2*6+1)^2 = 169 correlation channels
+COST_STRIDE_PX = 8  # CostVolume's grid: one cell is 8 px of the input
 
 
 @dataclass(frozen=True)
@@ -87,6 +99,7 @@ class NetworkSpec:
     context_dilations: tuple[int, ...] = ()  # one ContextBlock after res4 per entry, its dilation (cells at 1/16)
     decoder_skips: bool = False  # res3 -> before dres3 and res2 -> T4 through zero-initialised 1x1 convs
     frame2_shifts_px: int = 0  # > 0: 8 copies of frame 2 displaced by this many px join enc1 (Frame2Shifts); 0 = off
+    cost_radius: int = 0  # > 0: a 1/8-resolution cost volume of +-this many cells joins the trunk (CostVolume); 0 = off
 
     def __post_init__(self) -> None:
         # a checkpoint's spec comes back from torch.save as a list; frozen dataclass: set through object
@@ -96,6 +109,9 @@ class NetworkSpec:
         object.__setattr__(self, "frame2_shifts_px", int(self.frame2_shifts_px))
         if not 0 <= self.frame2_shifts_px <= MAX_FRAME2_SHIFT_PX:
             raise ValueError(f"frame2_shifts_px {self.frame2_shifts_px}: must be 0-{MAX_FRAME2_SHIFT_PX} px")
+        object.__setattr__(self, "cost_radius", int(self.cost_radius))
+        if not 0 <= self.cost_radius <= MAX_COST_RADIUS:
+            raise ValueError(f"cost_radius {self.cost_radius}: must be 0-{MAX_COST_RADIUS} cells at 1/8")
 
 
 def _conv(cin: int, cout: int, k: int, stride: int = 1) -> nn.Conv2d:
@@ -183,6 +199,70 @@ class Frame2Shifts(nn.Module):
     def forward(self, pre: torch.Tensor, enc1_input: torch.Tensor, int8_weights: bool = False) -> torch.Tensor:
         w = int8_weights_straight_through(self.conv.weight) if int8_weights else self.conv.weight
         return pre + F.conv2d(self.copies(enc1_input), w, self.conv.bias, stride=2, padding=1)
+
+
+def correlate(f1: torch.Tensor, f2: torch.Tensor, radius: int) -> torch.Tensor:
+    """(B,C,h,w) features of frame 1 and frame 2 -> (B,(2r+1)^2,h,w): channel k = (dy + r) * (2r+1) + (dx + r) holds
+    sum_c f1[c, y, x] * f2[c, y + dy, x + dx], zero where (x + dx, y + dy) falls outside frame 2 (zero padding).
+
+    Written as padding, slices, products and channel sums (plain graph ops; no custom correlation kernel)."""
+    r = int(radius)
+    h, w = f1.shape[-2:]
+    f2p = F.pad(f2, (r, r, r, r))
+    return torch.stack([(f1 * f2p[:, :, dy:dy + h, dx:dx + w]).sum(dim=1)
+                        for dy in range(2 * r + 1) for dx in range(2 * r + 1)], dim=1)
+
+
+def cost_displacements_px(radius: int) -> torch.Tensor:
+    """((2r+1)^2, 2) [dx, dy] px of correlate's channels, in its channel order (one cell = COST_STRIDE_PX)."""
+    r = int(radius)
+    d = torch.arange(-r, r + 1, dtype=torch.float32) * COST_STRIDE_PX
+    dy, dx = torch.meshgrid(d, d, indexing="ij")
+    return torch.stack([dx.reshape(-1), dy.reshape(-1)], dim=1)
+
+
+class CostVolume(nn.Module):
+    """Siamese features at 1/8 and their correlation over +-radius cells, injected into the trunk (see the module doc).
+
+    A module of its own so that its ops are named /net/cost/... and the net-level node names the quantiser looks
+    for stay as they are. The injections start at zero (identity when added to trained weights); the features
+    train from scratch, pulled by the auxiliary soft-argmax loss (train.cost_aux_loss) before the injections open."""
+
+    def __init__(self, trunk_ch: int, radius: int) -> None:
+        super().__init__()
+        self.radius = int(radius)
+        self.feat = nn.ModuleList([_conv(3, 32, 3, 2), _conv(32, 48, 3, 2), _conv(48, 64, 3, 2), _conv(64, 64, 3)])
+        n = (2 * self.radius + 1) ** 2
+        self.inject_enc = nn.Conv2d(n, trunk_ch, 1)  # into enc3's pre-activation (1/8)
+        self.inject_dec = nn.Conv2d(n, trunk_ch, 1)  # into the decoder at 1/8, before dres3
+        self.log_temperature = nn.Parameter(torch.tensor(float(np.log(10.0))))  # soft-argmax sharpness
+
+    def features(self, frames: torch.Tensor) -> torch.Tensor:
+        """(N,3,H,W) prefiltered 0-1 frames -> (N,64,H/8,W/8) unit-length features (cosine correlation)."""
+        y = frames
+        for i, conv in enumerate(self.feat):
+            y = conv(y)
+            if i < len(self.feat) - 1:
+                y = F.relu(y)
+        return F.normalize(y.float(), dim=1, eps=1e-6).to(y.dtype)
+
+    def forward(self, enc1_input: torch.Tensor) -> torch.Tensor:
+        """(B,6,H,W) enc1 input (both frames, prefiltered) -> (B,(2r+1)^2,H/8,W/8) correlation in [-1, 1]."""
+        b = enc1_input.shape[0]
+        f = self.features(torch.cat([enc1_input[:, :3], enc1_input[:, 3:6]], dim=0))
+        return correlate(f[:b], f[b:], self.radius)
+
+    def soft_argmax(self, cost: torch.Tensor) -> torch.Tensor:
+        """(B,(2r+1)^2,h,w) correlation -> (B,2,h,w) flow px: the displacements weighted by softmax(cost * t)."""
+        p = torch.softmax(cost.float() * self.log_temperature.exp(), dim=1)
+        d = cost_displacements_px(self.radius).to(p.device)
+        return torch.einsum("bkhw,kc->bchw", p, d)
+
+    def into_encoder(self, pre: torch.Tensor, cost: torch.Tensor) -> torch.Tensor:
+        return pre + self.inject_enc(cost.to(pre.dtype))
+
+    def into_decoder(self, x: torch.Tensor, cost: torch.Tensor) -> torch.Tensor:
+        return F.relu(x + self.inject_dec(cost.to(x.dtype)))
 
 
 class UpConv(nn.Module):
@@ -312,6 +392,8 @@ class EdgeFlowNet(nn.Module):
         self.prefilter = Prefilter(spec.prefilter_sigma_px) if spec.prefilter_sigma_px > 0 else None
         if spec.frame2_shifts_px:  # zero-initialised in _init_weights
             self.shift2 = Frame2Shifts(c, spec.frame2_shifts_px)
+        if spec.cost_radius:  # injections zero-initialised in _init_weights
+            self.cost = CostVolume(4 * c, spec.cost_radius)
         if spec.enc1_int8_activations:  # saved with the weights: evaluation and resumes use the trained range
             self.register_buffer("enc1_act_range", torch.zeros(c))
         if spec.trunk_int8_activations:
@@ -343,6 +425,10 @@ class EdgeFlowNet(nn.Module):
         if self.spec.frame2_shifts_px:
             nn.init.zeros_(self.shift2.conv.weight)  # no contribution at start: trained weights keep their function
             nn.init.zeros_(self.shift2.conv.bias)
+        if self.spec.cost_radius:
+            for inj in (self.cost.inject_enc, self.cost.inject_dec):
+                nn.init.zeros_(inj.weight)  # no contribution at start: trained weights keep their function
+                nn.init.zeros_(inj.bias)
 
     def enc1_input(self, x: torch.Tensor) -> torch.Tensor:
         """What enc1 sees of raw (B,6,H,W) frames: the input scale, then the prefilter when there is one."""
@@ -399,18 +485,30 @@ class EdgeFlowNet(nn.Module):
         return F.relu(x + self._round_per_tensor("res2_conv2", h))
 
     def forward(self, x: torch.Tensor) -> list[torch.Tensor]:
-        x = self._enc1_activations(F.relu(self._enc1(self.enc1_input(x))))
+        return self.forward_with_cost(x)[0]
+
+    def forward_with_cost(self, x: torch.Tensor) -> tuple[list[torch.Tensor], torch.Tensor | None]:
+        """forward's 3 scales, and the cost volume (B,(2r+1)^2,H/8,W/8) when the spec has one (else None): the
+        trainer's auxiliary loss reads its soft-argmax (CostVolume.soft_argmax)."""
+        xin = self.enc1_input(x)
+        cost = self.cost(xin) if self.spec.cost_radius else None
+        x = self._enc1_activations(F.relu(self._enc1(xin)))
         x = F.relu(self.enc2(x))
         if self.spec.trunk_int8_activations:
             x = self._round_per_tensor("enc2", x)
         x = s2 = self._res2(x)
-        x = s3 = self.res3(F.relu(self.enc3(x)))
+        pre3 = self.enc3(x)
+        if cost is not None:
+            pre3 = self.cost.into_encoder(pre3, cost)
+        x = s3 = self.res3(F.relu(pre3))
         x = self.res4(F.relu(self.enc4(x)))
         for block in self.context:
             x = block(x)
         x = self.up3(x)
         if self.spec.decoder_skips:
             x = self.skip3(x, s3)
+        if cost is not None:
+            x = self.cost.into_decoder(x, cost)
         x = self.dres3(x)
         t4 = self.up2(x)
         if self.spec.decoder_skips:
@@ -419,7 +517,7 @@ class EdgeFlowNet(nn.Module):
         t2 = self.up1(t4)
         out2 = _up2(out1) + self._head(self.head2, t2)
         out3 = F.pixel_shuffle(self.head3_up(out2) + self._head(self.head3, t2), 2)
-        return [out1, out2, out3]
+        return [out1, out2, out3], cost
 
     def _head(self, head: nn.Conv2d, t: torch.Tensor) -> torch.Tensor:
         y = head(t)

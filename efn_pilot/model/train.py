@@ -22,7 +22,7 @@ from ..types import ModelError
 from .datasets import DatasetError, read_csv
 from .generator import GeneratorParams
 from .loss import epe, multiscale_loss
-from .network import MAX_FRAME2_SHIFT_PX, EdgeFlowNet, NetworkSpec, count_parameters
+from .network import MAX_COST_RADIUS, MAX_FRAME2_SHIFT_PX, EdgeFlowNet, NetworkSpec, count_parameters
 from .parallax_cache import WIDE_PREFIX, GlobalMotion, build_cache
 from .video_pairs import build_video_cache
 from .stream import GeneratedBatches, Stage
@@ -63,6 +63,9 @@ class TrainConfig:
     decoder_skips: bool = False
     frame2_shifts_px: int = 0
     frame2_lr_scale: float = 30.0
+    cost_radius: int = 0
+    cost_lr_scale: float = 100.0
+    cost_aux_weight: float = 0.1
     parallax_cache: str = "runs/parallax-cache"
     parallax_fraction: float = 0.0
     video_dirs: list[str] = field(default_factory=list)
@@ -150,6 +153,11 @@ class TrainConfig:
         if isinstance(f2, bool) or not isinstance(f2, int) or not 0 <= f2 <= MAX_FRAME2_SHIFT_PX:
             raise ValueError(f"frame2_shifts_px: {f2!r} is not an integer 0-{MAX_FRAME2_SHIFT_PX} px (0 = off)")
         self.frame2_lr_scale = _in_range("frame2_lr_scale", self.frame2_lr_scale, 0.1, 1000.0, "x lr")
+        cr = self.cost_radius
+        if isinstance(cr, bool) or not isinstance(cr, int) or not 0 <= cr <= MAX_COST_RADIUS:
+            raise ValueError(f"cost_radius: {cr!r} is not an integer 0-{MAX_COST_RADIUS} cells at 1/8 (0 = off)")
+        self.cost_lr_scale = _in_range("cost_lr_scale", self.cost_lr_scale, 0.1, 1000.0, "x lr")
+        self.cost_aux_weight = _in_range("cost_aux_weight", self.cost_aux_weight, 0.0, 10.0, "(loss weight)")
         if not isinstance(self.uncertainty_stop_grad, bool):
             raise ValueError(f"uncertainty_stop_grad: {self.uncertainty_stop_grad!r} is not true or false")
         if self.bf16 not in (True, False, "auto"):
@@ -584,7 +592,8 @@ def _progress(step: int, samples: int, total: int, rate: float, parts: dict, tra
     bar = "#" * int(30 * frac) + "-" * (30 - int(30 * frac))
     eta = (total - samples) / max(rate, 1e-6)
     return (f"[{bar}] {samples}/{total} step {step} loss {parts['loss']:.3f} l1 {parts['l1']:.3f} "
-            f"epe {train_epe:.2f} {rate:.1f} samples/s eta {eta / 3600:.1f} h")
+            f"epe {train_epe:.2f}" + (f" cost_aux {parts['cost_aux']:.2f}" if "cost_aux" in parts else "")
+            + f" {rate:.1f} samples/s eta {eta / 3600:.1f} h")
 
 
 def training_stream(cfg: TrainConfig, stages: list, seed: int, start_samples: int) -> GeneratedBatches:
@@ -644,29 +653,54 @@ def learning_rate(cfg: TrainConfig, step: int, samples: int) -> float:
     return warm * (cfg.lr_final + 0.5 * (cfg.lr - cfg.lr_final) * (1.0 + math.cos(math.pi * t)))
 
 
-LATE_LAYERS = ("context.", "skip3.", "skip2.")  # added to trained weights: they train at context_lr_scale
+LATE_LAYERS = ("context.", "skip3.", "skip2.", "cost.inject_")  # added to trained weights: context_lr_scale
 FRAME2_LAYER = "shift2."  # network.Frame2Shifts: added to trained weights, trains at frame2_lr_scale
+COST_FEATURES = ("cost.feat.", "cost.log_temperature")  # network.CostVolume's own stack: trains at cost_lr_scale
 
 
-def param_groups(net: EdgeFlowNet, context_lr_scale: float, frame2_lr_scale: float | None = None) -> list[dict]:
-    """AdamW groups: the context blocks' and decoder skips' weights at context_lr_scale x lr, Frame2Shifts' at
-    frame2_lr_scale x lr (None: context_lr_scale), the rest at lr ("lr_scale" per group).
+def param_groups(net: EdgeFlowNet, context_lr_scale: float, frame2_lr_scale: float | None = None,
+                 cost_lr_scale: float | None = None) -> list[dict]:
+    """AdamW groups: the context blocks', decoder skips' and cost-volume injections' weights at context_lr_scale x
+    lr, Frame2Shifts' at frame2_lr_scale x lr, the cost volume's feature stack at cost_lr_scale x lr (None:
+    context_lr_scale), the rest at lr ("lr_scale" per group). The feature stack trains from scratch, at a from-scratch
+    rate (1e-3 at lr 1e-5 and 100x).
 
     Why: they join trained weights late in training (lr 1e-5): Adam moves a weight by ~lr per step, so a layer
     starting from its identity init would need ~10^4 steps to move its weights by 0.1 at the trunk's rate.
     The groups number the parameters in registration order (rest, late layers, Frame2Shifts last), so a checkpoint
     saved with fewer groups numbers the same tensors alike (carry_optimizer_state relies on it)."""
     named = list(net.named_parameters())
-    rest = [p for n, p in named if not n.startswith((*LATE_LAYERS, FRAME2_LAYER))]
+    rest = [p for n, p in named if not n.startswith((*LATE_LAYERS, FRAME2_LAYER, *COST_FEATURES))]
     ctx = [p for n, p in named if n.startswith(LATE_LAYERS)]
     frame2 = [p for n, p in named if n.startswith(FRAME2_LAYER)]
+    cost = [p for n, p in named if n.startswith(COST_FEATURES)]
     groups = [{"params": rest, "lr_scale": 1.0}]
     if ctx:
         groups.append({"params": ctx, "lr_scale": float(context_lr_scale)})
     if frame2:
         scale = context_lr_scale if frame2_lr_scale is None else frame2_lr_scale
         groups.append({"params": frame2, "lr_scale": float(scale)})
+    if cost:
+        scale = context_lr_scale if cost_lr_scale is None else cost_lr_scale
+        groups.append({"params": cost, "lr_scale": float(scale)})
     return groups
+
+
+def cost_aux_loss(net: EdgeFlowNet, cost: torch.Tensor, gt: torch.Tensor, valid: torch.Tensor | None) -> torch.Tensor:
+    """L1 (px, per component) between the cost volume's soft-argmax and the ground truth averaged over its 8x8
+    cells, each component clamped to the volume's reach (+-8 r px); cells with any invalid pixel are left out.
+
+    Why: the volume joins the trunk through zero-initialised 1x1 convs, so at first no gradient reaches its feature
+    stack at all; this term trains the features to match from the first step (its gradient reaches nothing else)."""
+    from .network import COST_STRIDE_PX
+    flow = net.cost.soft_argmax(cost)
+    reach = float(COST_STRIDE_PX * net.spec.cost_radius)
+    g = F.avg_pool2d(gt.float(), COST_STRIDE_PX).clamp(-reach, reach)
+    err = (flow - g).abs()
+    if valid is None:
+        return err.mean()
+    m = (F.avg_pool2d(valid.float(), COST_STRIDE_PX) > 0.999).float()
+    return (err * m).sum() / (2 * m.sum()).clamp_min(1.0)
 
 
 def optimizer_order(net: EdgeFlowNet) -> list[str]:
@@ -711,9 +745,10 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
                                   trunk_int8_activations=cfg.trunk_int8_activations,
                                   context_dilations=tuple(cfg.context_dilations),
                                   decoder_skips=cfg.decoder_skips,
-                                  frame2_shifts_px=cfg.frame2_shifts_px)).to(device)
+                                  frame2_shifts_px=cfg.frame2_shifts_px,
+                                  cost_radius=cfg.cost_radius)).to(device)
     net = net.to(memory_format=torch.channels_last)  # 1.45x faster bf16 training on AMX CPUs (measured)
-    groups = param_groups(net, cfg.context_lr_scale, cfg.frame2_lr_scale)
+    groups = param_groups(net, cfg.context_lr_scale, cfg.frame2_lr_scale, cfg.cost_lr_scale)
     opt = torch.optim.AdamW(groups, lr=cfg.lr, weight_decay=cfg.weight_decay)
     step = samples = 0
     local, shipped = run / "ckpt.pt", Path(cfg.shipped_checkpoint)
@@ -777,9 +812,13 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
         for g in opt.param_groups:
             g["lr"] = lr * g.get("lr_scale", 1.0)
         with torch.autocast(device_type=device, dtype=torch.bfloat16, enabled=use_bf16):
-            outs = net(x)
+            outs, cost = net.forward_with_cost(x)
         loss, parts = multiscale_loss(outs, gt, valid, label_clip_px=cfg.label_clip_px,
                                       uncertainty_stop_grad=cfg.uncertainty_stop_grad)
+        if cost is not None and cfg.cost_aux_weight > 0:
+            aux = cost_aux_loss(net, cost, gt, valid)
+            loss = loss + cfg.cost_aux_weight * aux
+            parts["cost_aux"] = float(aux.detach())
         opt.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(net.parameters(), cfg.grad_clip)
