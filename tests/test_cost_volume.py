@@ -132,15 +132,17 @@ def test_the_aux_loss_is_small_where_the_features_match_a_whole_frame_shift() ->
         assert float(cost_aux_loss(net, cost, right, None)) < float(cost_aux_loss(net, cost, -right, None))
 
 
-def test_the_feature_stack_trains_in_its_own_group_and_the_injections_with_the_late_layers() -> None:
+def test_the_whole_volume_trains_in_its_own_group_at_its_own_rate() -> None:
     net = EdgeFlowNet(SPEC)
     groups = param_groups(net, 30.0, 100.0, 50.0)
     assert [g["lr_scale"] for g in groups] == [1.0, 30.0, 50.0]
     names = {id(p): n for n, p in net.named_parameters()}
-    assert {names[id(p)] for p in groups[2]["params"]} == {
-        n for n in names.values() if n.startswith(("cost.feat.", "cost.log_temperature"))}
-    assert {"cost.inject_enc.weight", "cost.inject_dec.bias"} <= {names[id(p)] for p in groups[1]["params"]}
+    mine = {names[id(p)] for p in groups[2]["params"]}
+    assert mine == {n for n in names.values() if n.startswith("cost.")}
+    assert {"cost.feat.0.weight", "cost.inject_enc.weight", "cost.inject_dec.bias", "cost.log_temperature"} <= mine
+    assert not any(names[id(p)].startswith("cost.") for g in groups[:2] for p in g["params"])
     assert sum(len(g["params"]) for g in groups) == len(names)
+    assert [g["lr_scale"] for g in param_groups(net, 30.0)] == [1.0, 30.0, 30.0]  # default: the late layers' rate
 
 
 def test_the_spec_survives_a_checkpoint_round_trip_and_the_exporters_refuse_it(tmp_path: Path) -> None:
@@ -167,3 +169,59 @@ def test_bad_cost_rates_and_weights_name_the_key(key: str, value: float) -> None
 def test_a_spec_with_an_out_of_range_radius_is_refused() -> None:
     with pytest.raises(ValueError, match=r"cost_radius 7: must be 0-6 cells"):
         NetworkSpec(cost_radius=7)
+
+
+def test_a_resume_across_a_regrouping_carries_each_state_to_its_own_parameter(tmp_path: Path) -> None:
+    """A checkpoint records its optimiser's parameter names; a resume under another grouping rule (here the
+    injections moved from the late layers' group to the volume's) gives every tensor its own moments back."""
+    from efn_pilot.model import train as train_mod
+
+    net = _trained_like(SPEC).train()
+    old_rule = (("context.", "skip3.", "skip2.", "cost.inject_"), ("cost.feat.", "cost.log_temperature"))
+    named = list(net.named_parameters())
+    rest = [p for n, p in named if not n.startswith(old_rule[0] + old_rule[1])]
+    groups = [{"params": rest}, {"params": [p for n, p in named if n.startswith(old_rule[0])]},
+              {"params": [p for n, p in named if n.startswith(old_rule[1])]}]
+    opt = torch.optim.AdamW(groups, lr=1e-4)
+    for seed in (7, 8):
+        outs, cost = net.forward_with_cost(_frames(seed))
+        (outs[-1].abs().mean() + cost_aux_loss(net, cost, torch.zeros(2, 2, 64, 96), None)).backward()
+        opt.step()
+        opt.zero_grad()
+    save_checkpoint(tmp_path / "ckpt.pt", net, opt, 2, 4)
+    blob = torch.load(tmp_path / "ckpt.pt", weights_only=False)
+    rest_names = [n for n, _ in named if not n.startswith(old_rule[0] + old_rule[1])]
+    assert blob["optimizer_names"][:len(rest)] == rest_names
+
+    fresh = EdgeFlowNet(SPEC)
+    fresh.load_state_dict(net.state_dict())
+    new_opt = torch.optim.AdamW(param_groups(fresh, 30.0, 100.0, 100.0), lr=1e-4)
+    kept = train_mod.carry_optimizer_state(new_opt, blob["optimizer"], blob["spec"], fresh, blob["optimizer_names"])
+    assert kept == len(opt.state)
+    mine = dict(fresh.named_parameters())
+    theirs = dict(net.named_parameters())
+    for name in ("cost.feat.0.weight", "cost.inject_enc.weight", "cost.log_temperature", "enc1.weight"):
+        assert torch.equal(new_opt.state[mine[name]]["exp_avg"], opt.state[theirs[name]]["exp_avg"])
+    new_opt.step()  # the moments fit their tensors: Adam runs
+
+
+def test_without_recorded_names_a_state_of_another_shape_is_left_out() -> None:
+    """An old checkpoint (no names) saved under another grouping: the numbering rebuilt with today's rule points
+    some states at tensors of other shapes; those start fresh instead of crashing Adam."""
+    from efn_pilot.model import train as train_mod
+
+    net = _trained_like(SPEC).train()
+    named = list(net.named_parameters())
+    reordered = [p for n, p in named if not n.startswith("cost.")] + [p for n, p in reversed(named)
+                                                                      if n.startswith("cost.")]
+    opt = torch.optim.AdamW([{"params": reordered}], lr=1e-4)
+    outs, cost = net.forward_with_cost(_frames(9))
+    (outs[-1].abs().mean() + cost_aux_loss(net, cost, torch.zeros(2, 2, 64, 96), None)).backward()
+    opt.step()
+    new_opt = torch.optim.AdamW(param_groups(net, 30.0, 100.0, 100.0), lr=1e-4)
+    kept = train_mod.carry_optimizer_state(new_opt, opt.state_dict(), {**vars(net.spec)}, net)
+    assert 0 < kept < len(opt.state)
+    for p in net.parameters():
+        st = new_opt.state.get(p)
+        assert st is None or st["exp_avg"].shape == p.shape
+    new_opt.step()

@@ -472,6 +472,8 @@ def save_checkpoint(path: Path, net: EdgeFlowNet, opt: torch.optim.Optimizer | N
             "spec": asdict(net.spec)}  # every NetworkSpec field: load_network rebuilds the same net
     if opt is not None and not half:
         blob["optimizer"] = opt.state_dict()
+        by_id = {id(p): n for n, p in net.named_parameters()}  # the state's numbering, by name (carry_optimizer_state)
+        blob["optimizer_names"] = [by_id.get(id(p), "") for g in opt.param_groups for p in g["params"]]
     if ema is not None:
         blob["ema"] = ema.state_dict()
     blob.update(extra or {})
@@ -653,17 +655,18 @@ def learning_rate(cfg: TrainConfig, step: int, samples: int) -> float:
     return warm * (cfg.lr_final + 0.5 * (cfg.lr - cfg.lr_final) * (1.0 + math.cos(math.pi * t)))
 
 
-LATE_LAYERS = ("context.", "skip3.", "skip2.", "cost.inject_")  # added to trained weights: context_lr_scale
+LATE_LAYERS = ("context.", "skip3.", "skip2.")  # added to trained weights: they train at context_lr_scale
 FRAME2_LAYER = "shift2."  # network.Frame2Shifts: added to trained weights, trains at frame2_lr_scale
-COST_FEATURES = ("cost.feat.", "cost.log_temperature")  # network.CostVolume's own stack: trains at cost_lr_scale
+COST_FEATURES = ("cost.",)  # network.CostVolume (feature stack, injections, temperature): trains at cost_lr_scale
 
 
 def param_groups(net: EdgeFlowNet, context_lr_scale: float, frame2_lr_scale: float | None = None,
                  cost_lr_scale: float | None = None) -> list[dict]:
-    """AdamW groups: the context blocks', decoder skips' and cost-volume injections' weights at context_lr_scale x
-    lr, Frame2Shifts' at frame2_lr_scale x lr, the cost volume's feature stack at cost_lr_scale x lr (None:
-    context_lr_scale), the rest at lr ("lr_scale" per group). The feature stack trains from scratch, at a from-scratch
-    rate (1e-3 at lr 1e-5 and 100x).
+    """AdamW groups: the context blocks' and decoder skips' weights at context_lr_scale x lr, Frame2Shifts' at
+    frame2_lr_scale x lr, the cost volume's (its feature stack, injections and temperature) at cost_lr_scale x lr
+    (None: context_lr_scale), the rest at lr ("lr_scale" per group). The feature stack trains from scratch, at a
+    from-scratch rate (1e-3 at lr 1e-5 and 100x); its injections went with it from step 503000 of the session-46
+    branch, where at the late layers' 30x their norm grew ~0.2 per 1000 steps (results/train/cost-volume.md).
 
     Why: they join trained weights late in training (lr 1e-5): Adam moves a weight by ~lr per step, so a layer
     starting from its identity init would need ~10^4 steps to move its weights by 0.1 at the trunk's rate.
@@ -709,24 +712,39 @@ def optimizer_order(net: EdgeFlowNet) -> list[str]:
     return [by_id[id(p)] for g in param_groups(net, 1.0) for p in g["params"]]
 
 
-def carry_optimizer_state(opt: torch.optim.Optimizer, saved: dict, saved_spec: dict, net: EdgeFlowNet) -> int:
+def carry_optimizer_state(opt: torch.optim.Optimizer, saved: dict, saved_spec: dict, net: EdgeFlowNet,
+                          saved_names: list[str] | None = None) -> int:
     """Load a saved optimiser state into opt for every parameter that kept its name and shape after a layout change
     (a layer added to trained weights, or its own lr group); new parameters start with fresh moments. Returns how
     many were kept.
 
+    saved_names: the parameter name of each index of the saved state (checkpoints record them as
+    "optimizer_names"); without them the numbering is rebuilt from saved_spec with today's grouping rule, which is
+    right only if the rule has not changed since the save. A state whose moments do not have the parameter's shape
+    is never loaded (fresh moments instead).
+
     Why: without it a grown network restarts Adam for every weight, and a fresh Adam moves each weight by about lr
     per step for its first hundreds of steps (against a fraction of that once its moments are built up): a jolt to
-    the trained weights that has nothing to do with the new layer."""
-    old_net = EdgeFlowNet(NetworkSpec(**saved_spec))
-    old_names = optimizer_order(old_net)
-    if len(old_names) != sum(len(g["params"]) for g in saved["param_groups"]):
-        return 0  # not the network it was saved with: keep the fresh state
-    old_shapes = {n: p.shape for n, p in old_net.named_parameters()}
+    the trained weights that has nothing to do with the new layer. Why the names: the session-46 branch moved the
+    cost volume's injections to another group, which renumbered the saved state, and a resume crashed in Adam on a
+    state of another tensor's shape."""
+    n_saved = sum(len(g["params"]) for g in saved["param_groups"])
+    if saved_names is not None and len(saved_names) == n_saved:
+        old_names = list(saved_names)
+    else:
+        old_names = optimizer_order(EdgeFlowNet(NetworkSpec(**saved_spec)))
+        if len(old_names) != n_saved:
+            return 0  # not the network it was saved with: keep the fresh state
     old_state = {old_names[int(i)]: st for i, st in saved["state"].items()}
-    shapes = {n: p.shape for n, p in net.named_parameters()}
+    params = dict(net.named_parameters())
+
+    def fits(name: str) -> bool:
+        st = old_state.get(name)
+        return st is not None and all(v.shape == params[name].shape for k, v in st.items()
+                                      if k in ("exp_avg", "exp_avg_sq") and torch.is_tensor(v))
+
     sd = opt.state_dict()
-    sd["state"] = {i: old_state[n] for i, n in enumerate(optimizer_order(net))
-                   if n in old_state and old_shapes[n] == shapes[n]}
+    sd["state"] = {i: old_state[n] for i, n in enumerate(optimizer_order(net)) if fits(n)}
     opt.load_state_dict(sd)
     return len(sd["state"])
 
@@ -765,7 +783,7 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
             for group, fresh in zip(opt.param_groups, groups):
                 group["lr_scale"] = fresh["lr_scale"]  # the saved groups' scale would override the config's
         elif "optimizer" in blob:
-            kept = carry_optimizer_state(opt, blob["optimizer"], blob.get("spec", {}), net)
+            kept = carry_optimizer_state(opt, blob["optimizer"], blob.get("spec", {}), net, blob.get("optimizer_names"))
             print(f"optimiser state kept for {kept} of {len(params)} parameter tensors (the new ones start fresh)",
                   flush=True)
         step, samples = int(blob["step"]), int(blob["samples"])
