@@ -69,6 +69,8 @@ Deviations from the released TensorFlow layout (all recorded in models/edgeflown
   weights still found no far matches in 4500 steps; a cost volume is the explicit matching that PWC-Net and RAFT
   are built on, and with an auxiliary loss on its soft-argmax (train.yaml cost_aux_weight; CostVolume.soft_argmax)
   its features learn to match from the first step instead of waiting for the zero-initialised path to open.
+  Tried for 9400 steps and dropped: the 25 px translation probe moved 1.34 -> 1.14 px median, not the 0.7 the
+  branch needed; the error is in the 1/4 head's precision, not a coarse match (results/train/cost-volume.md).
 """
 from __future__ import annotations
 
