@@ -22,7 +22,8 @@ from ..types import ModelError
 from .datasets import DatasetError, read_csv
 from .generator import GeneratorParams
 from .loss import epe, multiscale_loss
-from .network import MAX_COST_RADIUS, MAX_FRAME2_SHIFT_PX, EdgeFlowNet, NetworkSpec, count_parameters
+from .network import (COST_STRIDE_PX, MAX_COST_RADIUS, MAX_FRAME2_SHIFT_PX, EdgeFlowNet, NetworkSpec,
+                      count_parameters)
 from .parallax_cache import WIDE_PREFIX, GlobalMotion, build_cache
 from .video_pairs import build_video_cache
 from .stream import GeneratedBatches, Stage
@@ -657,7 +658,7 @@ def learning_rate(cfg: TrainConfig, step: int, samples: int) -> float:
 
 LATE_LAYERS = ("context.", "skip3.", "skip2.")  # added to trained weights: they train at context_lr_scale
 FRAME2_LAYER = "shift2."  # network.Frame2Shifts: added to trained weights, trains at frame2_lr_scale
-COST_FEATURES = ("cost.",)  # network.CostVolume (feature stack, injections, temperature): trains at cost_lr_scale
+COST_LAYER = "cost."  # network.CostVolume (feature stack, injections, temperature): trains at cost_lr_scale
 
 
 def param_groups(net: EdgeFlowNet, context_lr_scale: float, frame2_lr_scale: float | None = None,
@@ -670,13 +671,14 @@ def param_groups(net: EdgeFlowNet, context_lr_scale: float, frame2_lr_scale: flo
 
     Why: they join trained weights late in training (lr 1e-5): Adam moves a weight by ~lr per step, so a layer
     starting from its identity init would need ~10^4 steps to move its weights by 0.1 at the trunk's rate.
-    The groups number the parameters in registration order (rest, late layers, Frame2Shifts last), so a checkpoint
-    saved with fewer groups numbers the same tensors alike (carry_optimizer_state relies on it)."""
+    The groups number the parameters in registration order (rest, late layers, Frame2Shifts, the cost volume
+    last), so a checkpoint saved with fewer groups numbers the same tensors alike (carry_optimizer_state relies on
+    it when a checkpoint has no recorded optimizer_names)."""
     named = list(net.named_parameters())
-    rest = [p for n, p in named if not n.startswith((*LATE_LAYERS, FRAME2_LAYER, *COST_FEATURES))]
+    rest = [p for n, p in named if not n.startswith((*LATE_LAYERS, FRAME2_LAYER, COST_LAYER))]
     ctx = [p for n, p in named if n.startswith(LATE_LAYERS)]
     frame2 = [p for n, p in named if n.startswith(FRAME2_LAYER)]
-    cost = [p for n, p in named if n.startswith(COST_FEATURES)]
+    cost = [p for n, p in named if n.startswith(COST_LAYER)]
     groups = [{"params": rest, "lr_scale": 1.0}]
     if ctx:
         groups.append({"params": ctx, "lr_scale": float(context_lr_scale)})
@@ -695,7 +697,6 @@ def cost_aux_loss(net: EdgeFlowNet, cost: torch.Tensor, gt: torch.Tensor, valid:
 
     Why: the volume joins the trunk through zero-initialised 1x1 convs, so at first no gradient reaches its feature
     stack at all; this term trains the features to match from the first step (its gradient reaches nothing else)."""
-    from .network import COST_STRIDE_PX
     flow = net.cost.soft_argmax(cost)
     reach = float(COST_STRIDE_PX * net.spec.cost_radius)
     g = F.avg_pool2d(gt.float(), COST_STRIDE_PX).clamp(-reach, reach)
