@@ -85,6 +85,8 @@ from torch import nn
 MAX_FRAME2_SHIFT_PX = 64  # NetworkSpec.frame2_shifts_px, px: well inside the smallest chunk side in use (176 px)
 MAX_COST_RADIUS = 6  # NetworkSpec.cost_radius, cells at 1/8: +-48 px, (2*6+1)^2 = 169 correlation channels
 COST_STRIDE_PX = 8  # CostVolume's grid: one cell is 8 px of the input
+MAX_COST_FINE_RADIUS = 8  # NetworkSpec.cost_fine_radius, cells at 1/4: +-32 px, (2*8+1)^2 = 289 correlation channels
+COST_FINE_STRIDE_PX = 4  # the fine volume's grid: one cell is 4 px of the input
 
 
 @dataclass(frozen=True)
@@ -102,6 +104,7 @@ class NetworkSpec:
     decoder_skips: bool = False  # res3 -> before dres3 and res2 -> T4 through zero-initialised 1x1 convs
     frame2_shifts_px: int = 0  # > 0: 8 copies of frame 2 displaced by this many px join enc1 (Frame2Shifts); 0 = off
     cost_radius: int = 0  # > 0: a 1/8-resolution cost volume of +-this many cells joins the trunk (CostVolume); 0 = off
+    cost_fine_radius: int = 0  # > 0 (needs cost_radius): a 1/4 volume of +-this many 4 px cells feeds T4; 0 = off
 
     def __post_init__(self) -> None:
         # a checkpoint's spec comes back from torch.save as a list; frozen dataclass: set through object
@@ -114,6 +117,12 @@ class NetworkSpec:
         object.__setattr__(self, "cost_radius", int(self.cost_radius))
         if not 0 <= self.cost_radius <= MAX_COST_RADIUS:
             raise ValueError(f"cost_radius {self.cost_radius}: must be 0-{MAX_COST_RADIUS} cells at 1/8")
+        object.__setattr__(self, "cost_fine_radius", int(self.cost_fine_radius))
+        if not 0 <= self.cost_fine_radius <= MAX_COST_FINE_RADIUS:
+            raise ValueError(f"cost_fine_radius {self.cost_fine_radius}: must be 0-{MAX_COST_FINE_RADIUS} cells at 1/4")
+        if self.cost_fine_radius and not self.cost_radius:
+            raise ValueError(f"cost_fine_radius {self.cost_fine_radius}: needs cost_radius > 0 (it reads the 1/8 "
+                             "volume's feature stack at 1/4)")
 
 
 def _conv(cin: int, cout: int, k: int, stride: int = 1) -> nn.Conv2d:
@@ -207,18 +216,25 @@ def correlate(f1: torch.Tensor, f2: torch.Tensor, radius: int) -> torch.Tensor:
     """(B,C,h,w) features of frame 1 and frame 2 -> (B,(2r+1)^2,h,w): channel k = (dy + r) * (2r+1) + (dx + r) holds
     sum_c f1[c, y, x] * f2[c, y + dy, x + dx], zero where (x + dx, y + dy) falls outside frame 2 (zero padding).
 
-    Written as padding, slices, products and channel sums (plain graph ops; no custom correlation kernel)."""
+    Computed as one batched matrix product per output row against the 2r+1 padded rows of frame 2 it can reach,
+    from which the band |x' - x| <= r is read out: 10x faster in training than one product and channel sum per
+    displacement (17x17 at 48x64 cells: 0.29 against 3.2 s forward + backward, bf16, 2 threads), with the same
+    values. The graph builders would write it as slices, products and channel sums (the exporters refuse the
+    volume for now)."""
     r = int(radius)
-    h, w = f1.shape[-2:]
+    b, c, h, w = f1.shape
+    n, wp = 2 * r + 1, w + 2 * r
     f2p = F.pad(f2, (r, r, r, r))
-    return torch.stack([(f1 * f2p[:, :, dy:dy + h, dx:dx + w]).sum(dim=1)
-                        for dy in range(2 * r + 1) for dx in range(2 * r + 1)], dim=1)
+    rows = f2p.unfold(2, h, 1).permute(0, 4, 1, 2, 3).reshape(b * h, c, n * wp)  # [y][c, dy * wp + x']
+    full = torch.bmm(f1.permute(0, 2, 3, 1).reshape(b * h, w, c), rows)  # [y][x, dy * wp + x']
+    band = full.as_strided((b * h, w, n, n), (w * n * wp, n * wp + 1, wp, 1))  # [y][x, dy, dx] at x' = x + dx
+    return band.reshape(b, h, w, n * n).permute(0, 3, 1, 2)
 
 
-def cost_displacements_px(radius: int) -> torch.Tensor:
-    """((2r+1)^2, 2) [dx, dy] px of correlate's channels, in its channel order (one cell = COST_STRIDE_PX)."""
+def cost_displacements_px(radius: int, cell_px: int = COST_STRIDE_PX) -> torch.Tensor:
+    """((2r+1)^2, 2) [dx, dy] px of correlate's channels, in its channel order (one cell = cell_px)."""
     r = int(radius)
-    d = torch.arange(-r, r + 1, dtype=torch.float32) * COST_STRIDE_PX
+    d = torch.arange(-r, r + 1, dtype=torch.float32) * cell_px
     dy, dx = torch.meshgrid(d, d, indexing="ij")
     return torch.stack([dx.reshape(-1), dy.reshape(-1)], dim=1)
 
@@ -230,35 +246,65 @@ class CostVolume(nn.Module):
     for stay as they are. The injections start at zero (identity when added to trained weights); the features
     train from scratch, pulled by the auxiliary soft-argmax loss (train.cost_aux_loss) before the injections open."""
 
-    def __init__(self, trunk_ch: int, radius: int) -> None:
+    def __init__(self, trunk_ch: int, radius: int, fine_radius: int = 0) -> None:
         super().__init__()
         self.radius = int(radius)
+        self.fine_radius = int(fine_radius)
         self.feat = nn.ModuleList([_conv(3, 32, 3, 2), _conv(32, 48, 3, 2), _conv(48, 64, 3, 2), _conv(64, 64, 3)])
         n = (2 * self.radius + 1) ** 2
         self.inject_enc = nn.Conv2d(n, trunk_ch, 1)  # into enc3's pre-activation (1/8)
         self.inject_dec = nn.Conv2d(n, trunk_ch, 1)  # into the decoder at 1/8, before dres3
         self.log_temperature = nn.Parameter(torch.tensor(float(np.log(10.0))))  # soft-argmax sharpness
+        if self.fine_radius:  # the 1/4 volume (session 47, results/train/cost-fine.md)
+            self.fine_feat = _conv(48, 32, 3)  # on the stack's 1/4 features (after feat[1])
+            nf = (2 * self.fine_radius + 1) ** 2
+            self.inject_fine = nn.Conv2d(nf + 2, trunk_ch // 2, 1)  # volume + its soft-argmax -> T4 (1/4)
+            self.log_temperature_fine = nn.Parameter(torch.tensor(float(np.log(10.0))))
 
-    def features(self, frames: torch.Tensor) -> torch.Tensor:
-        """(N,3,H,W) prefiltered 0-1 frames -> (N,64,H/8,W/8) unit-length features (cosine correlation)."""
+    def features(self, frames: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor | None]:
+        """(N,3,H,W) prefiltered 0-1 frames -> (N,64,H/8,W/8) unit-length features (cosine correlation), and with a
+        fine volume (N,32,H/4,W/4) unit-length features at 1/4 (else None)."""
         y = frames
+        fine = None
         for i, conv in enumerate(self.feat):
             y = conv(y)
             if i < len(self.feat) - 1:
                 y = F.relu(y)
-        return F.normalize(y.float(), dim=1, eps=1e-6).to(y.dtype)
+            if i == 1 and self.fine_radius:
+                fine = self.fine_feat(y)
+                fine = F.normalize(fine.float(), dim=1, eps=1e-6).to(fine.dtype)
+        return F.normalize(y.float(), dim=1, eps=1e-6).to(y.dtype), fine
+
+    def volumes(self, enc1_input: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor | None]:
+        """(B,6,H,W) enc1 input (both frames, prefiltered) -> (B,(2r+1)^2,H/8,W/8) correlation in [-1, 1], and with
+        a fine volume (B,(2R+1)^2,H/4,W/4) over +-R cells of COST_FINE_STRIDE_PX (else None)."""
+        b = enc1_input.shape[0]
+        f, fine = self.features(torch.cat([enc1_input[:, :3], enc1_input[:, 3:6]], dim=0))
+        cost_fine = correlate(fine[:b], fine[b:], self.fine_radius) if fine is not None else None
+        return correlate(f[:b], f[b:], self.radius), cost_fine
 
     def forward(self, enc1_input: torch.Tensor) -> torch.Tensor:
-        """(B,6,H,W) enc1 input (both frames, prefiltered) -> (B,(2r+1)^2,H/8,W/8) correlation in [-1, 1]."""
-        b = enc1_input.shape[0]
-        f = self.features(torch.cat([enc1_input[:, :3], enc1_input[:, 3:6]], dim=0))
-        return correlate(f[:b], f[b:], self.radius)
+        """(B,6,H,W) enc1 input -> the 1/8 volume (B,(2r+1)^2,H/8,W/8) (volumes() has both)."""
+        return self.volumes(enc1_input)[0]
 
     def soft_argmax(self, cost: torch.Tensor) -> torch.Tensor:
         """(B,(2r+1)^2,h,w) correlation -> (B,2,h,w) flow px: the displacements weighted by softmax(cost * t)."""
         p = torch.softmax(cost.float() * self.log_temperature.exp(), dim=1)
         d = cost_displacements_px(self.radius).to(p.device)
         return torch.einsum("bkhw,kc->bchw", p, d)
+
+    def soft_argmax_fine(self, cost_fine: torch.Tensor) -> torch.Tensor:
+        """The fine volume's soft-argmax, (B,2,H/4,W/4) flow px (its own temperature and 4 px cells)."""
+        p = torch.softmax(cost_fine.float() * self.log_temperature_fine.exp(), dim=1)
+        d = cost_displacements_px(self.fine_radius, COST_FINE_STRIDE_PX).to(p.device)
+        return torch.einsum("bkhw,kc->bchw", p, d)
+
+    def into_t4(self, t4: torch.Tensor, cost_fine: torch.Tensor) -> torch.Tensor:
+        """T4 (the decoder at 1/4, which all three heads read) plus the fine volume and its soft-argmax (in units
+        of its reach, so both inputs are O(1)) through a zero-initialised 1x1 conv."""
+        reach = float(COST_FINE_STRIDE_PX * self.fine_radius)
+        x = torch.cat([cost_fine, self.soft_argmax_fine(cost_fine) / reach], dim=1).to(t4.dtype)
+        return F.relu(t4 + self.inject_fine(x))
 
     def into_encoder(self, pre: torch.Tensor, cost: torch.Tensor) -> torch.Tensor:
         return pre + self.inject_enc(cost.to(pre.dtype))
@@ -395,7 +441,7 @@ class EdgeFlowNet(nn.Module):
         if spec.frame2_shifts_px:  # zero-initialised in _init_weights
             self.shift2 = Frame2Shifts(c, spec.frame2_shifts_px)
         if spec.cost_radius:  # injections zero-initialised in _init_weights
-            self.cost = CostVolume(4 * c, spec.cost_radius)
+            self.cost = CostVolume(4 * c, spec.cost_radius, spec.cost_fine_radius)
         if spec.enc1_int8_activations:  # saved with the weights: evaluation and resumes use the trained range
             self.register_buffer("enc1_act_range", torch.zeros(c))
         if spec.trunk_int8_activations:
@@ -428,7 +474,10 @@ class EdgeFlowNet(nn.Module):
             nn.init.zeros_(self.shift2.conv.weight)  # no contribution at start: trained weights keep their function
             nn.init.zeros_(self.shift2.conv.bias)
         if self.spec.cost_radius:
-            for inj in (self.cost.inject_enc, self.cost.inject_dec):
+            injections = [self.cost.inject_enc, self.cost.inject_dec]
+            if self.spec.cost_fine_radius:
+                injections.append(self.cost.inject_fine)
+            for inj in injections:
                 nn.init.zeros_(inj.weight)  # no contribution at start: trained weights keep their function
                 nn.init.zeros_(inj.bias)
 
@@ -492,8 +541,14 @@ class EdgeFlowNet(nn.Module):
     def forward_with_cost(self, x: torch.Tensor) -> tuple[list[torch.Tensor], torch.Tensor | None]:
         """forward's 3 scales, and the cost volume (B,(2r+1)^2,H/8,W/8) when the spec has one (else None): the
         trainer's auxiliary loss reads its soft-argmax (CostVolume.soft_argmax)."""
+        outs, cost, _ = self.forward_with_costs(x)
+        return outs, cost
+
+    def forward_with_costs(self, x: torch.Tensor) -> tuple[list[torch.Tensor], torch.Tensor | None,
+                                                            torch.Tensor | None]:
+        """forward_with_cost's, and the fine volume (B,(2R+1)^2,H/4,W/4) when the spec has one (else None)."""
         xin = self.enc1_input(x)
-        cost = self.cost(xin) if self.spec.cost_radius else None
+        cost, cost_fine = self.cost.volumes(xin) if self.spec.cost_radius else (None, None)
         x = self._enc1_activations(F.relu(self._enc1(xin)))
         x = F.relu(self.enc2(x))
         if self.spec.trunk_int8_activations:
@@ -515,11 +570,13 @@ class EdgeFlowNet(nn.Module):
         t4 = self.up2(x)
         if self.spec.decoder_skips:
             t4 = self.skip2(t4, s2)
+        if cost_fine is not None:
+            t4 = self.cost.into_t4(t4, cost_fine)
         out1 = self._head(self.head1, t4)
         t2 = self.up1(t4)
         out2 = _up2(out1) + self._head(self.head2, t2)
         out3 = F.pixel_shuffle(self.head3_up(out2) + self._head(self.head3, t2), 2)
-        return [out1, out2, out3], cost
+        return [out1, out2, out3], cost, cost_fine
 
     def _head(self, head: nn.Conv2d, t: torch.Tensor) -> torch.Tensor:
         y = head(t)

@@ -22,7 +22,7 @@ from ..types import ModelError
 from .datasets import DatasetError, read_csv
 from .generator import GeneratorParams
 from .loss import epe, multiscale_loss
-from .network import (COST_STRIDE_PX, MAX_COST_RADIUS, MAX_FRAME2_SHIFT_PX, EdgeFlowNet, NetworkSpec,
+from .network import (COST_FINE_STRIDE_PX, COST_STRIDE_PX, MAX_COST_FINE_RADIUS, MAX_COST_RADIUS, MAX_FRAME2_SHIFT_PX, EdgeFlowNet, NetworkSpec,
                       count_parameters)
 from .parallax_cache import WIDE_PREFIX, GlobalMotion, build_cache
 from .video_pairs import build_video_cache
@@ -65,6 +65,7 @@ class TrainConfig:
     frame2_shifts_px: int = 0
     frame2_lr_scale: float = 30.0
     cost_radius: int = 0
+    cost_fine_radius: int = 0
     cost_lr_scale: float = 100.0
     cost_aux_weight: float = 0.1
     parallax_cache: str = "runs/parallax-cache"
@@ -157,6 +158,11 @@ class TrainConfig:
         cr = self.cost_radius
         if isinstance(cr, bool) or not isinstance(cr, int) or not 0 <= cr <= MAX_COST_RADIUS:
             raise ValueError(f"cost_radius: {cr!r} is not an integer 0-{MAX_COST_RADIUS} cells at 1/8 (0 = off)")
+        cf = self.cost_fine_radius
+        if isinstance(cf, bool) or not isinstance(cf, int) or not 0 <= cf <= MAX_COST_FINE_RADIUS:
+            raise ValueError(f"cost_fine_radius: {cf!r} is not an integer 0-{MAX_COST_FINE_RADIUS} cells at 1/4 (0 = off)")
+        if cf and not cr:
+            raise ValueError(f"cost_fine_radius: {cf} needs cost_radius > 0 (the fine volume reads its feature stack)")
         self.cost_lr_scale = _in_range("cost_lr_scale", self.cost_lr_scale, 0.1, 1000.0, "x lr")
         self.cost_aux_weight = _in_range("cost_aux_weight", self.cost_aux_weight, 0.0, 10.0, "(loss weight)")
         if not isinstance(self.uncertainty_stop_grad, bool):
@@ -707,6 +713,20 @@ def cost_aux_loss(net: EdgeFlowNet, cost: torch.Tensor, gt: torch.Tensor, valid:
     return (err * m).sum() / (2 * m.sum()).clamp_min(1.0)
 
 
+def cost_fine_aux_loss(net: EdgeFlowNet, cost_fine: torch.Tensor, gt: torch.Tensor,
+                       valid: torch.Tensor | None) -> torch.Tensor:
+    """cost_aux_loss for the fine volume: its soft-argmax against the ground truth averaged over 4x4 cells, each
+    component clamped to its reach (+-4 R px). Why: as for the 1/8 volume, its injection starts at zero."""
+    flow = net.cost.soft_argmax_fine(cost_fine)
+    reach = float(COST_FINE_STRIDE_PX * net.spec.cost_fine_radius)
+    g = F.avg_pool2d(gt.float(), COST_FINE_STRIDE_PX).clamp(-reach, reach)
+    err = (flow - g).abs()
+    if valid is None:
+        return err.mean()
+    m = (F.avg_pool2d(valid.float(), COST_FINE_STRIDE_PX) > 0.999).float()
+    return (err * m).sum() / (2 * m.sum()).clamp_min(1.0)
+
+
 def optimizer_order(net: EdgeFlowNet) -> list[str]:
     """Parameter names in the order an optimiser built from param_groups(net) numbers them in its state_dict."""
     by_id = {id(p): n for n, p in net.named_parameters()}
@@ -765,7 +785,8 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
                                   context_dilations=tuple(cfg.context_dilations),
                                   decoder_skips=cfg.decoder_skips,
                                   frame2_shifts_px=cfg.frame2_shifts_px,
-                                  cost_radius=cfg.cost_radius)).to(device)
+                                  cost_radius=cfg.cost_radius,
+                                  cost_fine_radius=cfg.cost_fine_radius)).to(device)
     net = net.to(memory_format=torch.channels_last)  # 1.45x faster bf16 training on AMX CPUs (measured)
     groups = param_groups(net, cfg.context_lr_scale, cfg.frame2_lr_scale, cfg.cost_lr_scale)
     opt = torch.optim.AdamW(groups, lr=cfg.lr, weight_decay=cfg.weight_decay)
@@ -831,11 +852,13 @@ def train(cfg: TrainConfig, resume: bool = True, max_minutes: float | None = Non
         for g in opt.param_groups:
             g["lr"] = lr * g.get("lr_scale", 1.0)
         with torch.autocast(device_type=device, dtype=torch.bfloat16, enabled=use_bf16):
-            outs, cost = net.forward_with_cost(x)
+            outs, cost, cost_fine = net.forward_with_costs(x)
         loss, parts = multiscale_loss(outs, gt, valid, label_clip_px=cfg.label_clip_px,
                                       uncertainty_stop_grad=cfg.uncertainty_stop_grad)
         if cost is not None and cfg.cost_aux_weight > 0:
             aux = cost_aux_loss(net, cost, gt, valid)
+            if cost_fine is not None:
+                aux = aux + cost_fine_aux_loss(net, cost_fine, gt, valid)
             loss = loss + cfg.cost_aux_weight * aux
             parts["cost_aux"] = float(aux.detach())
         opt.zero_grad(set_to_none=True)
