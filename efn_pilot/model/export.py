@@ -174,8 +174,10 @@ def load_for_export(checkpoint: Path, calib_frames: int, seed: int, equalise: bo
                          "Frame2Shifts, an experimental training branch); the ONNX and TFLite exporters do not "
                          "support that layer yet")
     if net.spec.cost_radius:  # an experimental training branch: neither graph builder has the layer yet
-        raise ModelError(f"{checkpoint}: trained with cost_radius {net.spec.cost_radius} (network.CostVolume, an "
-                         "experimental training branch); the ONNX and TFLite exporters do not support that layer yet")
+        fine = f" and cost_fine_radius {net.spec.cost_fine_radius}" if net.spec.cost_fine_radius else ""
+        raise ModelError(f"{checkpoint}: trained with cost_radius {net.spec.cost_radius}{fine} (network.CostVolume, "
+                         "an experimental training branch); the ONNX and TFLite exporters do not support that layer "
+                         "yet")
     net = net.float().eval()
     if not equalise:
         return net, blob, {"layers": "none (--no-equalise)"}

@@ -22,8 +22,8 @@ from ..types import ModelError
 from .datasets import DatasetError, read_csv
 from .generator import GeneratorParams
 from .loss import epe, multiscale_loss
-from .network import (COST_FINE_STRIDE_PX, COST_STRIDE_PX, MAX_COST_FINE_RADIUS, MAX_COST_RADIUS, MAX_FRAME2_SHIFT_PX, EdgeFlowNet, NetworkSpec,
-                      count_parameters)
+from .network import (COST_FINE_STRIDE_PX, COST_STRIDE_PX, MAX_COST_FINE_RADIUS, MAX_COST_RADIUS,
+                      MAX_FRAME2_SHIFT_PX, EdgeFlowNet, NetworkSpec, count_parameters)
 from .parallax_cache import WIDE_PREFIX, GlobalMotion, build_cache
 from .video_pairs import build_video_cache
 from .stream import GeneratedBatches, Stage
@@ -160,7 +160,8 @@ class TrainConfig:
             raise ValueError(f"cost_radius: {cr!r} is not an integer 0-{MAX_COST_RADIUS} cells at 1/8 (0 = off)")
         cf = self.cost_fine_radius
         if isinstance(cf, bool) or not isinstance(cf, int) or not 0 <= cf <= MAX_COST_FINE_RADIUS:
-            raise ValueError(f"cost_fine_radius: {cf!r} is not an integer 0-{MAX_COST_FINE_RADIUS} cells at 1/4 (0 = off)")
+            raise ValueError(f"cost_fine_radius: {cf!r} is not an integer 0-{MAX_COST_FINE_RADIUS} cells at 1/4 "
+                             "(0 = off)")
         if cf and not cr:
             raise ValueError(f"cost_fine_radius: {cf} needs cost_radius > 0 (the fine volume reads its feature stack)")
         self.cost_lr_scale = _in_range("cost_lr_scale", self.cost_lr_scale, 0.1, 1000.0, "x lr")
