@@ -71,6 +71,12 @@ Deviations from the released TensorFlow layout (all recorded in models/edgeflown
   its features learn to match from the first step instead of waiting for the zero-initialised path to open.
   Tried for 9400 steps and dropped: the 25 px translation probe moved 1.34 -> 1.14 px median, not the 0.7 the
   branch needed; the error is in the 1/4 head's precision, not a coarse match (results/train/cost-volume.md).
+- with NetworkSpec.cost_fine_radius = R > 0 as well (not in the paper; an experimental branch from session 47,
+  results/train/cost-fine.md) the same stack's 1/4 features (after its second conv) go through one more 3x3 conv to
+  unit-length 32-channel features, correlated at 1/4 over +-R cells of 4 px (R = 8: +-32 px, 289 channels); the
+  volume and its soft-argmax enter T4, which all three heads read, through a zero-initialised 1x1 conv. Why: the
+  1/8 volume quantised the match to 8 px; a 4 px grid read right before the 1/4 head is the finest full-range
+  matching that needs no per-pixel warp (a gather, not an EdgeTPU op).
 """
 from __future__ import annotations
 
