@@ -76,7 +76,9 @@ Deviations from the released TensorFlow layout (all recorded in models/edgeflown
   unit-length 32-channel features, correlated at 1/4 over +-R cells of 4 px (R = 8: +-32 px, 289 channels); the
   volume and its soft-argmax enter T4, which all three heads read, through a zero-initialised 1x1 conv. Why: the
   1/8 volume quantised the match to 8 px; a 4 px grid read right before the 1/4 head is the finest full-range
-  matching that needs no per-pixel warp (a gather, not an EdgeTPU op).
+  matching that needs no per-pixel warp (a gather, not an EdgeTPU op). Tried for 5650 steps and dropped: the 25 px
+  translation probe moved 1.13 -> 1.09 px median (bar 0.7); the volume finds the right 4 px cell but its features
+  were not yet sharp enough for sub-cell precision (results/eval/fine_oracle.py, results/train/cost-fine.md).
 """
 from __future__ import annotations
 
