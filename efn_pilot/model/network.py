@@ -247,6 +247,14 @@ def cost_displacements_px(radius: int, cell_px: int = COST_STRIDE_PX) -> torch.T
     return torch.stack([dx.reshape(-1), dy.reshape(-1)], dim=1)
 
 
+def soft_argmax_px(cost: torch.Tensor, log_temperature: torch.Tensor, radius: int, cell_px: int) -> torch.Tensor:
+    """(B,(2r+1)^2,h,w) correlation -> (B,2,h,w) flow px: correlate's displacements (cells of cell_px) weighted by
+    softmax(cost * exp(log_temperature)) over the channels."""
+    p = torch.softmax(cost.float() * log_temperature.exp(), dim=1)
+    d = cost_displacements_px(radius, cell_px).to(p.device)
+    return torch.einsum("bkhw,kc->bchw", p, d)
+
+
 class CostVolume(nn.Module):
     """Siamese features at 1/8 and their correlation over +-radius cells, injected into the trunk (see the module doc).
 
@@ -297,15 +305,11 @@ class CostVolume(nn.Module):
 
     def soft_argmax(self, cost: torch.Tensor) -> torch.Tensor:
         """(B,(2r+1)^2,h,w) correlation -> (B,2,h,w) flow px: the displacements weighted by softmax(cost * t)."""
-        p = torch.softmax(cost.float() * self.log_temperature.exp(), dim=1)
-        d = cost_displacements_px(self.radius).to(p.device)
-        return torch.einsum("bkhw,kc->bchw", p, d)
+        return soft_argmax_px(cost, self.log_temperature, self.radius, COST_STRIDE_PX)
 
     def soft_argmax_fine(self, cost_fine: torch.Tensor) -> torch.Tensor:
         """The fine volume's soft-argmax, (B,2,H/4,W/4) flow px (its own temperature and 4 px cells)."""
-        p = torch.softmax(cost_fine.float() * self.log_temperature_fine.exp(), dim=1)
-        d = cost_displacements_px(self.fine_radius, COST_FINE_STRIDE_PX).to(p.device)
-        return torch.einsum("bkhw,kc->bchw", p, d)
+        return soft_argmax_px(cost_fine, self.log_temperature_fine, self.fine_radius, COST_FINE_STRIDE_PX)
 
     def into_t4(self, t4: torch.Tensor, cost_fine: torch.Tensor) -> torch.Tensor:
         """T4 (the decoder at 1/4, which all three heads read) plus the fine volume and its soft-argmax (in units

@@ -698,34 +698,34 @@ def param_groups(net: EdgeFlowNet, context_lr_scale: float, frame2_lr_scale: flo
     return groups
 
 
+def cell_l1_px(flow: torch.Tensor, gt: torch.Tensor, valid: torch.Tensor | None, cell_px: int,
+               reach_px: float) -> torch.Tensor:
+    """L1 (px, per component) between a (B,2,H/cell,W/cell) flow and the ground truth averaged over cell x cell
+    px, each component clamped to +-reach_px; cells with any invalid pixel are left out."""
+    g = F.avg_pool2d(gt.float(), cell_px).clamp(-reach_px, reach_px)
+    err = (flow - g).abs()
+    if valid is None:
+        return err.mean()
+    m = (F.avg_pool2d(valid.float(), cell_px) > 0.999).float()
+    return (err * m).sum() / (2 * m.sum()).clamp_min(1.0)
+
+
 def cost_aux_loss(net: EdgeFlowNet, cost: torch.Tensor, gt: torch.Tensor, valid: torch.Tensor | None) -> torch.Tensor:
     """L1 (px, per component) between the cost volume's soft-argmax and the ground truth averaged over its 8x8
     cells, each component clamped to the volume's reach (+-8 r px); cells with any invalid pixel are left out.
 
     Why: the volume joins the trunk through zero-initialised 1x1 convs, so at first no gradient reaches its feature
     stack at all; this term trains the features to match from the first step (its gradient reaches nothing else)."""
-    flow = net.cost.soft_argmax(cost)
-    reach = float(COST_STRIDE_PX * net.spec.cost_radius)
-    g = F.avg_pool2d(gt.float(), COST_STRIDE_PX).clamp(-reach, reach)
-    err = (flow - g).abs()
-    if valid is None:
-        return err.mean()
-    m = (F.avg_pool2d(valid.float(), COST_STRIDE_PX) > 0.999).float()
-    return (err * m).sum() / (2 * m.sum()).clamp_min(1.0)
+    return cell_l1_px(net.cost.soft_argmax(cost), gt, valid, COST_STRIDE_PX,
+                      float(COST_STRIDE_PX * net.spec.cost_radius))
 
 
 def cost_fine_aux_loss(net: EdgeFlowNet, cost_fine: torch.Tensor, gt: torch.Tensor,
                        valid: torch.Tensor | None) -> torch.Tensor:
     """cost_aux_loss for the fine volume: its soft-argmax against the ground truth averaged over 4x4 cells, each
     component clamped to its reach (+-4 R px). Why: as for the 1/8 volume, its injection starts at zero."""
-    flow = net.cost.soft_argmax_fine(cost_fine)
-    reach = float(COST_FINE_STRIDE_PX * net.spec.cost_fine_radius)
-    g = F.avg_pool2d(gt.float(), COST_FINE_STRIDE_PX).clamp(-reach, reach)
-    err = (flow - g).abs()
-    if valid is None:
-        return err.mean()
-    m = (F.avg_pool2d(valid.float(), COST_FINE_STRIDE_PX) > 0.999).float()
-    return (err * m).sum() / (2 * m.sum()).clamp_min(1.0)
+    return cell_l1_px(net.cost.soft_argmax_fine(cost_fine), gt, valid, COST_FINE_STRIDE_PX,
+                      float(COST_FINE_STRIDE_PX * net.spec.cost_fine_radius))
 
 
 def optimizer_order(net: EdgeFlowNet) -> list[str]:
